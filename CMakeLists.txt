@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.22)
+project(hydrofrac VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the simulator is useless in Debug for real scenes.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(HYDROFRAC_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(HYDROFRAC_BUILD_BENCH "Build the benchmarks" ON)
+option(HYDROFRAC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(HYDROFRAC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# All executables land in one folder so the coupler finds the participants beside itself.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+find_package(FlatBuffers REQUIRED)
+find_package(cppzmq REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(Threads REQUIRED)
+
+add_subdirectory(messages)   # protocol schemas, codec, transport, participant runtime
+add_subdirectory(solid)      # solid participants
+add_subdirectory(fluid)      # fluid participants
+add_subdirectory(coupler)    # the coupler library and process
+
+if(HYDROFRAC_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(HYDROFRAC_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

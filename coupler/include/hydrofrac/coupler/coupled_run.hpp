@@ -1,0 +1,32 @@
+#pragma once
+// One coupled run from start to finish: result file, transport, participant processes,
+// configure, the window loop under a coupling scheme with convergence checks, history,
+// progress, finalize. On any failure the result file is marked failed with the message and
+// closed readable, the peers are told to stop, and the exception propagates.
+#include <cstdint>
+#include <cstdio>
+#include <string>
+
+#include "hydrofrac/coupler/run_settings.hpp"
+
+namespace hydrofrac::coupler {
+
+struct RunOptions {
+  bool external = false;          // wait for participants started elsewhere
+  std::string endpoint_override;  // replaces transport.endpoint
+  std::string output_override;    // replaces run.output
+  std::FILE* log = stderr;        // progress and notices; nullptr for silence
+};
+
+struct RunSummary {
+  std::string output_path;
+  std::uint64_t steps = 0;
+  std::uint64_t windows = 0;
+  std::uint64_t unconverged = 0;
+  double wall_s = 0;
+  double comm_s = 0;
+};
+
+RunSummary run_coupled(RunSettings settings, const RunOptions& options);
+
+}  // namespace hydrofrac::coupler

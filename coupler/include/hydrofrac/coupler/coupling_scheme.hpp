@@ -1,0 +1,52 @@
+#pragma once
+// A coupling scheme decides, for one coupling window, in which order the participants advance,
+// what each one is given, and (for implicit schemes) when to iterate. Call order:
+//
+//   initialize(initial data)    once, with what configure returned
+//   advance(window)             once per window, in time order
+//
+// A new scheme (under-relaxation, Aitken, IQN-ILS) is a new class behind this interface; it
+// may use Participant::checkpoint/restore to repeat a window.
+#include <cstdint>
+#include <memory>
+#include <string_view>
+#include <vector>
+
+#include "hydrofrac/coupler/participant.hpp"
+#include "hydrofrac/coupler/run_settings.hpp"
+
+namespace hydrofrac::coupler {
+
+struct Window {
+  std::uint64_t first_step = 0;  // fluid step index at the window's start
+  double t_start_s = 0;
+  double dt_s = 0;
+  std::uint32_t n_steps = 1;     // fluid steps in this window (k, fewer for the last)
+};
+
+struct ParticipantReport {
+  Participant* participant = nullptr;
+  protocol::AdvanceResult result;
+  double round_trip_s = 0;
+};
+
+struct WindowResult {
+  // In the order the participants advanced. Reports carry diagnostics; the interface data
+  // itself stays inside the scheme.
+  std::vector<ParticipantReport> reports;
+  std::uint32_t iterations = 1;            // implicit schemes: coupling iterations used
+};
+
+class CouplingScheme {
+ public:
+  virtual ~CouplingScheme() = default;
+  virtual std::string_view name() const = 0;
+  virtual void initialize(const protocol::InterfaceData& solid_initial, const protocol::InterfaceData& fluid_initial) = 0;
+  virtual WindowResult advance(const Window& window) = 0;
+};
+
+// Builds the scheme a scene names. Either participant may be null (single-solver scenes).
+std::unique_ptr<CouplingScheme> make_coupling_scheme(const CouplingSettings& settings, Participant* solid,
+                                                     Participant* fluid);
+
+}  // namespace hydrofrac::coupler

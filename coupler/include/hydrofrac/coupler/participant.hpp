@@ -1,0 +1,72 @@
+#pragma once
+// The coupler's handle on one solver. Coupling schemes talk only to this interface, in the
+// protocol's order: configure, then advance / checkpoint / restore, then finalize.
+// RemoteParticipant speaks the protocol over the transport; InProcessParticipant calls a
+// protocol::Solver directly (unit tests of schemes, no sockets).
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "hydrofrac/messages/protocol.hpp"
+#include "hydrofrac/messages/solver.hpp"
+
+namespace hydrofrac::coupler {
+
+class Session;
+
+class Participant {
+ public:
+  virtual ~Participant() = default;
+
+  virtual protocol::Role role() const = 0;
+  virtual std::string name() const = 0;
+
+  virtual protocol::Ack configure(const protocol::Configure& request) = 0;
+  virtual protocol::AdvanceResult advance(const protocol::Advance& request) = 0;
+  virtual void checkpoint(std::uint32_t id) = 0;
+  virtual void restore(std::uint32_t id) = 0;
+  virtual void finalize(const std::string& reason) = 0;
+
+  // Wall-clock seconds of the last advance as seen by the coupler (compute + communication).
+  double last_round_trip_s() const { return last_round_trip_s_; }
+
+ protected:
+  double last_round_trip_s_ = 0;
+};
+
+class RemoteParticipant final : public Participant {
+ public:
+  RemoteParticipant(Session& session, protocol::Role role) : session_(session), role_(role) {}
+  protocol::Role role() const override { return role_; }
+  std::string name() const override;
+  protocol::Ack configure(const protocol::Configure& request) override;
+  protocol::AdvanceResult advance(const protocol::Advance& request) override;
+  void checkpoint(std::uint32_t id) override;
+  void restore(std::uint32_t id) override;
+  void finalize(const std::string& reason) override;
+
+ private:
+  protocol::Ack ack(protocol::Body body, std::uint64_t step);
+  Session& session_;
+  protocol::Role role_;
+  std::uint64_t step_ = 0;
+};
+
+class InProcessParticipant final : public Participant {
+ public:
+  InProcessParticipant(std::unique_ptr<protocol::Solver> solver, std::string name)
+      : solver_(std::move(solver)), name_(std::move(name)) {}
+  protocol::Role role() const override { return solver_->role(); }
+  std::string name() const override { return name_; }
+  protocol::Ack configure(const protocol::Configure& request) override { return solver_->configure(request); }
+  protocol::AdvanceResult advance(const protocol::Advance& request) override;
+  void checkpoint(std::uint32_t id) override { solver_->checkpoint(id); }
+  void restore(std::uint32_t id) override { solver_->restore(id); }
+  void finalize(const std::string&) override {}
+
+ private:
+  std::unique_ptr<protocol::Solver> solver_;
+  std::string name_;
+};
+
+}  // namespace hydrofrac::coupler

@@ -1,0 +1,65 @@
+#pragma once
+// Everything the coupler reads from a scene file, checked once at start-up. The solver
+// sections ([solid], [fluid]) are passed through to their participants as TOML text.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hydrofrac/messages/protocol.hpp"
+#include "hydrofrac/messages/scene_table.hpp"
+
+namespace hydrofrac::coupler {
+
+enum class OnUnconverged { Warn, Error };
+
+struct ScheduleSettings {
+  double end_time_s = 0;
+  double dt_s = 0;                      // fluid step
+  std::uint32_t coupling_window = 1;    // k fluid steps per exchange
+  std::uint64_t n_steps = 0;            // fluid steps to reach end_time_s
+};
+
+struct CouplingSettings {
+  std::string scheme = "serial-explicit";
+  std::uint32_t substeps = 1;           // n_sc = dt / dt_dr (eq. 27)
+  double residual_tolerance = 1e-3;     // solid residual after each advance
+  bool until_converged = false;         // iterate past n_sc until the tolerance ...
+  std::uint32_t max_substeps = 0;       // ... or this cap per window
+  OnUnconverged on_unconverged = OnUnconverged::Warn;
+};
+
+struct TransportSettings {
+  std::string endpoint = "tcp://127.0.0.1:*";
+  double heartbeat_interval_s = 0.25;
+  double heartbeat_timeout_s = 2.0;     // silence after which a peer is declared dead
+  double connect_timeout_s = 20.0;      // all participants must have said Hello by then
+  double reply_timeout_s = 600.0;       // longest a live peer may take for one answer
+};
+
+struct ParticipantSpec {
+  protocol::Role role = protocol::Role::Solid;
+  std::string executable;               // started by the coupler unless run externally
+  std::vector<std::string> extra_args;
+  std::string section_toml;             // handed over in Configure
+};
+
+struct RunSettings {
+  std::string scene_path;
+  std::string scene_text;
+  std::string name;
+  std::string output_path;
+  ScheduleSettings schedule;
+  CouplingSettings coupling;
+  TransportSettings transport;
+  std::vector<ParticipantSpec> participants;  // in the order [solid], [fluid]; only those present
+  double progress_interval_s = 2.0;
+
+  const ParticipantSpec* find(protocol::Role role) const;
+};
+
+// Reads and checks a scene; throws protocol::SceneError naming the key and the value.
+RunSettings read_run_settings(const std::string& scene_path);
+RunSettings read_run_settings(const std::string& scene_text, const std::string& source);
+
+}  // namespace hydrofrac::coupler

@@ -1,0 +1,78 @@
+#pragma once
+// The coupler's side of the transport: the bound endpoint, the registry of participants that
+// said Hello, and request/answer exchanges with timeouts and liveness checks.
+//
+// While it waits for an answer the session keeps every peer honest: it sends heartbeats to
+// all of them, expects heartbeats from all of them, asks the launcher whether a child process
+// has exited, and turns each failure into a PeerError naming the peer, the message and the step.
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hydrofrac/coupler/run_settings.hpp"
+#include "hydrofrac/messages/channel.hpp"
+#include "hydrofrac/messages/protocol.hpp"
+
+namespace hydrofrac::coupler {
+
+struct PeerInfo {
+  std::string name;
+  protocol::Role role = protocol::Role::Solid;
+  std::int64_t pid = 0;
+  std::string host;
+  std::string main_id;       // routing id of its command connection
+  std::string heartbeat_id;  // routing id of its heartbeat connection ("" until it connects)
+  std::vector<std::string> capabilities;
+  std::chrono::steady_clock::time_point last_seen;
+};
+
+class Session {
+ public:
+  using Probe = std::function<void(const std::string& context)>;
+
+  explicit Session(const TransportSettings& settings);
+
+  const std::string& endpoint() const { return channel_.endpoint(); }
+  // Called in every wait loop (e.g. ProcessLauncher::check); may throw.
+  void set_probe(Probe probe) { probe_ = std::move(probe); }
+
+  // Waits until one participant of each role in `roles` has opened both its connections.
+  // Throws PeerError after connect_timeout_s naming who is missing.
+  void await_participants(const std::vector<protocol::Role>& roles);
+
+  const PeerInfo& peer(protocol::Role role) const;
+
+  // Sends `body` to the participant of `role` and returns its answer (an AdvanceResult for an
+  // Advance, an Ack otherwise). `step` is for error messages.
+  protocol::Message request(protocol::Role role, protocol::Body body, std::uint64_t step);
+
+  // Best effort, never throws: tells every peer that the run stops.
+  void broadcast_error(const std::string& message, std::uint64_t step);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+
+  // One pass of the wait loop: liveness, heartbeats, one receive. Returns a decoded message
+  // from a registered peer's command connection (with that peer's role), or nothing.
+  struct Received {
+    protocol::Role role;
+    protocol::Message message;
+  };
+  std::optional<Received> poll_once(const std::string& context);
+  void register_hello(const std::string& routing_id, const protocol::Hello& hello);
+  void send_heartbeats();
+  PeerInfo* by_routing_id(const std::string& id);
+
+  TransportSettings settings_;
+  protocol::RouterChannel channel_;
+  Probe probe_;
+  std::map<protocol::Role, PeerInfo> peers_;
+  std::vector<protocol::Role> expected_;
+  std::uint64_t next_seq_ = 1;
+  Clock::time_point last_heartbeat_sent_{};
+};
+
+}  // namespace hydrofrac::coupler

@@ -1,0 +1,195 @@
+#include "hydrofrac/coupler/coupled_run.hpp"
+
+#include <chrono>
+#include <map>
+#include <memory>
+#include <set>
+#include <limits>
+
+#include "hydrofrac/coupler/convergence_monitor.hpp"
+#include "hydrofrac/coupler/coupling_scheme.hpp"
+#include "hydrofrac/coupler/participant.hpp"
+#include "hydrofrac/coupler/process_launcher.hpp"
+#include "hydrofrac/coupler/progress_meter.hpp"
+#include "hydrofrac/coupler/run_file.hpp"
+#include "hydrofrac/coupler/session.hpp"
+
+namespace hydrofrac::coupler {
+
+namespace {
+
+void note(std::FILE* log, const std::string& text) {
+  if (log) {
+    std::fprintf(log, "[coupler] %s\n", text.c_str());
+    std::fflush(log);
+  }
+}
+
+// The history columns, fixed by the first window: coupler timings, then per participant its
+// residual, sub-steps, timings and interface scalars.
+class HistoryRow {
+ public:
+  std::vector<std::string> define(const WindowResult& first) {
+    names_ = {"time_s", "step", "coupler/wall_s", "coupler/window_s", "coupler/comm_s"};
+    for (const ParticipantReport& r : first.reports) {
+      const std::string p = r.participant->name() + "/";
+      for (const char* n : {"residual", "substeps", "compute_s", "comm_wait_s"}) names_.push_back(p + n);
+      for (const protocol::Scalar& s : r.result.diagnostics.scalars) names_.push_back(p + s.name);
+    }
+    for (std::size_t i = 0; i < names_.size(); ++i) index_[names_[i]] = i;
+    return names_;
+  }
+
+  // Fills the row; a scalar a participant stops sending is recorded as NaN (and said once).
+  const std::vector<double>& fill(const WindowResult& w, double time_s, double step, double wall_s,
+                                  double window_s, double* comm_total, std::FILE* log) {
+    row_.assign(names_.size(), std::numeric_limits<double>::quiet_NaN());
+    double comm = 0;
+    set("time_s", time_s);
+    set("step", step);
+    set("coupler/wall_s", wall_s);
+    set("coupler/window_s", window_s);
+    for (const ParticipantReport& r : w.reports) {
+      const std::string p = r.participant->name() + "/";
+      const protocol::Diagnostics& d = r.result.diagnostics;
+      const double wait = std::max(0.0, r.round_trip_s - d.wall_seconds);
+      comm += wait;
+      set(p + "residual", d.residual);
+      set(p + "substeps", d.substeps);
+      set(p + "compute_s", d.wall_seconds);
+      set(p + "comm_wait_s", wait);
+      for (const protocol::Scalar& s : d.scalars)
+        if (!set(p + s.name, s.value) && warned_.insert(p + s.name).second)
+          note(log, "warning: '" + p + s.name + "' was not reported in the first window; it is not recorded");
+    }
+    set("coupler/comm_s", comm);
+    *comm_total += comm;
+    return row_;
+  }
+
+ private:
+  bool set(const std::string& name, double v) {
+    auto it = index_.find(name);
+    if (it == index_.end()) return false;
+    row_[it->second] = v;
+    return true;
+  }
+  std::vector<std::string> names_;
+  std::map<std::string, std::size_t> index_;
+  std::vector<double> row_;
+  std::set<std::string> warned_;
+};
+
+}  // namespace
+
+RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
+  using Clock = std::chrono::steady_clock;
+  if (!options.endpoint_override.empty()) settings.transport.endpoint = options.endpoint_override;
+  if (!options.output_override.empty()) settings.output_path = options.output_override;
+
+  RunFile file(settings.output_path, settings.scene_text);
+  file.set_attribute("scene_path", settings.scene_path);
+  file.set_attribute("scheme", settings.coupling.scheme);
+  RunSummary summary;
+  summary.output_path = settings.output_path;
+  std::uint64_t step = 0;
+
+  // Declared before the session so that children are stopped after the session is gone.
+  ProcessLauncher launcher;
+  std::unique_ptr<Session> session;
+  try {
+    session = std::make_unique<Session>(settings.transport);
+    note(options.log, "scene '" + settings.scene_path + "': " + std::to_string(settings.schedule.n_steps) +
+                          " fluid steps of " + std::to_string(settings.schedule.dt_s) + " s, window k = " +
+                          std::to_string(settings.schedule.coupling_window) + ", n_sc = " +
+                          std::to_string(settings.coupling.substeps) + ", endpoint " + session->endpoint());
+
+    std::vector<protocol::Role> roles;
+    for (const ParticipantSpec& p : settings.participants) {
+      roles.push_back(p.role);
+      const std::string role(protocol::to_string(p.role));
+      std::vector<std::string> args{"--connect", session->endpoint(), "--name", role, "--timeout",
+                                    std::to_string(settings.transport.heartbeat_timeout_s)};
+      args.insert(args.end(), p.extra_args.begin(), p.extra_args.end());
+      if (options.external) {
+        note(options.log, "waiting for the " + role + " participant: start  " + p.executable + " --connect " +
+                              session->endpoint() + " --name " + role);
+      } else {
+        launcher.start(role, p.executable, args);
+      }
+    }
+    session->set_probe([&launcher](const std::string& context) { launcher.check(context); });
+    session->await_participants(roles);
+
+    std::map<protocol::Role, std::unique_ptr<Participant>> participants;
+    protocol::InterfaceData initial[2];
+    for (const ParticipantSpec& p : settings.participants) {
+      auto remote = std::make_unique<RemoteParticipant>(*session, p.role);
+      protocol::Configure configure{p.section_toml,
+                                    0.0,
+                                    settings.schedule.dt_s,
+                                    settings.coupling.substeps,
+                                    settings.schedule.coupling_window,
+                                    settings.transport.heartbeat_interval_s,
+                                    settings.transport.heartbeat_timeout_s};
+      initial[static_cast<int>(p.role)] = remote->configure(configure).output;
+      note(options.log, "configured " + remote->name() + " (pid " + std::to_string(session->peer(p.role).pid) +
+                            " on " + session->peer(p.role).host + ")");
+      participants[p.role] = std::move(remote);
+    }
+    auto get = [&](protocol::Role r) { return participants.count(r) ? participants[r].get() : nullptr; };
+    auto scheme = make_coupling_scheme(settings.coupling, get(protocol::Role::Solid), get(protocol::Role::Fluid));
+    scheme->initialize(initial[0], initial[1]);
+
+    ConvergenceMonitor monitor(settings.coupling);
+    ProgressMeter progress(settings.schedule.n_steps, settings.progress_interval_s, options.log);
+    HistoryRow history;
+    const auto loop_start = Clock::now();
+    const double dt = settings.schedule.dt_s;
+    while (step < settings.schedule.n_steps) {
+      const auto n = static_cast<std::uint32_t>(
+          std::min<std::uint64_t>(settings.schedule.coupling_window, settings.schedule.n_steps - step));
+      const Window window{step, static_cast<double>(step) * dt, dt, n};
+      const auto window_start = Clock::now();
+      WindowResult result = scheme->advance(window);
+      for (const ParticipantReport& r : result.reports) monitor.check(r, window);
+      step += n;
+      ++summary.windows;
+      if (file.columns().empty()) file.define_columns(history.define(result));
+      const auto now = Clock::now();
+      file.append_row(history.fill(result, static_cast<double>(step) * dt, static_cast<double>(step),
+                                   std::chrono::duration<double>(now - loop_start).count(),
+                                   std::chrono::duration<double>(now - window_start).count(), &summary.comm_s,
+                                   options.log));
+      progress.update(step, static_cast<double>(step) * dt);
+    }
+    summary.steps = step;
+    summary.unconverged = monitor.unconverged();
+    summary.wall_s = progress.elapsed_s();
+
+    for (auto& [role, p] : participants) p->finalize("run completed");
+    launcher.stop_all(5.0);
+    file.set_attribute("status", "completed");
+    file.set_attribute("message", "");
+    file.set_attribute("unconverged_windows", static_cast<double>(summary.unconverged));
+    file.set_attribute("max_residual", monitor.max_residual());
+    file.set_attribute("wall_s", summary.wall_s);
+    file.set_attribute("comm_s", summary.comm_s);
+    file.flush();
+    return summary;
+  } catch (const std::exception& e) {
+    // Keep what was written, say why it stopped, and let the peers go.
+    try {
+      file.set_attribute("status", "failed");
+      file.set_attribute("message", e.what());
+      file.set_attribute("failed_at_step", static_cast<double>(step));
+      file.flush();
+    } catch (...) {
+    }
+    if (session) session->broadcast_error(std::string("the coupler stops the run: ") + e.what(), step);
+    launcher.stop_all(2.0);
+    throw;
+  }
+}
+
+}  // namespace hydrofrac::coupler

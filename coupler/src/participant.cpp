@@ -1,0 +1,43 @@
+#include "hydrofrac/coupler/participant.hpp"
+
+#include <chrono>
+
+#include "hydrofrac/coupler/session.hpp"
+
+namespace hydrofrac::coupler {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+}  // namespace
+
+std::string RemoteParticipant::name() const { return session_.peer(role_).name; }
+
+protocol::Ack RemoteParticipant::ack(protocol::Body body, std::uint64_t step) {
+  return std::get<protocol::Ack>(session_.request(role_, std::move(body), step).body);
+}
+
+protocol::Ack RemoteParticipant::configure(const protocol::Configure& request) { return ack(request, 0); }
+
+protocol::AdvanceResult RemoteParticipant::advance(const protocol::Advance& request) {
+  step_ = request.step;
+  const auto start = Clock::now();
+  auto reply = session_.request(role_, request, request.step);
+  last_round_trip_s_ = since(start);
+  return std::get<protocol::AdvanceResult>(std::move(reply.body));
+}
+
+void RemoteParticipant::checkpoint(std::uint32_t id) { ack(protocol::Checkpoint{id}, step_); }
+void RemoteParticipant::restore(std::uint32_t id) { ack(protocol::Restore{id}, step_); }
+void RemoteParticipant::finalize(const std::string& reason) { ack(protocol::Finalize{reason}, step_); }
+
+protocol::AdvanceResult InProcessParticipant::advance(const protocol::Advance& request) {
+  const auto start = Clock::now();
+  protocol::AdvanceResult result = solver_->advance(request);
+  result.step = request.step;
+  last_round_trip_s_ = since(start);
+  result.diagnostics.wall_seconds = last_round_trip_s_;
+  return result;
+}
+
+}  // namespace hydrofrac::coupler

@@ -1,0 +1,96 @@
+#include "hydrofrac/coupler/run_settings.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace hydrofrac::coupler {
+
+using protocol::Bounds;
+using protocol::SceneError;
+using protocol::SceneTable;
+
+const ParticipantSpec* RunSettings::find(protocol::Role role) const {
+  for (const ParticipantSpec& p : participants)
+    if (p.role == role) return &p;
+  return nullptr;
+}
+
+namespace {
+
+ParticipantSpec read_participant(const SceneTable& section, protocol::Role role) {
+  ParticipantSpec spec;
+  spec.role = role;
+  spec.executable = section.string("executable");
+  spec.section_toml = section.to_toml();
+  return spec;
+}
+
+}  // namespace
+
+RunSettings read_run_settings(const std::string& scene_text, const std::string& source) {
+  const SceneTable scene = SceneTable::parse(scene_text, source);
+  RunSettings s;
+  s.scene_path = source;
+  s.scene_text = scene_text;
+
+  const SceneTable run = scene.section("run");
+  s.name = run.string_or("name", "run");
+  s.output_path = run.string_or("output", "results/" + s.name + ".h5");
+  s.schedule.end_time_s = run.number("end_time_s", Bounds::positive());
+  s.schedule.dt_s = run.number("dt_s", Bounds::positive());
+  s.schedule.coupling_window = static_cast<std::uint32_t>(run.integer_or("coupling_window", 1, {1, 1e6}));
+  const double steps = std::round(s.schedule.end_time_s / s.schedule.dt_s);
+  if (steps < 1 || steps > 1e12)
+    throw SceneError("scene '" + source + "': run.end_time_s / run.dt_s = " + std::to_string(steps) +
+                     " fluid steps; must be between 1 and 1e12");
+  s.schedule.n_steps = static_cast<std::uint64_t>(steps);
+  s.progress_interval_s = run.number_or("progress_interval_s", s.progress_interval_s, Bounds::positive());
+
+  if (auto c = scene.optional_section("coupling")) {
+    s.coupling.scheme = c->string_or("scheme", s.coupling.scheme);
+    if (s.coupling.scheme != "serial-explicit")
+      throw SceneError("scene '" + source + "': key 'coupling.scheme' = \"" + s.coupling.scheme +
+                       "\" is not a known scheme (known: \"serial-explicit\")");
+    s.coupling.substeps = static_cast<std::uint32_t>(c->integer_or("substeps", 1, {1, 1e9}));
+    s.coupling.residual_tolerance = c->number_or("residual_tolerance", s.coupling.residual_tolerance, Bounds::positive());
+    s.coupling.until_converged = c->boolean_or("until_converged", false);
+    s.coupling.max_substeps = static_cast<std::uint32_t>(
+        c->integer_or("max_substeps", 100 * static_cast<std::int64_t>(s.coupling.substeps), {1, 4e9}));
+    const std::string policy = c->string_or("on_unconverged", "warn");
+    if (policy == "warn") s.coupling.on_unconverged = OnUnconverged::Warn;
+    else if (policy == "error") s.coupling.on_unconverged = OnUnconverged::Error;
+    else
+      throw SceneError("scene '" + source + "': key 'coupling.on_unconverged' = \"" + policy +
+                       "\" must be \"warn\" or \"error\"");
+  }
+
+  if (auto t = scene.optional_section("transport")) {
+    TransportSettings& tr = s.transport;
+    tr.endpoint = t->string_or("endpoint", tr.endpoint);
+    if (tr.endpoint.rfind("tcp://", 0) != 0 && tr.endpoint.rfind("ipc://", 0) != 0)
+      throw SceneError("scene '" + source + "': key 'transport.endpoint' = \"" + tr.endpoint +
+                       "\" must start with tcp:// or ipc://");
+    tr.heartbeat_interval_s = t->number_or("heartbeat_interval_s", tr.heartbeat_interval_s, {1e-3, 60});
+    tr.heartbeat_timeout_s = t->number_or("heartbeat_timeout_s", 8 * tr.heartbeat_interval_s,
+                                          Bounds::at_least(2 * tr.heartbeat_interval_s));
+    tr.connect_timeout_s = t->number_or("connect_timeout_s", tr.connect_timeout_s, Bounds::positive());
+    tr.reply_timeout_s = t->number_or("reply_timeout_s", tr.reply_timeout_s, Bounds::positive());
+  }
+
+  if (auto solid = scene.optional_section("solid")) s.participants.push_back(read_participant(*solid, protocol::Role::Solid));
+  if (auto fluid = scene.optional_section("fluid")) s.participants.push_back(read_participant(*fluid, protocol::Role::Fluid));
+  if (s.participants.empty())
+    throw SceneError("scene '" + source + "' has neither a [solid] nor a [fluid] section: nothing to run");
+  return s;
+}
+
+RunSettings read_run_settings(const std::string& scene_path) {
+  std::ifstream in(scene_path);
+  if (!in) throw SceneError("cannot open scene file '" + scene_path + "'");
+  std::stringstream text;
+  text << in.rdbuf();
+  return read_run_settings(text.str(), scene_path);
+}
+
+}  // namespace hydrofrac::coupler

@@ -1,0 +1,56 @@
+#include "hydrofrac/coupler/serial_explicit_scheme.hpp"
+
+#include <stdexcept>
+
+namespace hydrofrac::coupler {
+
+std::unique_ptr<CouplingScheme> make_coupling_scheme(const CouplingSettings& settings, Participant* solid,
+                                                     Participant* fluid) {
+  if (settings.scheme == "serial-explicit") return std::make_unique<SerialExplicitScheme>(settings, solid, fluid);
+  throw std::invalid_argument("unknown coupling scheme '" + settings.scheme + "'");
+}
+
+void SerialExplicitScheme::initialize(const protocol::InterfaceData& solid_initial,
+                                      const protocol::InterfaceData& fluid_initial) {
+  walls_ = solid_initial;
+  loads_ = fluid_initial;
+}
+
+namespace {
+ParticipantReport run(Participant& p, const protocol::Advance& request) {
+  ParticipantReport report{&p, p.advance(request), 0.0};
+  report.round_trip_s = p.last_round_trip_s();
+  return report;
+}
+}  // namespace
+
+WindowResult SerialExplicitScheme::advance(const Window& window) {
+  WindowResult out;
+  protocol::Advance request;
+  request.step = window.first_step;
+  request.t_start_s = window.t_start_s;
+  request.dt_s = window.dt_s;
+  request.n_steps = window.n_steps;
+  request.tolerance = settings_.residual_tolerance;
+
+  // 1. LB steps on the current walls -> loads.
+  if (fluid_) {
+    request.input = walls_;
+    out.reports.push_back(run(*fluid_, request));
+    loads_ = std::move(out.reports.back().result.output);
+    out.reports.back().result.output = {};
+  }
+  // 2. n_sc DR sub-steps per fluid step with those loads held fixed -> walls.
+  if (solid_) {
+    request.input = loads_;
+    request.substeps = settings_.substeps;
+    request.until_converged = settings_.until_converged;
+    request.max_substeps = settings_.max_substeps;
+    out.reports.push_back(run(*solid_, request));
+    walls_ = std::move(out.reports.back().result.output);
+    out.reports.back().result.output = {};
+  }
+  return out;
+}
+
+}  // namespace hydrofrac::coupler

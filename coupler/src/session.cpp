@@ -1,0 +1,183 @@
+#include "hydrofrac/coupler/session.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+#include "hydrofrac/messages/codec.hpp"
+#include "hydrofrac/messages/errors.hpp"
+
+namespace hydrofrac::coupler {
+
+using protocol::PeerError;
+using protocol::Role;
+
+namespace {
+
+std::string seconds(double s) {
+  std::ostringstream os;
+  os.precision(3);
+  os << s << " s";
+  return os.str();
+}
+
+std::string describe(const PeerInfo& p) {
+  return "participant '" + p.name + "' (" + std::string(protocol::to_string(p.role)) + ", pid " +
+         std::to_string(p.pid) + " on " + p.host + ")";
+}
+
+}  // namespace
+
+Session::Session(const TransportSettings& settings) : settings_(settings), channel_(settings.endpoint) {}
+
+PeerInfo* Session::by_routing_id(const std::string& id) {
+  for (auto& [role, p] : peers_)
+    if (p.main_id == id || p.heartbeat_id == id) return &p;
+  return nullptr;
+}
+
+const PeerInfo& Session::peer(Role role) const {
+  auto it = peers_.find(role);
+  if (it == peers_.end())
+    throw PeerError("no " + std::string(protocol::to_string(role)) + " participant is connected");
+  return it->second;
+}
+
+void Session::register_hello(const std::string& routing_id, const protocol::Hello& hello) {
+  const bool wanted = std::find(expected_.begin(), expected_.end(), hello.role) != expected_.end();
+  if (!wanted) {
+    channel_.send(routing_id, protocol::Message{0, protocol::Error{
+        "this run has no " + std::string(protocol::to_string(hello.role)) + " participant; '" + hello.name +
+        "' is not needed (check the scene's sections)", 0}});
+    return;
+  }
+  auto [it, fresh] = peers_.try_emplace(hello.role);
+  PeerInfo& p = it->second;
+  if (!fresh && p.name != hello.name) {
+    channel_.send(routing_id, protocol::Message{0, protocol::Error{
+        "a " + std::string(protocol::to_string(hello.role)) + " participant ('" + p.name + "') is already connected", 0}});
+    return;
+  }
+  p.name = hello.name;
+  p.role = hello.role;
+  p.pid = hello.pid;
+  p.host = hello.host;
+  if (hello.heartbeat_channel) {
+    p.heartbeat_id = routing_id;
+  } else {
+    if (!p.main_id.empty() && p.main_id != routing_id)
+      throw PeerError(describe(p) + " said Hello twice on different connections");
+    p.main_id = routing_id;
+    p.capabilities = hello.capabilities;
+  }
+  p.last_seen = Clock::now();
+}
+
+void Session::send_heartbeats() {
+  const auto now = Clock::now();
+  if (now - last_heartbeat_sent_ < std::chrono::duration<double>(settings_.heartbeat_interval_s)) return;
+  last_heartbeat_sent_ = now;
+  for (auto& [role, p] : peers_)
+    if (!p.main_id.empty()) channel_.send(p.main_id, protocol::Message{0, protocol::Heartbeat{"coupler"}});
+}
+
+std::optional<Session::Received> Session::poll_once(const std::string& context) {
+  if (probe_) probe_(context);
+  const auto now = Clock::now();
+  for (auto& [role, p] : peers_) {
+    const double silent = std::chrono::duration<double>(now - p.last_seen).count();
+    if (silent > settings_.heartbeat_timeout_s)
+      throw PeerError(describe(p) + " has sent nothing for " + seconds(silent) + " (heartbeat timeout " +
+                      seconds(settings_.heartbeat_timeout_s) + ") " + context + "; it has died or hangs");
+  }
+  send_heartbeats();
+
+  const auto wait = std::chrono::milliseconds(
+      std::clamp(static_cast<int>(settings_.heartbeat_interval_s * 1000 / 2), 1, 50));
+  std::optional<protocol::RawIncoming> raw = channel_.receive(wait);
+  if (!raw) return std::nullopt;
+  PeerInfo* from = by_routing_id(raw->peer);
+  protocol::Message message;
+  try {
+    message = protocol::decode(raw->bytes);
+  } catch (const protocol::ProtocolError& e) {
+    throw PeerError("bad message from " + (from ? describe(*from) : std::string("an unregistered connection")) +
+                    " " + context + ": " + e.what());
+  }
+  if (auto* hello = std::get_if<protocol::Hello>(&message.body)) {
+    register_hello(raw->peer, *hello);
+    return std::nullopt;
+  }
+  if (from == nullptr)
+    throw PeerError("received " + std::string(protocol::body_name(message.body)) +
+                    " from a connection that never said Hello " + context);
+  from->last_seen = Clock::now();
+  if (std::holds_alternative<protocol::Heartbeat>(message.body)) return std::nullopt;
+  if (auto* err = std::get_if<protocol::Error>(&message.body))
+    throw PeerError(describe(*from) + " reported an error at step " + std::to_string(err->step) + ": " + err->message);
+  if (raw->peer != from->main_id)
+    throw PeerError(describe(*from) + " sent " + std::string(protocol::body_name(message.body)) +
+                    " on its heartbeat connection " + context);
+  return Received{from->role, std::move(message)};
+}
+
+void Session::await_participants(const std::vector<Role>& roles) {
+  expected_ = roles;
+  const auto deadline = Clock::now() + std::chrono::duration<double>(settings_.connect_timeout_s);
+  auto ready = [&] {
+    return std::all_of(roles.begin(), roles.end(), [&](Role r) {
+      auto it = peers_.find(r);
+      return it != peers_.end() && !it->second.main_id.empty() && !it->second.heartbeat_id.empty();
+    });
+  };
+  while (!ready()) {
+    if (Clock::now() > deadline) {
+      std::string missing;
+      for (Role r : roles)
+        if (auto it = peers_.find(r); it == peers_.end() || it->second.main_id.empty() || it->second.heartbeat_id.empty())
+          missing += (missing.empty() ? "" : ", ") + std::string(protocol::to_string(r));
+      throw PeerError("no " + missing + " participant connected to " + endpoint() + " within " +
+                      seconds(settings_.connect_timeout_s) +
+                      " (transport.connect_timeout_s); start it with --connect " + endpoint());
+    }
+    if (auto got = poll_once("while waiting for participants to connect"))
+      throw PeerError(describe(peers_.at(got->role)) + " sent " + std::string(protocol::body_name(got->message.body)) +
+                      " before it was configured");
+  }
+}
+
+protocol::Message Session::request(Role role, protocol::Body body, std::uint64_t step) {
+  PeerInfo& p = peers_.at(role);
+  const std::string what = std::string(protocol::body_name(body));
+  const std::string expected = what == "Advance" ? "AdvanceResult" : "Ack";
+  const std::string context = "while the coupler waited for the " + expected + " to " + what + " of step " +
+                              std::to_string(step) + " from '" + p.name + "'";
+  const std::uint64_t seq = next_seq_++;
+  if (!channel_.send(p.main_id, protocol::Message{seq, std::move(body)}))
+    throw PeerError(describe(p) + " is not connected any more (sending " + what + " of step " +
+                    std::to_string(step) + ")");
+  const auto deadline = Clock::now() + std::chrono::duration<double>(settings_.reply_timeout_s);
+  for (;;) {
+    if (Clock::now() > deadline)
+      throw PeerError(describe(p) + " is alive but did not answer " + what + " of step " + std::to_string(step) +
+                      " within " + seconds(settings_.reply_timeout_s) + " (transport.reply_timeout_s)");
+    std::optional<Received> got = poll_once(context);
+    if (!got) continue;
+    const std::string_view name = protocol::body_name(got->message.body);
+    if (got->role != role || got->message.seq != seq || name != expected)
+      throw PeerError(describe(peers_.at(got->role)) + " sent an unexpected " + std::string(name) + " (seq " +
+                      std::to_string(got->message.seq) + ") " + context);
+    return std::move(got->message);
+  }
+}
+
+void Session::broadcast_error(const std::string& message, std::uint64_t step) {
+  for (auto& [role, p] : peers_) {
+    if (p.main_id.empty()) continue;
+    try {
+      channel_.send(p.main_id, protocol::Message{0, protocol::Error{message, step}});
+    } catch (...) {
+    }
+  }
+}
+
+}  // namespace hydrofrac::coupler

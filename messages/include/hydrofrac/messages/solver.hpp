@@ -1,0 +1,32 @@
+#pragma once
+// What a solver implements to take part in a coupled run. The participant runtime
+// (participant_runtime.hpp) calls these in the protocol's order:
+//
+//   configure  once, with the scene section; returns the initial interface data
+//   advance    repeatedly; returns the interface data at the end of the window
+//   checkpoint / restore   any time after configure (implicit schemes, restarts)
+//
+// A solver throws std::exception with a message the user can act on; the runtime reports it
+// to the coupler as an Error naming the step.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "hydrofrac/messages/protocol.hpp"
+
+namespace hydrofrac::protocol {
+
+class Solver {
+ public:
+  virtual ~Solver() = default;
+
+  virtual Role role() const = 0;
+  virtual std::vector<std::string> capabilities() const { return {"checkpoint"}; }
+
+  virtual Ack configure(const Configure& request) = 0;
+  virtual AdvanceResult advance(const Advance& request) = 0;
+  virtual void checkpoint(std::uint32_t id) = 0;
+  virtual void restore(std::uint32_t id) = 0;
+};
+
+}  // namespace hydrofrac::protocol

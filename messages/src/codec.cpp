@@ -1,0 +1,233 @@
+#include "hydrofrac/messages/codec.hpp"
+
+#include <flatbuffers/flatbuffers.h>
+
+#include <string>
+
+#include "hydrofrac/messages/errors.hpp"
+#include "protocol_generated.h"
+
+namespace hydrofrac::protocol {
+namespace w = hydrofrac::wire;
+namespace fb = flatbuffers;
+
+std::string_view to_string(Role role) { return role == Role::Solid ? "solid" : "fluid"; }
+
+std::string_view body_name(const Body& body) {
+  static constexpr std::string_view names[] = {"Hello",   "Configure", "Advance", "AdvanceResult",
+                                               "Checkpoint", "Restore", "Finalize", "Ack",
+                                               "Error",   "Heartbeat"};
+  static_assert(std::size(names) == std::variant_size_v<Body>);
+  return names[body.index()];
+}
+
+namespace {
+
+// ---------------------------------------------------------------- encode
+
+fb::Offset<w::InterfaceData> put(fb::FlatBufferBuilder& b, const InterfaceData& d) {
+  fb::Offset<w::WallMesh> mesh = 0;
+  if (d.wall_mesh) {
+    const WallMesh& m = *d.wall_mesh;
+    w::WallNode* nodes = nullptr;
+    auto nodes_off = b.CreateUninitializedVectorOfStructs(m.nodes.size(), &nodes);
+    for (const WallNode& n : m.nodes) *nodes++ = w::WallNode(n.id, n.x, n.y, n.vx, n.vy);
+    w::WallSegment* segs = nullptr;
+    auto segs_off = b.CreateUninitializedVectorOfStructs(m.segments.size(), &segs);
+    for (const WallSegment& s : m.segments) *segs++ = w::WallSegment(s.n1, s.n2, s.element, s.side);
+    w::Point* pts = nullptr;
+    auto pts_off = b.CreateUninitializedVectorOfStructs(m.injection_points.size(), &pts);
+    for (const Point& p : m.injection_points) *pts++ = w::Point(p.x, p.y);
+    mesh = w::CreateWallMesh(b, m.topology_version, nodes_off, segs_off, pts_off);
+  }
+  fb::Offset<w::WallLoads> loads = 0;
+  if (d.wall_loads) {
+    const WallLoads& l = *d.wall_loads;
+    w::SegmentLoad* segs = nullptr;
+    auto segs_off = b.CreateUninitializedVectorOfStructs(l.segments.size(), &segs);
+    for (const SegmentLoad& s : l.segments) *segs++ = w::SegmentLoad(s.pressure_pa, s.shear_pa, s.wetted);
+    w::NodalForce* forces = nullptr;
+    auto forces_off = b.CreateUninitializedVectorOfStructs(l.nodal_forces.size(), &forces);
+    for (const NodalForce& f : l.nodal_forces) *forces++ = w::NodalForce(f.id, f.fx, f.fy);
+    loads = w::CreateWallLoads(b, l.topology_version, segs_off, forces_off);
+  }
+  return w::CreateInterfaceData(b, mesh, loads);
+}
+
+fb::Offset<w::Diagnostics> put(fb::FlatBufferBuilder& b, const Diagnostics& d) {
+  std::vector<fb::Offset<w::Scalar>> scalars;
+  scalars.reserve(d.scalars.size());
+  for (const Scalar& s : d.scalars) scalars.push_back(w::CreateScalarDirect(b, s.name.c_str(), s.value));
+  return w::CreateDiagnosticsDirect(b, d.residual, d.converged, d.substeps, d.wall_seconds, &scalars);
+}
+
+struct BodyWriter {
+  fb::FlatBufferBuilder& b;
+
+  std::pair<w::Body, fb::Offset<void>> operator()(const Hello& m) {
+    std::vector<fb::Offset<fb::String>> caps;
+    for (const auto& c : m.capabilities) caps.push_back(b.CreateString(c));
+    auto off = w::CreateHelloDirect(b, static_cast<w::Role>(m.role), m.name.c_str(), &caps, m.pid,
+                                    m.host.c_str(), m.heartbeat_channel);
+    return {w::Body_Hello, off.Union()};
+  }
+  std::pair<w::Body, fb::Offset<void>> operator()(const Configure& m) {
+    auto off = w::CreateConfigureDirect(b, m.scene.c_str(), m.start_time_s, m.dt_s, m.substeps,
+                                        m.coupling_window, m.heartbeat_interval_s, m.peer_timeout_s);
+    return {w::Body_Configure, off.Union()};
+  }
+  std::pair<w::Body, fb::Offset<void>> operator()(const Advance& m) {
+    auto input = put(b, m.input);
+    auto off = w::CreateAdvance(b, m.step, m.t_start_s, m.dt_s, m.n_steps, m.substeps,
+                                m.until_converged, m.max_substeps, m.tolerance, input);
+    return {w::Body_Advance, off.Union()};
+  }
+  std::pair<w::Body, fb::Offset<void>> operator()(const AdvanceResult& m) {
+    auto output = put(b, m.output);
+    auto diag = put(b, m.diagnostics);
+    return {w::Body_AdvanceResult, w::CreateAdvanceResult(b, m.step, m.t_end_s, output, diag).Union()};
+  }
+  std::pair<w::Body, fb::Offset<void>> operator()(const Checkpoint& m) {
+    return {w::Body_Checkpoint, w::CreateCheckpoint(b, m.id).Union()};
+  }
+  std::pair<w::Body, fb::Offset<void>> operator()(const Restore& m) {
+    return {w::Body_Restore, w::CreateRestore(b, m.id).Union()};
+  }
+  std::pair<w::Body, fb::Offset<void>> operator()(const Finalize& m) {
+    return {w::Body_Finalize, w::CreateFinalizeDirect(b, m.reason.c_str()).Union()};
+  }
+  std::pair<w::Body, fb::Offset<void>> operator()(const Ack& m) {
+    auto output = put(b, m.output);
+    auto diag = put(b, m.diagnostics);
+    return {w::Body_Ack, w::CreateAck(b, output, diag).Union()};
+  }
+  std::pair<w::Body, fb::Offset<void>> operator()(const Error& m) {
+    return {w::Body_Error, w::CreateErrorDirect(b, m.message.c_str(), m.step).Union()};
+  }
+  std::pair<w::Body, fb::Offset<void>> operator()(const Heartbeat& m) {
+    return {w::Body_Heartbeat, w::CreateHeartbeatDirect(b, m.name.c_str()).Union()};
+  }
+};
+
+// ---------------------------------------------------------------- decode
+
+std::string str(const fb::String* s) { return s ? s->str() : std::string(); }
+
+InterfaceData get(const w::InterfaceData* d) {
+  InterfaceData out;
+  if (d == nullptr) return out;
+  if (const w::WallMesh* m = d->wall_mesh()) {
+    WallMesh& mesh = out.wall_mesh.emplace();
+    mesh.topology_version = m->topology_version();
+    if (const auto* v = m->nodes()) {
+      mesh.nodes.reserve(v->size());
+      for (const w::WallNode* n : *v) mesh.nodes.push_back({n->id(), n->x(), n->y(), n->vx(), n->vy()});
+    }
+    if (const auto* v = m->segments()) {
+      mesh.segments.reserve(v->size());
+      for (const w::WallSegment* s : *v) mesh.segments.push_back({s->n1(), s->n2(), s->element(), s->side()});
+    }
+    if (const auto* v = m->injection_points()) {
+      for (const w::Point* p : *v) mesh.injection_points.push_back({p->x(), p->y()});
+    }
+  }
+  if (const w::WallLoads* l = d->wall_loads()) {
+    WallLoads& loads = out.wall_loads.emplace();
+    loads.topology_version = l->topology_version();
+    if (const auto* v = l->segments()) {
+      loads.segments.reserve(v->size());
+      for (const w::SegmentLoad* s : *v) loads.segments.push_back({s->pressure_pa(), s->shear_pa(), s->wetted()});
+    }
+    if (const auto* v = l->nodal_forces()) {
+      loads.nodal_forces.reserve(v->size());
+      for (const w::NodalForce* f : *v) loads.nodal_forces.push_back({f->id(), f->fx(), f->fy()});
+    }
+  }
+  return out;
+}
+
+Diagnostics get(const w::Diagnostics* d) {
+  Diagnostics out;
+  if (d == nullptr) return out;
+  out.residual = d->residual();
+  out.converged = d->converged();
+  out.substeps = d->substeps();
+  out.wall_seconds = d->wall_seconds();
+  if (const auto* v = d->scalars()) {
+    for (const w::Scalar* s : *v) out.scalars.push_back({s->name()->str(), s->value()});
+  }
+  return out;
+}
+
+Body get_body(const w::Envelope& e) {
+  switch (e.body_type()) {
+    case w::Body_Hello: {
+      const auto* m = e.body_as_Hello();
+      Hello h{static_cast<Role>(m->role()), m->name()->str(), {}, m->pid(), str(m->host()),
+              m->heartbeat_channel()};
+      if (m->role() != w::Role_Solid && m->role() != w::Role_Fluid)
+        throw ProtocolError("Hello from '" + h.name + "' has unknown role " +
+                            std::to_string(static_cast<int>(m->role())) + " (expected 0 = solid, 1 = fluid)");
+      if (const auto* caps = m->capabilities())
+        for (const fb::String* c : *caps) h.capabilities.push_back(c->str());
+      return h;
+    }
+    case w::Body_Configure: {
+      const auto* m = e.body_as_Configure();
+      return Configure{m->scene()->str(), m->start_time_s(), m->dt_s(), m->substeps(),
+                       m->coupling_window(), m->heartbeat_interval_s(), m->peer_timeout_s()};
+    }
+    case w::Body_Advance: {
+      const auto* m = e.body_as_Advance();
+      return Advance{m->step(),         m->t_start_s(),    m->dt_s(),     m->n_steps(),
+                     m->substeps(),     m->until_converged(), m->max_substeps(), m->tolerance(),
+                     get(m->input())};
+    }
+    case w::Body_AdvanceResult: {
+      const auto* m = e.body_as_AdvanceResult();
+      return AdvanceResult{m->step(), m->t_end_s(), get(m->output()), get(m->diagnostics())};
+    }
+    case w::Body_Checkpoint: return Checkpoint{e.body_as_Checkpoint()->id()};
+    case w::Body_Restore: return Restore{e.body_as_Restore()->id()};
+    case w::Body_Finalize: return Finalize{str(e.body_as_Finalize()->reason())};
+    case w::Body_Ack: {
+      const auto* m = e.body_as_Ack();
+      return Ack{get(m->output()), get(m->diagnostics())};
+    }
+    case w::Body_Error: {
+      const auto* m = e.body_as_Error();
+      return Error{m->message()->str(), m->step()};
+    }
+    case w::Body_Heartbeat: return Heartbeat{str(e.body_as_Heartbeat()->name())};
+    default: break;
+  }
+  throw ProtocolError("message has unknown body type " + std::to_string(static_cast<int>(e.body_type())) +
+                      " (this build knows types 1.." + std::to_string(static_cast<int>(w::Body_MAX)) + ")");
+}
+
+}  // namespace
+
+std::vector<std::uint8_t> encode(const Message& message) {
+  fb::FlatBufferBuilder b(1024);
+  auto [type, body] = std::visit(BodyWriter{b}, message.body);
+  auto env = w::CreateEnvelope(b, kProtocolVersion, message.seq, type, body);
+  w::FinishEnvelopeBuffer(b, env);
+  return {b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize()};
+}
+
+Message decode(std::span<const std::uint8_t> bytes) {
+  if (bytes.size() < 8 || !w::EnvelopeBufferHasIdentifier(bytes.data()))
+    throw ProtocolError("received a buffer of " + std::to_string(bytes.size()) +
+                        " bytes that is not a hydrofrac message (file identifier 'HFRC' missing)");
+  fb::Verifier verifier(bytes.data(), bytes.size());
+  if (!w::VerifyEnvelopeBuffer(verifier))
+    throw ProtocolError("received a " + std::to_string(bytes.size()) +
+                        "-byte hydrofrac message that fails FlatBuffers verification (corrupted or truncated)");
+  const w::Envelope* env = w::GetEnvelope(bytes.data());
+  if (env->protocol_version() != kProtocolVersion)
+    throw ProtocolError("peer speaks protocol version " + std::to_string(env->protocol_version()) +
+                        ", this build speaks version " + std::to_string(kProtocolVersion));
+  return Message{env->seq(), get_body(*env)};
+}
+
+}  // namespace hydrofrac::protocol
