@@ -1,1 +1,33 @@
+# tests/: GoogleTest. Labels: unit (in-process), integration (real processes, real sockets).
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+add_library(hydrofrac_test_support
+  support/subprocess.cpp
+  support/h5_reader.cpp)
+target_include_directories(hydrofrac_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+target_link_libraries(hydrofrac_test_support PUBLIC ${HDF5_C_LIBRARIES})
+target_compile_definitions(hydrofrac_test_support PUBLIC
+  HYDROFRAC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  HYDROFRAC_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch")
+
+add_executable(hydrofrac_unit_tests
+  unit/messages/codec_test.cpp
+  unit/messages/scene_table_test.cpp
+  unit/messages/wall_geometry_test.cpp
+  unit/coupler/run_settings_test.cpp
+  unit/coupler/serial_explicit_scheme_test.cpp
+  unit/coupler/convergence_monitor_test.cpp
+  unit/coupler/run_file_test.cpp)
+target_link_libraries(hydrofrac_unit_tests PRIVATE
+  hydrofrac_coupler hydrofrac_reference_solid hydrofrac_reference_fluid hydrofrac_test_support GTest::gtest_main)
+gtest_discover_tests(hydrofrac_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+
+add_executable(hydrofrac_integration_tests
+  integration/reference_run.cpp
+  integration/coupled_reference_test.cpp
+  integration/peer_failure_test.cpp)
+target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support cppzmq GTest::gtest_main)
+# The processes under test must be built before the tests run.
+add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir)
+gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 30)

@@ -186,7 +186,7 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
       file.flush();
     } catch (...) {
     }
-    if (session) session->broadcast_error(std::string("the coupler stops the run: ") + e.what(), step);
+    if (session) session->broadcast_error(e.what(), step);
     launcher.stop_all(2.0);
     throw;
   }

@@ -14,15 +14,21 @@ void check(herr_t status, const std::string& what) {
   if (status < 0) throw std::runtime_error("HDF5: " + what + " failed");
 }
 
-void write_string_attribute(hid_t object, const std::string& name, const std::string& value) {
+// Variable-length UTF-8 strings: h5py reads them as str, h5dump prints them as text.
+hid_t utf8_string_type() {
   hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.empty() ? 1 : value.size());
+  H5Tset_size(type, H5T_VARIABLE);
   H5Tset_cset(type, H5T_CSET_UTF8);
+  return type;
+}
+
+void write_string_attribute(hid_t object, const std::string& name, const std::string& value) {
+  hid_t type = utf8_string_type();
   hid_t space = H5Screate(H5S_SCALAR);
   if (H5Aexists(object, name.c_str()) > 0) H5Adelete(object, name.c_str());
   hid_t attr = H5Acreate2(object, name.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT);
-  const std::string padded = value.empty() ? std::string(1, '\0') : value;
-  herr_t status = H5Awrite(attr, type, padded.data());
+  const char* text = value.c_str();
+  herr_t status = H5Awrite(attr, type, &text);
   H5Aclose(attr);
   H5Sclose(space);
   H5Tclose(type);
@@ -40,14 +46,12 @@ RunFile::RunFile(const std::string& path, const std::string& scene_text, double 
   if (file_ < 0)
     throw std::runtime_error("cannot create the result file '" + path + "' (check run.output and that its folder is writable)");
 
-  // The scene, as a scalar variable-free fixed-length string.
-  hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, scene_text.empty() ? 1 : scene_text.size());
-  H5Tset_cset(type, H5T_CSET_UTF8);
+  // The scene text, verbatim.
+  hid_t type = utf8_string_type();
   hid_t space = H5Screate(H5S_SCALAR);
   hid_t ds = H5Dcreate2(file_, "scene", type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  const std::string text = scene_text.empty() ? std::string(1, '\0') : scene_text;
-  check(H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, text.data()), "writing /scene");
+  const char* text = scene_text.c_str();
+  check(H5Dwrite(ds, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &text), "writing /scene");
   H5Dclose(ds);
   H5Sclose(space);
   H5Tclose(type);

@@ -12,7 +12,7 @@ namespace hydrofrac::reference {
 using protocol::Bounds;
 
 protocol::Ack CompressibleReservoir::configure(const protocol::Configure& request) {
-  const auto scene = protocol::SceneTable::parse(request.scene, "[fluid] section received in Configure");
+  const auto scene = protocol::SceneTable::parse(request.scene, "the scene (section sent in Configure)", "fluid");
   params_.bulk_modulus_pa = scene.number("bulk_modulus_pa", Bounds::positive());
   params_.injection_rate_m2_per_s = scene.number("injection_rate_m2_per_s", Bounds::at_least(0.0));
   params_.initial_pressure_pa = scene.number_or("initial_pressure_pa", 0.0, Bounds::at_least(0.0));

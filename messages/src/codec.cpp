@@ -211,19 +211,25 @@ std::vector<std::uint8_t> encode(const Message& message) {
   fb::FlatBufferBuilder b(1024);
   auto [type, body] = std::visit(BodyWriter{b}, message.body);
   auto env = w::CreateEnvelope(b, kProtocolVersion, message.seq, type, body);
-  w::FinishEnvelopeBuffer(b, env);
+  // Size-prefixed, so that any truncation is detected, even one that only cuts padding.
+  w::FinishSizePrefixedEnvelopeBuffer(b, env);
   return {b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize()};
 }
 
 Message decode(std::span<const std::uint8_t> bytes) {
-  if (bytes.size() < 8 || !w::EnvelopeBufferHasIdentifier(bytes.data()))
+  // Layout: 4-byte little-endian size prefix, then the FlatBuffer (identifier at its bytes 4..7).
+  if (bytes.size() < 12 || !w::EnvelopeBufferHasIdentifier(bytes.data() + 4))
     throw ProtocolError("received a buffer of " + std::to_string(bytes.size()) +
                         " bytes that is not a hydrofrac message (file identifier 'HFRC' missing)");
+  const std::uint32_t prefix = fb::ReadScalar<std::uint32_t>(bytes.data());
+  if (prefix != bytes.size() - 4)
+    throw ProtocolError("received a hydrofrac message whose size prefix says " + std::to_string(prefix) +
+                        " bytes but which holds " + std::to_string(bytes.size() - 4) + " (truncated or padded)");
   fb::Verifier verifier(bytes.data(), bytes.size());
-  if (!w::VerifyEnvelopeBuffer(verifier))
+  if (!w::VerifySizePrefixedEnvelopeBuffer(verifier))
     throw ProtocolError("received a " + std::to_string(bytes.size()) +
                         "-byte hydrofrac message that fails FlatBuffers verification (corrupted or truncated)");
-  const w::Envelope* env = w::GetEnvelope(bytes.data());
+  const w::Envelope* env = w::GetSizePrefixedEnvelope(bytes.data());
   if (env->protocol_version() != kProtocolVersion)
     throw ProtocolError("peer speaks protocol version " + std::to_string(env->protocol_version()) +
                         ", this build speaks version " + std::to_string(kProtocolVersion));

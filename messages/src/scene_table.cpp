@@ -44,9 +44,9 @@ bool Bounds::contains(double v) const {
 SceneTable::SceneTable(toml::table table, std::string source, std::string prefix)
     : table_(std::move(table)), source_(std::move(source)), prefix_(std::move(prefix)) {}
 
-SceneTable SceneTable::parse(std::string_view text, std::string source) {
+SceneTable SceneTable::parse(std::string_view text, std::string source, std::string prefix) {
   try {
-    return SceneTable(toml::parse(text, source), source, "");
+    return SceneTable(toml::parse(text, source), source, std::move(prefix));
   } catch (const toml::parse_error& e) {
     std::ostringstream os;
     os << "scene '" << source << "' is not valid TOML at line " << e.source().begin.line << ", column "

@@ -12,7 +12,7 @@ namespace hydrofrac::reference {
 using protocol::Bounds;
 
 protocol::Ack CompliantSlot::configure(const protocol::Configure& request) {
-  const auto scene = protocol::SceneTable::parse(request.scene, "[solid] section received in Configure");
+  const auto scene = protocol::SceneTable::parse(request.scene, "the scene (section sent in Configure)", "solid");
   CompliantSlotParameters p;
   p.length_m = scene.number("length_m", Bounds::positive());
   p.opening_m = scene.number("opening_m", Bounds::positive());

@@ -33,8 +33,9 @@ struct Bounds {
 
 class SceneTable {
  public:
-  // Parses TOML text; `source` names it in errors (a file path, or "Configure from coupler").
-  static SceneTable parse(std::string_view text, std::string source);
+  // Parses TOML text; `source` names it in errors (a file path). `prefix` is the section the
+  // text came from (a participant's "solid"), so errors name the key as it is in the file.
+  static SceneTable parse(std::string_view text, std::string source, std::string prefix = "");
   static SceneTable parse_file(const std::string& path);
 
   bool has(std::string_view key) const;

@@ -1,0 +1,187 @@
+// Failures across process boundaries: a participant killed mid-run, one that never connects,
+// a connection that sends garbage, a participant that cannot start or rejects its scene.
+// Each ends with a non-zero exit, a message naming the peer, and a readable result file.
+#include <gtest/gtest.h>
+
+#include <signal.h>
+
+#include <chrono>
+#include <fstream>
+#include <regex>
+#include <thread>
+#include <zmq.hpp>
+
+#include "reference_run.hpp"
+#include "support/h5_reader.hpp"
+
+namespace hydrofrac::testing {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// Waits until `p` has printed `text` (or exited); false after `timeout_s`.
+bool wait_for_output(const Subprocess& p, const std::string& text, double timeout_s) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(timeout_s);
+  while (Clock::now() < deadline) {
+    if (p.output().find(text) != std::string::npos) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// The result file of a failed run: opens, says failed and why, and holds every step up to the
+// failure.
+void expect_failed_file_with_steps(const std::string& path, const std::string& why) {
+  H5Reader h5(path);
+  EXPECT_EQ(h5.string_attribute("status"), "failed");
+  EXPECT_NE(h5.string_attribute("message").find(why), std::string::npos) << h5.string_attribute("message");
+  const auto steps = h5.column("history/step");
+  ASSERT_FALSE(steps.empty());
+  for (std::size_t i = 0; i < steps.size(); ++i) EXPECT_EQ(steps[i], double(i + 1)) << "row " << i;
+  EXPECT_EQ(steps.back(), h5.number_attribute("failed_at_step"));
+}
+
+SceneOptions long_run(const std::string& endpoint) {
+  SceneOptions o;
+  o.endpoint = endpoint;
+  o.end_time_s = 1e4;  // far more than the test waits for
+  o.dt_s = 1e-3;
+  return o;
+}
+
+TEST(PeerFailure, KilledExternalParticipantIsDetectedByHeartbeat) {
+  const std::string dir = scratch_dir("killed_external");
+  const std::string endpoint = "ipc://" + dir + "/c.sock";
+  const SceneOptions o = long_run(endpoint);
+  Subprocess coupler({bin("hydrofrac-coupler"), write_reference_scene(dir, o), "--external"}, dir + "/coupler.log");
+  Subprocess solid({bin("hydrofrac-compliant-slot"), "--connect", endpoint, "--timeout", "5"}, dir + "/solid.log");
+  Subprocess fluid({bin("hydrofrac-compressible-reservoir"), "--connect", endpoint, "--timeout", "5"},
+                   dir + "/fluid.log");
+  ASSERT_TRUE(wait_for_output(coupler, "[coupler] step", 20)) << coupler.output();
+
+  fluid.kill(SIGKILL);
+  const auto killed = Clock::now();
+  const auto code = coupler.wait_for(10);
+  ASSERT_TRUE(code.has_value()) << "the coupler hangs after the fluid died:\n" << coupler.output();
+  EXPECT_NE(*code, 0);
+  // Without a launcher only the heartbeat can tell: timeout 0.6 s = 6 intervals, plus a poll.
+  EXPECT_LT(seconds_since(killed), o.heartbeat_timeout_s + 1.0);
+  const std::string out = coupler.output();
+  EXPECT_NE(out.find("participant 'fluid'"), std::string::npos) << out;
+  EXPECT_NE(out.find("heartbeat timeout"), std::string::npos) << out;
+  EXPECT_TRUE(std::regex_search(out, std::regex("of step [0-9]+"))) << out;
+  // The survivor is told to stop and leaves on its own.
+  const auto solid_code = solid.wait_for(5);
+  ASSERT_TRUE(solid_code.has_value()) << solid.output();
+  expect_failed_file_with_steps(dir + "/run.h5", "participant 'fluid'");
+}
+
+TEST(PeerFailure, KilledLaunchedParticipantIsReportedWithItsSignal) {
+  const std::string dir = scratch_dir("killed_launched");
+  const SceneOptions o = long_run("tcp://127.0.0.1:*");
+  Subprocess coupler({bin("hydrofrac-coupler"), write_reference_scene(dir, o)}, dir + "/coupler.log");
+  ASSERT_TRUE(wait_for_output(coupler, "[coupler] step", 20)) << coupler.output();
+  std::smatch m;
+  const std::string log = coupler.output();
+  ASSERT_TRUE(std::regex_search(log, m, std::regex("configured solid \\(pid ([0-9]+)"))) << log;
+  ::kill(std::stoi(m[1]), SIGKILL);
+  const auto killed = Clock::now();
+  const auto code = coupler.wait_for(10);
+  ASSERT_TRUE(code.has_value()) << coupler.output();
+  EXPECT_NE(*code, 0);
+  EXPECT_LT(seconds_since(killed), o.heartbeat_timeout_s + 1.0);
+  const std::string out = coupler.output();
+  EXPECT_NE(out.find("participant 'solid'"), std::string::npos) << out;
+  EXPECT_NE(out.find("signal 9"), std::string::npos) << out;
+  expect_failed_file_with_steps(dir + "/run.h5", "participant 'solid'");
+}
+
+TEST(PeerFailure, ParticipantThatNeverConnectsTimesOut) {
+  const std::string dir = scratch_dir("never_connects");
+  const std::string endpoint = "ipc://" + dir + "/c.sock";
+  SceneOptions o;
+  o.endpoint = endpoint;
+  o.connect_timeout_s = 1.0;
+  Subprocess coupler({bin("hydrofrac-coupler"), write_reference_scene(dir, o), "--external"}, dir + "/coupler.log");
+  Subprocess solid({bin("hydrofrac-compliant-slot"), "--connect", endpoint, "--timeout", "5"}, dir + "/solid.log");
+  const auto start = Clock::now();
+  const auto code = coupler.wait_for(10);
+  ASSERT_TRUE(code.has_value()) << "the coupler hangs waiting for a participant:\n" << coupler.output();
+  EXPECT_NE(*code, 0);
+  EXPECT_LT(seconds_since(start), o.connect_timeout_s + 2.0);
+  const std::string out = coupler.output();
+  EXPECT_NE(out.find("no fluid participant connected"), std::string::npos) << out;
+  EXPECT_NE(out.find("connect_timeout_s"), std::string::npos) << out;
+  EXPECT_TRUE(solid.wait_for(5).has_value()) << "the solid was not told to stop";
+  H5Reader h5(dir + "/run.h5");
+  EXPECT_EQ(h5.string_attribute("status"), "failed");
+}
+
+TEST(PeerFailure, CorruptedBufferIsRejectedWithTheReason) {
+  const std::string dir = scratch_dir("corrupted");
+  const std::string endpoint = "ipc://" + dir + "/c.sock";
+  SceneOptions o;
+  o.endpoint = endpoint;
+  Subprocess coupler({bin("hydrofrac-coupler"), write_reference_scene(dir, o), "--external"}, dir + "/coupler.log");
+  ASSERT_TRUE(wait_for_output(coupler, "waiting for the solid", 10)) << coupler.output();
+  zmq::context_t ctx;
+  zmq::socket_t rogue(ctx, zmq::socket_type::dealer);
+  rogue.set(zmq::sockopt::linger, 0);
+  rogue.connect(endpoint);
+  // Right size prefix and identifier, garbage inside: only the verifier can catch it.
+  std::string garbage("\x44\x00\x00\x00\x40\x00\x00\x00HFRC", 12);
+  garbage += std::string(60, '\xee');
+  rogue.send(zmq::buffer(garbage), zmq::send_flags::none);
+  const auto code = coupler.wait_for(10);
+  ASSERT_TRUE(code.has_value()) << coupler.output();
+  EXPECT_NE(*code, 0);
+  EXPECT_NE(coupler.output().find("fails FlatBuffers verification"), std::string::npos) << coupler.output();
+}
+
+TEST(PeerFailure, MissingExecutableIsNamed) {
+  SceneOptions o;
+  o.solid_executable = "no-such-hydrofrac-solver";
+  const auto run = run_coupler(scratch_dir("missing_exe"), o, 20);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("no-such-hydrofrac-solver"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("[solid].executable"), std::string::npos) << run.output;
+}
+
+TEST(PeerFailure, ParticipantSceneErrorReachesTheCouplerWithTheKey) {
+  SceneOptions o;
+  o.fluid_extra = "initial_pressure_pa = -5.0";
+  const auto run = run_coupler(scratch_dir("participant_scene_error"), o, 20);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("participant 'fluid'"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("'fluid.initial_pressure_pa' = -5 is out of range"), std::string::npos) << run.output;
+}
+
+TEST(PeerFailure, SceneErrorNamesTheKeyBeforeAnythingStarts) {
+  const std::string dir = scratch_dir("bad_scene");
+  {
+    std::ofstream f(dir + "/scene.toml");
+    f << "[run]\nend_time_s = 1.0\ndt_s = -1e-3\n[solid]\nexecutable = \"hydrofrac-compliant-slot\"\n";
+  }
+  Subprocess coupler({bin("hydrofrac-coupler"), dir + "/scene.toml"}, dir + "/coupler.log");
+  const auto code = coupler.wait_for(10);
+  ASSERT_TRUE(code.has_value());
+  EXPECT_EQ(*code, 1);
+  EXPECT_NE(coupler.output().find("'run.dt_s' = -0.001 is out of range: must be > 0"), std::string::npos)
+      << coupler.output();
+}
+
+TEST(PeerFailure, SolidAloneRunsWithoutStartingAFluid) {
+  SceneOptions o;
+  o.with_fluid = false;
+  const auto run = run_coupler(scratch_dir("solid_alone"), o);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_EQ(run.output.find("configured fluid"), std::string::npos) << run.output;
+  H5Reader h5(run.result_path);
+  EXPECT_FALSE(h5.exists("history/fluid"));
+  EXPECT_TRUE(h5.exists("history/solid/residual"));
+}
+
+}  // namespace
+}  // namespace hydrofrac::testing

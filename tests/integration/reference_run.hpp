@@ -1,0 +1,39 @@
+#pragma once
+// Integration-test support: writes a reference-problem scene into a scratch folder and runs
+// the real coupler executable on it (which starts the real participant executables).
+#include <string>
+
+#include "support/subprocess.hpp"
+
+namespace hydrofrac::testing {
+
+struct SceneOptions {
+  std::string endpoint = "tcp://127.0.0.1:*";
+  double end_time_s = 1.0;
+  double dt_s = 2e-3;
+  int substeps = 8;
+  double relaxation = 0.5;
+  int window = 1;
+  double heartbeat_interval_s = 0.1;
+  double heartbeat_timeout_s = 0.6;
+  double connect_timeout_s = 20;
+  std::string solid_executable = "hydrofrac-compliant-slot";
+  std::string fluid_extra;  // appended to the [fluid] section
+  bool with_fluid = true;
+};
+
+// Writes <dir>/scene.toml (result file <dir>/run.h5) and returns its path.
+std::string write_reference_scene(const std::string& dir, const SceneOptions& o);
+
+// Runs the coupler to completion (at most `timeout_s`); fails the test on a hang.
+struct CouplerRun {
+  int exit_code = -1;
+  std::string output;
+  std::string result_path;
+};
+CouplerRun run_coupler(const std::string& dir, const SceneOptions& o, double timeout_s = 60);
+
+// Largest |p - p_exact| / p_exact(end) over the history of a finished run.
+double max_pressure_error(const std::string& result_path);
+
+}  // namespace hydrofrac::testing

@@ -1,0 +1,79 @@
+#include "support/h5_reader.hpp"
+
+#include <hdf5.h>
+
+#include <stdexcept>
+
+namespace hydrofrac::testing {
+
+H5Reader::H5Reader(const std::string& path) {
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot open HDF5 file " + path);
+}
+
+H5Reader::~H5Reader() { H5Fclose(file_); }
+
+bool H5Reader::exists(const std::string& path) const {
+  return H5Lexists(file_, path.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::vector<double> H5Reader::column(const std::string& dataset) const {
+  hid_t ds = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
+  if (ds < 0) throw std::runtime_error("no dataset " + dataset);
+  hid_t space = H5Dget_space(ds);
+  hsize_t n = 0;
+  H5Sget_simple_extent_dims(space, &n, nullptr);
+  std::vector<double> out(n);
+  if (n) H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  H5Sclose(space);
+  H5Dclose(ds);
+  return out;
+}
+
+namespace {
+// Reads a scalar string written either variable-length or fixed-length, in the file's cset.
+std::string read_string(hid_t obj, bool attribute) {
+  hid_t type = attribute ? H5Aget_type(obj) : H5Dget_type(obj);
+  std::string out;
+  if (H5Tis_variable_str(type) > 0) {
+    char* text = nullptr;
+    const herr_t status = attribute ? H5Aread(obj, type, &text) : H5Dread(obj, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, &text);
+    if (status >= 0 && text) out = text;
+    H5free_memory(text);
+  } else {
+    out.assign(H5Tget_size(type), '\0');
+    if (attribute) H5Aread(obj, type, out.data());
+    else H5Dread(obj, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+    while (!out.empty() && out.back() == '\0') out.pop_back();
+  }
+  H5Tclose(type);
+  return out;
+}
+}  // namespace
+
+std::string H5Reader::string_dataset(const std::string& dataset) const {
+  hid_t ds = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
+  if (ds < 0) throw std::runtime_error("no dataset " + dataset);
+  std::string s = read_string(ds, false);
+  H5Dclose(ds);
+  return s;
+}
+
+std::string H5Reader::string_attribute(const std::string& name) const {
+  hid_t a = H5Aopen(file_, name.c_str(), H5P_DEFAULT);
+  if (a < 0) throw std::runtime_error("no attribute " + name);
+  std::string s = read_string(a, true);
+  H5Aclose(a);
+  return s;
+}
+
+double H5Reader::number_attribute(const std::string& name) const {
+  hid_t a = H5Aopen(file_, name.c_str(), H5P_DEFAULT);
+  if (a < 0) throw std::runtime_error("no attribute " + name);
+  double v = 0;
+  H5Aread(a, H5T_NATIVE_DOUBLE, &v);
+  H5Aclose(a);
+  return v;
+}
+
+}  // namespace hydrofrac::testing

@@ -1,0 +1,25 @@
+#pragma once
+// Test support: reads a result file back with the HDF5 C library (independently of RunFile).
+#include <string>
+#include <vector>
+
+namespace hydrofrac::testing {
+
+class H5Reader {
+ public:
+  explicit H5Reader(const std::string& path);  // throws if the file does not open
+  ~H5Reader();
+  H5Reader(const H5Reader&) = delete;
+  H5Reader& operator=(const H5Reader&) = delete;
+
+  std::vector<double> column(const std::string& dataset) const;   // e.g. "history/time_s"
+  std::string string_dataset(const std::string& dataset) const;  // e.g. "scene"
+  std::string string_attribute(const std::string& name) const;   // on the root group
+  double number_attribute(const std::string& name) const;
+  bool exists(const std::string& path) const;
+
+ private:
+  long long file_;
+};
+
+}  // namespace hydrofrac::testing

@@ -1,0 +1,38 @@
+#pragma once
+// Test support: a child process with its stdout and stderr captured to a file, waited on
+// with a timeout so that a hanging child fails the test instead of hanging it.
+#include <signal.h>
+#include <sys/types.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace hydrofrac::testing {
+
+class Subprocess {
+ public:
+  Subprocess(const std::vector<std::string>& argv, const std::string& log_path);
+  Subprocess(const Subprocess&) = delete;
+  Subprocess& operator=(const Subprocess&) = delete;
+  ~Subprocess();  // kills the child if it still runs
+
+  pid_t pid() const { return pid_; }
+  // Exit code (128 + signal if killed), or nullopt if still running after `timeout_s`.
+  std::optional<int> wait_for(double timeout_s);
+  void kill(int sig = SIGKILL);
+  std::string output() const;  // what it printed so far
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> exit_code_;
+  std::string log_path_;
+};
+
+// Path of an executable built by this project (bin folder of the build tree).
+std::string bin(const std::string& name);
+
+// A fresh, empty folder for one test, removed by nobody: it stays for inspection.
+std::string scratch_dir(const std::string& test_name);
+
+}  // namespace hydrofrac::testing

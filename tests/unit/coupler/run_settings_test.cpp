@@ -1,0 +1,70 @@
+// Scene files as the coupler reads them: defaults, the participants a scene needs, and errors
+// that name the key.
+#include "hydrofrac/coupler/run_settings.hpp"
+
+#include <gtest/gtest.h>
+
+namespace hydrofrac::coupler {
+namespace {
+
+using protocol::SceneError;
+
+const std::string kBase = "[run]\nend_time_s = 1.0\ndt_s = 0.01\n";
+
+std::string error_of(const std::string& text) {
+  try {
+    read_run_settings(text, "scene.toml");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(RunSettings, ReadsTheScheduleAndOnlyTheParticipantsPresent) {
+  const auto s = read_run_settings(kBase + "[solid]\nexecutable = \"s\"\nlength_m = 2.0\n", "scene.toml");
+  EXPECT_EQ(s.schedule.n_steps, 100u);
+  EXPECT_EQ(s.schedule.coupling_window, 1u);
+  ASSERT_EQ(s.participants.size(), 1u);
+  EXPECT_EQ(s.participants[0].role, protocol::Role::Solid);
+  EXPECT_EQ(s.find(protocol::Role::Fluid), nullptr);
+  EXPECT_NE(s.participants[0].section_toml.find("length_m"), std::string::npos);
+}
+
+TEST(RunSettings, MissingKey) {
+  const std::string msg = error_of("[run]\nend_time_s = 1.0\n[solid]\nexecutable = \"s\"\n");
+  EXPECT_NE(msg.find("'run.dt_s' is missing"), std::string::npos) << msg;
+}
+
+TEST(RunSettings, WrongType) {
+  const std::string msg = error_of(kBase + "[coupling]\nsubsteps = \"many\"\n[solid]\nexecutable = \"s\"\n");
+  EXPECT_NE(msg.find("'coupling.substeps' must be an integer, got a string (\"many\")"), std::string::npos) << msg;
+}
+
+TEST(RunSettings, OutOfRange) {
+  const std::string msg = error_of(kBase + "[coupling]\nsubsteps = 0\n[solid]\nexecutable = \"s\"\n");
+  EXPECT_NE(msg.find("'coupling.substeps' = 0 is out of range"), std::string::npos) << msg;
+}
+
+TEST(RunSettings, UnknownSchemeIsNamed) {
+  const std::string msg = error_of(kBase + "[coupling]\nscheme = \"aitken\"\n[solid]\nexecutable = \"s\"\n");
+  EXPECT_NE(msg.find("'coupling.scheme' = \"aitken\""), std::string::npos) << msg;
+}
+
+TEST(RunSettings, SceneWithoutSolversIsAnError) {
+  EXPECT_NE(error_of(kBase).find("neither a [solid] nor a [fluid]"), std::string::npos);
+}
+
+TEST(RunSettings, HeartbeatTimeoutMustSpanSeveralIntervals) {
+  const std::string msg = error_of(kBase + "[transport]\nheartbeat_interval_s = 0.5\nheartbeat_timeout_s = 0.6\n"
+                                   "[solid]\nexecutable = \"s\"\n");
+  EXPECT_NE(msg.find("'transport.heartbeat_timeout_s' = 0.6 is out of range"), std::string::npos) << msg;
+}
+
+TEST(RunSettings, EndpointMustBeTcpOrIpc) {
+  EXPECT_NE(error_of(kBase + "[transport]\nendpoint = \"udp://x\"\n[solid]\nexecutable = \"s\"\n")
+                .find("'transport.endpoint'"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace hydrofrac::coupler
