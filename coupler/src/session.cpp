@@ -152,9 +152,12 @@ protocol::Message Session::request(Role role, protocol::Body body, std::uint64_t
   const std::string context = "while the coupler waited for the " + expected + " to " + what + " of step " +
                               std::to_string(step) + " from '" + p.name + "'";
   const std::uint64_t seq = next_seq_++;
-  if (!channel_.send(p.main_id, protocol::Message{seq, std::move(body)}))
+  if (!channel_.send(p.main_id, protocol::Message{seq, std::move(body)})) {
+    // The connection is gone. If the launcher knows why (exit status, signal), say that.
+    if (probe_) probe_("while the coupler sent " + what + " of step " + std::to_string(step));
     throw PeerError(describe(p) + " is not connected any more (sending " + what + " of step " +
                     std::to_string(step) + ")");
+  }
   const auto deadline = Clock::now() + std::chrono::duration<double>(settings_.reply_timeout_s);
   for (;;) {
     if (Clock::now() > deadline)

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <memory>
 #include <regex>
 #include <thread>
 #include <zmq.hpp>
@@ -51,31 +52,65 @@ SceneOptions long_run(const std::string& endpoint) {
   return o;
 }
 
-TEST(PeerFailure, KilledExternalParticipantIsDetectedByHeartbeat) {
-  const std::string dir = scratch_dir("killed_external");
-  const std::string endpoint = "ipc://" + dir + "/c.sock";
-  const SceneOptions o = long_run(endpoint);
-  Subprocess coupler({bin("hydrofrac-coupler"), write_reference_scene(dir, o), "--external"}, dir + "/coupler.log");
-  Subprocess solid({bin("hydrofrac-compliant-slot"), "--connect", endpoint, "--timeout", "5"}, dir + "/solid.log");
-  Subprocess fluid({bin("hydrofrac-compressible-reservoir"), "--connect", endpoint, "--timeout", "5"},
-                   dir + "/fluid.log");
-  ASSERT_TRUE(wait_for_output(coupler, "[coupler] step", 20)) << coupler.output();
+// Starts coupler (--external), solid and fluid as three processes on one ipc endpoint and
+// waits until the run is under way.
+struct ExternalRun {
+  std::string dir;
+  SceneOptions options;
+  std::unique_ptr<Subprocess> coupler, solid, fluid;
 
-  fluid.kill(SIGKILL);
+  explicit ExternalRun(const std::string& name) : dir(scratch_dir(name)) {
+    const std::string endpoint = "ipc://" + dir + "/c.sock";
+    options = long_run(endpoint);
+    coupler = std::make_unique<Subprocess>(
+        std::vector<std::string>{bin("hydrofrac-coupler"), write_reference_scene(dir, options), "--external"},
+        dir + "/coupler.log");
+    solid = std::make_unique<Subprocess>(
+        std::vector<std::string>{bin("hydrofrac-compliant-slot"), "--connect", endpoint, "--timeout", "5"},
+        dir + "/solid.log");
+    fluid = std::make_unique<Subprocess>(
+        std::vector<std::string>{bin("hydrofrac-compressible-reservoir"), "--connect", endpoint, "--timeout", "5"},
+        dir + "/fluid.log");
+  }
+};
+
+TEST(PeerFailure, KilledParticipantIsNamedWithinAFewHeartbeats) {
+  ExternalRun run("killed_external");
+  ASSERT_TRUE(wait_for_output(*run.coupler, "[coupler] step", 20)) << run.coupler->output();
+  run.fluid->kill(SIGKILL);
   const auto killed = Clock::now();
-  const auto code = coupler.wait_for(10);
-  ASSERT_TRUE(code.has_value()) << "the coupler hangs after the fluid died:\n" << coupler.output();
+  const auto code = run.coupler->wait_for(10);
+  ASSERT_TRUE(code.has_value()) << "the coupler hangs after the fluid died:\n" << run.coupler->output();
   EXPECT_NE(*code, 0);
-  // Without a launcher only the heartbeat can tell: timeout 0.6 s = 6 intervals, plus a poll.
-  EXPECT_LT(seconds_since(killed), o.heartbeat_timeout_s + 1.0);
-  const std::string out = coupler.output();
+  EXPECT_LT(seconds_since(killed), run.options.heartbeat_timeout_s + 1.0);
+  const std::string out = run.coupler->output();
   EXPECT_NE(out.find("participant 'fluid'"), std::string::npos) << out;
-  EXPECT_NE(out.find("heartbeat timeout"), std::string::npos) << out;
+  // Either the closed connection is seen on the next send, or the heartbeats stop first.
+  EXPECT_TRUE(out.find("is not connected any more") != std::string::npos ||
+              out.find("heartbeat timeout") != std::string::npos)
+      << out;
   EXPECT_TRUE(std::regex_search(out, std::regex("of step [0-9]+"))) << out;
   // The survivor is told to stop and leaves on its own.
-  const auto solid_code = solid.wait_for(5);
-  ASSERT_TRUE(solid_code.has_value()) << solid.output();
-  expect_failed_file_with_steps(dir + "/run.h5", "participant 'fluid'");
+  EXPECT_TRUE(run.solid->wait_for(5).has_value()) << run.solid->output();
+  expect_failed_file_with_steps(run.dir + "/run.h5", "participant 'fluid'");
+}
+
+TEST(PeerFailure, HungParticipantIsDetectedByTheHeartbeatTimeout) {
+  ExternalRun run("hung_external");
+  ASSERT_TRUE(wait_for_output(*run.coupler, "[coupler] step", 20)) << run.coupler->output();
+  run.solid->kill(SIGSTOP);  // connection stays open, nothing answers
+  const auto stopped = Clock::now();
+  const auto code = run.coupler->wait_for(10);
+  run.solid->kill(SIGKILL);
+  ASSERT_TRUE(code.has_value()) << "the coupler hangs on a stopped participant:\n" << run.coupler->output();
+  EXPECT_NE(*code, 0);
+  const double detected_after = seconds_since(stopped);
+  EXPECT_GT(detected_after, run.options.heartbeat_timeout_s * 0.9);
+  EXPECT_LT(detected_after, run.options.heartbeat_timeout_s + 1.0);
+  const std::string out = run.coupler->output();
+  EXPECT_NE(out.find("participant 'solid'"), std::string::npos) << out;
+  EXPECT_NE(out.find("heartbeat timeout"), std::string::npos) << out;
+  expect_failed_file_with_steps(run.dir + "/run.h5", "participant 'solid'");
 }
 
 TEST(PeerFailure, KilledLaunchedParticipantIsReportedWithItsSignal) {
