@@ -1,1 +1,3 @@
-
+# bench/: benchmark programs (not tests: they report speed, they assert nothing).
+add_executable(hydrofrac-bench-exchange exchange_overhead.cpp)
+target_link_libraries(hydrofrac-bench-exchange PRIVATE hydrofrac_coupler)

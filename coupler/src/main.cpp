@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "hydrofrac/coupler/coupled_run.hpp"
+#include "hydrofrac/messages/allocator_tuning.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app("hydrofrac coupler: runs a coupled hydraulic-fracturing scene");
@@ -20,6 +21,7 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no progress output");
   CLI11_PARSE(app, argc, argv);
   if (quiet) options.log = nullptr;
+  hydrofrac::protocol::keep_large_buffers_in_heap();
 
   try {
     const auto settings = hydrofrac::coupler::read_run_settings(scene_path);

@@ -13,8 +13,9 @@ double since(Clock::time_point start) { return std::chrono::duration<double>(Clo
 
 std::string RemoteParticipant::name() const { return session_.peer(role_).name; }
 
-protocol::Ack RemoteParticipant::ack(protocol::Body body, std::uint64_t step) {
-  return std::get<protocol::Ack>(session_.request(role_, std::move(body), step).body);
+template <class T>
+protocol::Ack RemoteParticipant::ack(const T& body, std::uint64_t step) {
+  return std::get<protocol::Ack>(session_.request(role_, body, step).body);
 }
 
 protocol::Ack RemoteParticipant::configure(const protocol::Configure& request) { return ack(request, 0); }

@@ -98,7 +98,7 @@ std::optional<Session::Received> Session::poll_once(const std::string& context) 
   PeerInfo* from = by_routing_id(raw->peer);
   protocol::Message message;
   try {
-    message = protocol::decode(raw->bytes);
+    message = protocol::decode(raw->bytes());
   } catch (const protocol::ProtocolError& e) {
     throw PeerError("bad message from " + (from ? describe(*from) : std::string("an unregistered connection")) +
                     " " + context + ": " + e.what());
@@ -145,14 +145,14 @@ void Session::await_participants(const std::vector<Role>& roles) {
   }
 }
 
-protocol::Message Session::request(Role role, protocol::Body body, std::uint64_t step) {
+protocol::Message Session::exchange(Role role, std::span<const std::uint8_t> command, std::uint64_t seq,
+                                   std::string_view what_name, std::uint64_t step) {
   PeerInfo& p = peers_.at(role);
-  const std::string what = std::string(protocol::body_name(body));
+  const std::string what(what_name);
   const std::string expected = what == "Advance" ? "AdvanceResult" : "Ack";
   const std::string context = "while the coupler waited for the " + expected + " to " + what + " of step " +
                               std::to_string(step) + " from '" + p.name + "'";
-  const std::uint64_t seq = next_seq_++;
-  if (!channel_.send(p.main_id, protocol::Message{seq, std::move(body)})) {
+  if (!channel_.send(p.main_id, command)) {
     // The connection is gone. If the launcher knows why (exit status, signal), say that.
     if (probe_) probe_("while the coupler sent " + what + " of step " + std::to_string(step));
     throw PeerError(describe(p) + " is not connected any more (sending " + what + " of step " +

@@ -37,29 +37,22 @@ bool RouterChannel::send(const std::string& peer, std::span<const std::uint8_t> 
   }
 }
 
-bool RouterChannel::send(const std::string& peer, const Message& message) {
-  const std::vector<std::uint8_t> bytes = encode(message);
-  return send(peer, bytes);
-}
 
 std::optional<RawIncoming> RouterChannel::receive(std::chrono::milliseconds timeout) {
   zmq::pollitem_t item{socket_.handle(), 0, ZMQ_POLLIN, 0};
   if (zmq::poll(&item, 1, timeout) == 0) return std::nullopt;
   zmq::message_t id;
-  zmq::message_t payload;
   (void)socket_.recv(id, zmq::recv_flags::none);
   RawIncoming in{id.to_string(), {}};
   // A DEALER sends exactly one frame; anything else is drained and passed on empty so the
   // caller reports it as a malformed message from that peer.
   int frames = 0;
   while (socket_.get(zmq::sockopt::rcvmore)) {
-    (void)socket_.recv(payload, zmq::recv_flags::none);
-    if (++frames == 1) {
-      const auto* p = static_cast<const std::uint8_t*>(payload.data());
-      in.bytes.assign(p, p + payload.size());
-    }
+    zmq::message_t part;
+    (void)socket_.recv(part, zmq::recv_flags::none);
+    if (++frames == 1) in.frame = std::move(part);
   }
-  if (frames != 1) in.bytes.clear();
+  if (frames != 1) in.frame.rebuild(static_cast<std::size_t>(0));
   return in;
 }
 
@@ -74,7 +67,7 @@ DealerChannel::DealerChannel(zmq::context_t& context, const std::string& endpoin
 }
 
 void DealerChannel::send(const Message& message) {
-  const std::vector<std::uint8_t> bytes = encode(message);
+  const auto bytes = encoder_.encode(message);
   socket_.send(zmq::const_buffer(bytes.data(), bytes.size()), zmq::send_flags::none);
 }
 

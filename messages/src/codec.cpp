@@ -2,7 +2,10 @@
 
 #include <flatbuffers/flatbuffers.h>
 
+#include <cstddef>
+#include <cstring>
 #include <string>
+#include <type_traits>
 
 #include "hydrofrac/messages/errors.hpp"
 #include "protocol_generated.h"
@@ -13,12 +16,12 @@ namespace fb = flatbuffers;
 
 std::string_view to_string(Role role) { return role == Role::Solid ? "solid" : "fluid"; }
 
-std::string_view body_name(const Body& body) {
+std::string_view body_name(std::size_t index) {
   static constexpr std::string_view names[] = {"Hello",   "Configure", "Advance", "AdvanceResult",
                                                "Checkpoint", "Restore", "Finalize", "Ack",
                                                "Error",   "Heartbeat"};
   static_assert(std::size(names) == std::variant_size_v<Body>);
-  return names[body.index()];
+  return index < std::size(names) ? names[index] : std::string_view("unknown");
 }
 
 namespace {
@@ -113,35 +116,41 @@ struct BodyWriter {
 
 std::string str(const fb::String* s) { return s ? s->str() : std::string(); }
 
+// The wire structs and the protocol.hpp structs have the same layout (checked below), so the
+// large arrays of a verified buffer are copied in one memcpy instead of element by element.
+template <class Out, class Wire>
+void copy_structs(const fb::Vector<const Wire*>* in, std::vector<Out>& out) {
+  static_assert(sizeof(Out) == sizeof(Wire) && std::is_trivially_copyable_v<Out>);
+  out.clear();
+  if (in == nullptr || in->size() == 0) return;
+  out.resize(in->size());
+  std::memcpy(out.data(), in->Data(), in->size() * sizeof(Wire));
+}
+
+#if !FLATBUFFERS_LITTLEENDIAN
+#error "the struct copies in codec.cpp assume a little-endian host"
+#endif
+static_assert(offsetof(WallNode, x) == 8 && offsetof(WallNode, vy) == 32 && sizeof(WallNode) == 40);
+static_assert(offsetof(WallSegment, element) == 8 && offsetof(WallSegment, side) == 12 && sizeof(WallSegment) == 16);
+static_assert(offsetof(SegmentLoad, wetted) == 16 && sizeof(SegmentLoad) == 24);
+static_assert(offsetof(NodalForce, fx) == 8 && sizeof(NodalForce) == 24);
+static_assert(sizeof(Point) == sizeof(w::Point));
+
 InterfaceData get(const w::InterfaceData* d) {
   InterfaceData out;
   if (d == nullptr) return out;
   if (const w::WallMesh* m = d->wall_mesh()) {
     WallMesh& mesh = out.wall_mesh.emplace();
     mesh.topology_version = m->topology_version();
-    if (const auto* v = m->nodes()) {
-      mesh.nodes.reserve(v->size());
-      for (const w::WallNode* n : *v) mesh.nodes.push_back({n->id(), n->x(), n->y(), n->vx(), n->vy()});
-    }
-    if (const auto* v = m->segments()) {
-      mesh.segments.reserve(v->size());
-      for (const w::WallSegment* s : *v) mesh.segments.push_back({s->n1(), s->n2(), s->element(), s->side()});
-    }
-    if (const auto* v = m->injection_points()) {
-      for (const w::Point* p : *v) mesh.injection_points.push_back({p->x(), p->y()});
-    }
+    copy_structs(m->nodes(), mesh.nodes);
+    copy_structs(m->segments(), mesh.segments);
+    copy_structs(m->injection_points(), mesh.injection_points);
   }
   if (const w::WallLoads* l = d->wall_loads()) {
     WallLoads& loads = out.wall_loads.emplace();
     loads.topology_version = l->topology_version();
-    if (const auto* v = l->segments()) {
-      loads.segments.reserve(v->size());
-      for (const w::SegmentLoad* s : *v) loads.segments.push_back({s->pressure_pa(), s->shear_pa(), s->wetted()});
-    }
-    if (const auto* v = l->nodal_forces()) {
-      loads.nodal_forces.reserve(v->size());
-      for (const w::NodalForce* f : *v) loads.nodal_forces.push_back({f->id(), f->fx(), f->fy()});
-    }
+    copy_structs(l->segments(), loads.segments);
+    copy_structs(l->nodal_forces(), loads.nodal_forces);
   }
   return out;
 }
@@ -207,13 +216,43 @@ Body get_body(const w::Envelope& e) {
 
 }  // namespace
 
-std::vector<std::uint8_t> encode(const Message& message) {
-  fb::FlatBufferBuilder b(1024);
-  auto [type, body] = std::visit(BodyWriter{b}, message.body);
-  auto env = w::CreateEnvelope(b, kProtocolVersion, message.seq, type, body);
+struct Encoder::Impl {
+  fb::FlatBufferBuilder builder{1 << 16};
+};
+
+Encoder::Encoder() : impl_(std::make_unique<Impl>()) {}
+Encoder::~Encoder() = default;
+
+template <class T>
+std::span<const std::uint8_t> Encoder::encode(std::uint64_t seq, const T& message_body) {
+  fb::FlatBufferBuilder& b = impl_->builder;
+  b.Clear();  // keeps the allocation
+  auto [type, body] = BodyWriter{b}(message_body);
+  auto env = w::CreateEnvelope(b, kProtocolVersion, seq, type, body);
   // Size-prefixed, so that any truncation is detected, even one that only cuts padding.
   w::FinishSizePrefixedEnvelopeBuffer(b, env);
-  return {b.GetBufferPointer(), b.GetBufferPointer() + b.GetSize()};
+  return {b.GetBufferPointer(), b.GetSize()};
+}
+
+std::span<const std::uint8_t> Encoder::encode(std::uint64_t seq, const Body& body) {
+  return std::visit([&](const auto& m) { return encode(seq, m); }, body);
+}
+
+template std::span<const std::uint8_t> Encoder::encode(std::uint64_t, const Hello&);
+template std::span<const std::uint8_t> Encoder::encode(std::uint64_t, const Configure&);
+template std::span<const std::uint8_t> Encoder::encode(std::uint64_t, const Advance&);
+template std::span<const std::uint8_t> Encoder::encode(std::uint64_t, const AdvanceResult&);
+template std::span<const std::uint8_t> Encoder::encode(std::uint64_t, const Checkpoint&);
+template std::span<const std::uint8_t> Encoder::encode(std::uint64_t, const Restore&);
+template std::span<const std::uint8_t> Encoder::encode(std::uint64_t, const Finalize&);
+template std::span<const std::uint8_t> Encoder::encode(std::uint64_t, const Ack&);
+template std::span<const std::uint8_t> Encoder::encode(std::uint64_t, const Error&);
+template std::span<const std::uint8_t> Encoder::encode(std::uint64_t, const Heartbeat&);
+
+std::vector<std::uint8_t> encode(const Message& message) {
+  Encoder encoder;
+  const auto bytes = encoder.encode(message);
+  return {bytes.begin(), bytes.end()};
 }
 
 Message decode(std::span<const std::uint8_t> bytes) {

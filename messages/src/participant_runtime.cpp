@@ -10,6 +10,7 @@
 #include <mutex>
 #include <thread>
 
+#include "hydrofrac/messages/allocator_tuning.hpp"
 #include "hydrofrac/messages/channel.hpp"
 #include "hydrofrac/messages/errors.hpp"
 
@@ -139,6 +140,7 @@ int participant_main(int argc, char** argv, const std::string& description,
   app.add_option("--timeout", options.peer_timeout_s, "seconds of silence from the coupler before giving up")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
+  keep_large_buffers_in_heap();
   try {
     std::unique_ptr<Solver> solver = make();
     return run_participant(*solver, options);

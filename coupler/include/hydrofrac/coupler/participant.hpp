@@ -46,7 +46,8 @@ class RemoteParticipant final : public Participant {
   void finalize(const std::string& reason) override;
 
  private:
-  protocol::Ack ack(protocol::Body body, std::uint64_t step);
+  template <class T>
+  protocol::Ack ack(const T& body, std::uint64_t step);
   Session& session_;
   protocol::Role role_;
   std::uint64_t step_ = 0;

@@ -45,9 +45,13 @@ class Session {
 
   const PeerInfo& peer(protocol::Role role) const;
 
-  // Sends `body` to the participant of `role` and returns its answer (an AdvanceResult for an
-  // Advance, an Ack otherwise). `step` is for error messages.
-  protocol::Message request(protocol::Role role, protocol::Body body, std::uint64_t step);
+  // Sends `body` (a protocol message type) to the participant of `role` and returns its answer
+  // (an AdvanceResult for an Advance, an Ack otherwise). `step` is for error messages.
+  template <class T>
+  protocol::Message request(protocol::Role role, const T& body, std::uint64_t step) {
+    const std::uint64_t seq = next_seq_++;
+    return exchange(role, encoder_.encode(seq, body), seq, protocol::body_name<T>(), step);
+  }
 
   // Best effort, never throws: tells every peer that the run stops.
   void broadcast_error(const std::string& message, std::uint64_t step);
@@ -62,12 +66,15 @@ class Session {
     protocol::Message message;
   };
   std::optional<Received> poll_once(const std::string& context);
+  protocol::Message exchange(protocol::Role role, std::span<const std::uint8_t> command, std::uint64_t seq,
+                             std::string_view what, std::uint64_t step);
   void register_hello(const std::string& routing_id, const protocol::Hello& hello);
   void send_heartbeats();
   PeerInfo* by_routing_id(const std::string& id);
 
   TransportSettings settings_;
   protocol::RouterChannel channel_;
+  protocol::Encoder encoder_;
   Probe probe_;
   std::map<protocol::Role, PeerInfo> peers_;
   std::vector<protocol::Role> expected_;

@@ -16,13 +16,17 @@
 
 #include <zmq.hpp>
 
+#include "hydrofrac/messages/codec.hpp"
 #include "hydrofrac/messages/protocol.hpp"
 
 namespace hydrofrac::protocol {
 
 struct RawIncoming {
-  std::string peer;                 // routing id of the connection
-  std::vector<std::uint8_t> bytes;  // one envelope, not yet verified
+  std::string peer;       // routing id of the connection
+  zmq::message_t frame;   // one envelope, not yet verified (empty if the peer sent several frames)
+  std::span<const std::uint8_t> bytes() const {
+    return {static_cast<const std::uint8_t*>(frame.data()), frame.size()};
+  }
 };
 
 class RouterChannel {
@@ -37,7 +41,7 @@ class RouterChannel {
 
   // Sends to a connected peer. Returns false if the peer is gone (not connected any more).
   bool send(const std::string& peer, std::span<const std::uint8_t> bytes);
-  bool send(const std::string& peer, const Message& message);
+  bool send(const std::string& peer, const Message& message) { return send(peer, encoder_.encode(message)); }
 
   // Next frame from any peer, or nullopt after `timeout`.
   std::optional<RawIncoming> receive(std::chrono::milliseconds timeout);
@@ -46,6 +50,7 @@ class RouterChannel {
   zmq::context_t context_;
   zmq::socket_t socket_;
   std::string endpoint_;
+  Encoder encoder_;
 };
 
 class DealerChannel {
@@ -59,6 +64,7 @@ class DealerChannel {
 
  private:
   zmq::socket_t socket_;
+  Encoder encoder_;
 };
 
 }  // namespace hydrofrac::protocol

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -146,6 +147,22 @@ struct Message {
 };
 
 // "Hello", "Advance", ...: for error messages and logs.
-std::string_view body_name(const Body& body);
+std::string_view body_name(std::size_t index);
+inline std::string_view body_name(const Body& body) { return body_name(body.index()); }
+
+// Position of message type T in Body, at compile time.
+template <class T, class V = Body>
+struct BodyIndex;
+template <class T, class... Ts>
+struct BodyIndex<T, std::variant<Ts...>> {
+  static constexpr std::size_t value = [] {
+    std::size_t i = 0;
+    (void)((std::is_same_v<T, Ts> ? false : (++i, true)) && ...);
+    return i;
+  }();
+  static_assert(value < sizeof...(Ts), "not a protocol message type");
+};
+template <class T>
+std::string_view body_name() { return body_name(BodyIndex<T>::value); }
 
 }  // namespace hydrofrac::protocol
