@@ -167,7 +167,11 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
     summary.unconverged = monitor.unconverged();
     summary.wall_s = progress.elapsed_s();
 
-    for (auto& [role, p] : participants) p->finalize("run completed");
+    for (auto& [role, p] : participants) {
+      p->finalize("run completed");
+      session->forget(role);
+      launcher.release(std::string(protocol::to_string(role)));
+    }
     launcher.stop_all(5.0);
     file.set_attribute("status", "completed");
     file.set_attribute("message", "");

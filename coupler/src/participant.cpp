@@ -11,7 +11,8 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
 }  // namespace
 
-std::string RemoteParticipant::name() const { return session_.peer(role_).name; }
+RemoteParticipant::RemoteParticipant(Session& session, protocol::Role role)
+    : session_(session), role_(role), name_(session.peer(role).name) {}
 
 template <class T>
 protocol::Ack RemoteParticipant::ack(const T& body, std::uint64_t step) {

@@ -79,9 +79,14 @@ std::string ProcessLauncher::describe_exit(int status) {
   return "stopped";
 }
 
+void ProcessLauncher::release(const std::string& label) {
+  for (Child& c : children_)
+    if (c.label == label) c.released = true;
+}
+
 void ProcessLauncher::check(const std::string& context) {
   for (Child& c : children_) {
-    if (c.exited) continue;
+    if (c.exited || c.released) continue;
     int status = 0;
     if (::waitpid(c.pid, &status, WNOHANG) == c.pid) {
       c.exited = true;

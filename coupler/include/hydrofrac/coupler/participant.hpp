@@ -36,9 +36,10 @@ class Participant {
 
 class RemoteParticipant final : public Participant {
  public:
-  RemoteParticipant(Session& session, protocol::Role role) : session_(session), role_(role) {}
+  // The participant of `role` must have said Hello to `session`.
+  RemoteParticipant(Session& session, protocol::Role role);
   protocol::Role role() const override { return role_; }
-  std::string name() const override;
+  std::string name() const override { return name_; }
   protocol::Ack configure(const protocol::Configure& request) override;
   protocol::AdvanceResult advance(const protocol::Advance& request) override;
   void checkpoint(std::uint32_t id) override;
@@ -50,6 +51,7 @@ class RemoteParticipant final : public Participant {
   protocol::Ack ack(const T& body, std::uint64_t step);
   Session& session_;
   protocol::Role role_;
+  std::string name_;
   std::uint64_t step_ = 0;
 };
 

@@ -21,7 +21,10 @@ class ProcessLauncher {
   // executable first, then on PATH. Throws std::runtime_error if it cannot be started.
   void start(const std::string& label, const std::string& program, const std::vector<std::string>& args);
 
-  // Throws protocol::PeerError if a child has exited (any status) before being told to;
+  // The child `label` has been finalized: its exit is expected from now on.
+  void release(const std::string& label);
+
+  // Throws protocol::PeerError if a child has exited (any status) before being released;
   // `context` says what the coupler was doing.
   void check(const std::string& context);
 
@@ -36,6 +39,7 @@ class ProcessLauncher {
     std::string program;
     pid_t pid = -1;
     bool exited = false;
+    bool released = false;
     int status = 0;
   };
   static std::string describe_exit(int status);

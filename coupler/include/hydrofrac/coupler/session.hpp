@@ -53,6 +53,9 @@ class Session {
     return exchange(role, encoder_.encode(seq, body), seq, protocol::body_name<T>(), step);
   }
 
+  // The participant of `role` has been finalized: it is no longer watched or told anything.
+  void forget(protocol::Role role) { peers_.erase(role); }
+
   // Best effort, never throws: tells every peer that the run stops.
   void broadcast_error(const std::string& message, std::uint64_t step);
 
