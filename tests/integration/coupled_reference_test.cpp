@@ -3,6 +3,8 @@
 // the number of steps grows.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "reference_run.hpp"
 #include "support/h5_reader.hpp"
 
@@ -73,6 +75,34 @@ TEST(CoupledReference, HistoryHoldsTimingsAndResiduals) {
   EXPECT_EQ(substeps.front(), 8.0);
   const auto wall = h5.column("history/coupler/wall_s");
   EXPECT_GT(wall.back(), wall.front());
+}
+
+TEST(CoupledReference, UnconvergedSolidStopsTheRunWhenThePolicyIsError) {
+  SceneOptions o;
+  o.substeps = 1;
+  o.relaxation = 0.2;
+  o.residual_tolerance = 1e-3;
+  o.coupling_extra = "on_unconverged = \"error\"";
+  const auto run = run_coupler(scratch_dir("coupled_unconverged"), o);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("participant 'solid' residual"), std::string::npos) << run.output;
+  EXPECT_NE(run.output.find("> coupling.residual_tolerance 0.001"), std::string::npos) << run.output;
+  H5Reader h5(run.result_path);
+  EXPECT_EQ(h5.string_attribute("status"), "failed");
+}
+
+TEST(CoupledReference, UntilConvergedMeetsTheToleranceEveryWindow) {
+  SceneOptions o;
+  o.substeps = 1;
+  o.relaxation = 0.2;
+  o.residual_tolerance = 1e-4;
+  o.coupling_extra = "until_converged = true\nmax_substeps = 500\non_unconverged = \"error\"";
+  const auto run = run_coupler(scratch_dir("coupled_until_converged"), o);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  H5Reader h5(run.result_path);
+  for (double r : h5.column("history/solid/residual")) EXPECT_LE(r, 1e-4);
+  const auto substeps = h5.column("history/solid/substeps");
+  EXPECT_GT(*std::max_element(substeps.begin(), substeps.end()), 1.0);
 }
 
 }  // namespace

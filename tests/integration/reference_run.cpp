@@ -16,7 +16,7 @@ std::string write_reference_scene(const std::string& dir, const SceneOptions& o)
   f << "[run]\nname = \"reference\"\noutput = \"" << dir << "/run.h5\"\n"
     << "end_time_s = " << o.end_time_s << "\ndt_s = " << o.dt_s << "\ncoupling_window = " << o.window
     << "\nprogress_interval_s = 0.2\n"
-    << "[coupling]\nsubsteps = " << o.substeps << "\nresidual_tolerance = 1.0\n"
+    << "[coupling]\nsubsteps = " << o.substeps << "\nresidual_tolerance = " << o.residual_tolerance << "\n" << o.coupling_extra << "\n"
     << "[transport]\nendpoint = \"" << o.endpoint << "\"\nheartbeat_interval_s = " << o.heartbeat_interval_s
     << "\nheartbeat_timeout_s = " << o.heartbeat_timeout_s << "\nconnect_timeout_s = " << o.connect_timeout_s << "\n"
     << "[solid]\nexecutable = \"" << o.solid_executable << "\"\nlength_m = 1.0\nopening_m = 1e-3\n"

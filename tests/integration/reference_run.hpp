@@ -13,6 +13,7 @@ struct SceneOptions {
   double dt_s = 2e-3;
   int substeps = 8;
   double relaxation = 0.5;
+  double residual_tolerance = 1.0;  // loose: most tests do not check convergence
   int window = 1;
   double heartbeat_interval_s = 0.1;
   double heartbeat_timeout_s = 0.6;
@@ -20,6 +21,7 @@ struct SceneOptions {
   std::string solid_executable = "hydrofrac-compliant-slot";
   std::string fluid_extra;  // appended to the [fluid] section
   bool with_fluid = true;
+  std::string coupling_extra;  // appended to the [coupling] section
 };
 
 // Writes <dir>/scene.toml (result file <dir>/run.h5) and returns its path.

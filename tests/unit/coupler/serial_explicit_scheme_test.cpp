@@ -101,6 +101,50 @@ TEST(SerialExplicitScheme, RunsASolidAlone) {
   EXPECT_NEAR(r.reports[0].result.diagnostics.scalars[0].value, 1e-3 + 1e-9 * 1e5, 1e-15);
 }
 
+// One window of a solid alone under a prescribed pressure, with the given controls.
+protocol::Diagnostics solid_window(const CouplingSettings& settings) {
+  InProcessParticipant solid(std::make_unique<reference::CompliantSlot>(), "solid");
+  protocol::Configure conf{"length_m = 1.0\nopening_m = 1e-3\ncompliance_m_per_pa = 1e-9\n"
+                           "relaxation = 0.5\nprescribed_pressure_pa = 1e5\n",
+                           0, 1e-3, settings.substeps, 1, 0.1, 1};
+  const auto walls = solid.configure(conf).output;
+  SerialExplicitScheme scheme(settings, &solid, nullptr);
+  scheme.initialize(walls, {});
+  return scheme.advance({0, 0, 1e-3, 1}).reports.at(0).result.diagnostics;
+}
+
+TEST(SerialExplicitScheme, UntilConvergedIteratesPastNscToTheTolerance) {
+  CouplingSettings s;
+  s.substeps = 2;
+  s.residual_tolerance = 1e-6;
+  s.until_converged = true;
+  s.max_substeps = 1000;
+  const protocol::Diagnostics d = solid_window(s);
+  // The residual halves per sub-step (omega = 0.5): 1e-6 needs ceil(log2(1e6)) = 20.
+  EXPECT_EQ(d.substeps, 20u);
+  EXPECT_LE(d.residual, 1e-6);
+  EXPECT_TRUE(d.converged);
+}
+
+TEST(SerialExplicitScheme, UntilConvergedStopsAtTheCapAndSaysSo) {
+  CouplingSettings s;
+  s.substeps = 2;
+  s.residual_tolerance = 1e-6;
+  s.until_converged = true;
+  s.max_substeps = 10;
+  const protocol::Diagnostics d = solid_window(s);
+  EXPECT_EQ(d.substeps, 10u);
+  EXPECT_GT(d.residual, 1e-6);
+  EXPECT_FALSE(d.converged);
+}
+
+TEST(SerialExplicitScheme, FixedSubstepsAreTakenExactly) {
+  CouplingSettings s;
+  s.substeps = 3;
+  s.residual_tolerance = 1e-6;
+  EXPECT_EQ(solid_window(s).substeps, 3u);
+}
+
 TEST(InProcessParticipant, RestoreReturnsToTheCheckpointedState) {
   InProcessParticipant fluid(std::make_unique<reference::CompressibleReservoir>(), "fluid");
   InProcessParticipant solid(std::make_unique<reference::CompliantSlot>(), "solid");
