@@ -30,6 +30,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(messages)   # protocol schemas, codec, transport, participant runtime
 add_subdirectory(solid)      # solid participants

@@ -1,5 +1,12 @@
-# solid/: solid participants. reference/ holds the analytic reference solid used to test the
-# coupler; the FEM/DR/PPR solver joins here.
+# solid/: the solid participant. hydrofrac_solid is the FEM library (mesh, topology, T3
+# elements, materials, PPR cohesive law, insertion, dynamic relaxation); reference/ holds the
+# analytic reference solid used to test the coupler.
+
+add_library(hydrofrac_solid
+  src/fracture_properties.cpp
+  src/ppr_law.cpp)
+target_include_directories(hydrofrac_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hydrofrac_solid PUBLIC Eigen3::Eigen)
 
 add_library(hydrofrac_reference_solid reference/compliant_slot.cpp)
 target_include_directories(hydrofrac_reference_solid PUBLIC ${PROJECT_SOURCE_DIR})

@@ -18,9 +18,10 @@ add_executable(hydrofrac_unit_tests
   unit/coupler/run_settings_test.cpp
   unit/coupler/serial_explicit_scheme_test.cpp
   unit/coupler/convergence_monitor_test.cpp
-  unit/coupler/run_file_test.cpp)
+  unit/coupler/run_file_test.cpp
+  unit/solid/ppr_law_test.cpp)
 target_link_libraries(hydrofrac_unit_tests PRIVATE
-  hydrofrac_coupler hydrofrac_reference_solid hydrofrac_reference_fluid hydrofrac_test_support GTest::gtest_main)
+  hydrofrac_coupler hydrofrac_solid hydrofrac_reference_solid hydrofrac_reference_fluid hydrofrac_test_support GTest::gtest_main)
 gtest_discover_tests(hydrofrac_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
 add_executable(hydrofrac_integration_tests
