@@ -3,8 +3,15 @@
 # analytic reference solid used to test the coupler.
 
 add_library(hydrofrac_solid
+  src/dynamic_relaxation.cpp
+  src/elastic_material.cpp
   src/fracture_properties.cpp
-  src/ppr_law.cpp)
+  src/interface_element.cpp
+  src/mesh.cpp
+  src/ppr_law.cpp
+  src/solid_model.cpp
+  src/t3_element.cpp
+  src/topology.cpp)
 target_include_directories(hydrofrac_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hydrofrac_solid PUBLIC Eigen3::Eigen)
 

@@ -1,0 +1,123 @@
+#pragma once
+// The discrete solid: T3 bulk elements, interface elements on cracked facets, lumped masses,
+// boundary conditions and loads, and the state (u, v). It evaluates the resultant nodal force
+//
+//     r = f_ext + f_coh + f_fluid - f_int        (eqs. 2, 9, 26)
+//
+// that dynamic relaxation drives to zero, and inserts interface elements (with node
+// duplication through Topology), carrying the state over to node copies.
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "hydrofrac/solid/elastic_material.hpp"
+#include "hydrofrac/solid/fracture_properties.hpp"
+#include "hydrofrac/solid/interface_element.hpp"
+#include "hydrofrac/solid/mesh.hpp"
+#include "hydrofrac/solid/ppr_law.hpp"
+#include "hydrofrac/solid/t3_element.hpp"
+#include "hydrofrac/solid/topology.hpp"
+
+namespace hydrofrac::solid {
+
+struct SolidSettings {
+  PlaneModel plane = PlaneModel::Strain;
+  // Contact penalty of the cohesive law; <= 0 picks E'_max / h_min (the stiffness of one
+  // element layer), which keeps the explicit step of the same order as the bulk's.
+  double contact_stiffness_pa_per_m = 0;
+};
+
+struct InterfaceElement {
+  int facet = -1;
+  InterfaceGeometry geometry;
+  int properties = 0;  // index of the fracture property set
+  std::array<CohesiveHistory, kInterfacePoints> history{};  // accepted
+  std::array<CohesiveHistory, kInterfacePoints> trial{};    // from the last force evaluation
+  double pressure_pa = 0;  // fluid (or prescribed) pressure on both faces
+  double shear_pa = 0;     // fluid shear on both faces, along the tangent
+};
+
+struct Forces {
+  Eigen::VectorXd internal;   // f_int (bulk)
+  Eigen::VectorXd residual;   // r, zero on fixed dofs
+  double applied_norm = 0;    // ||f_ext + f_fluid|| over free dofs
+  double internal_norm = 0;   // ||f_int|| over free dofs
+  double max_cohesive_stiffness = 0;
+  double relative_residual() const;  // ||r|| / max(applied, internal)
+};
+
+class SolidModel {
+ public:
+  // `facet_properties[f]` indexes `fracture` for every facet of the input mesh.
+  SolidModel(Mesh mesh, std::vector<ElasticMaterial> materials, std::vector<FractureProperties> fracture,
+             std::vector<int> facet_properties, SolidSettings settings = {});
+  // The topology refers to the mesh inside: a model stays where it was built.
+  SolidModel(const SolidModel&) = delete;
+  SolidModel& operator=(const SolidModel&) = delete;
+
+  const Mesh& mesh() const { return mesh_; }
+  const Topology& topology() const { return *topology_; }
+  const std::vector<InterfaceElement>& interfaces() const { return interfaces_; }
+  std::vector<InterfaceElement>& interfaces() { return interfaces_; }
+  const ElasticMaterial& material_of(int triangle) const { return materials_[mesh_.material[triangle]]; }
+  const FractureProperties& fracture_properties(int set) const { return fracture_[set]; }
+  int facet_properties(int facet) const { return facet_properties_[facet]; }
+  PlaneModel plane() const { return settings_.plane; }
+  int dofs() const { return 2 * mesh_.node_count(); }
+
+  // State and loads (2 per node: x, y).
+  Eigen::VectorXd u, v, f_ext;
+  std::vector<char> fixed;
+  const Eigen::VectorXd& mass() const { return mass_; }  // lumped, per dof
+
+  void fix(int node, int direction) { fixed[2 * node + direction] = 1; }
+
+  // Evaluates all forces at displacement `x`; cohesive trial histories are stored.
+  void evaluate(const Eigen::VectorXd& x, Forces& out);
+  // Accepts the trial cohesive histories of the last evaluate() (an accepted state).
+  void commit();
+
+  // Largest stable explicit step (Gerschgorin bound on M^-1 K with the cohesive penalty,
+  // times 0.9): dt = 0.9 * 2 / sqrt(max_i sum_j |K_ij| / m_i).
+  double stable_time_step() const;
+
+  // Bulk stiffness matrix (free and fixed dofs; fixed ones are the caller's business).
+  Eigen::SparseMatrix<double> stiffness_matrix() const;
+
+  // Averaged stress of the facet's two triangles applied to its normal (PHYSICS §2):
+  // (sigma_n, tau) in Pa at displacement u.
+  Eigen::Vector2d facet_traction(int facet) const;
+  Eigen::Vector3d stress(int triangle) const;
+
+  // Inserts an interface element on `facet`, duplicating nodes as needed. The new nodes get
+  // the state of the node they were split from. Returns the interface element id.
+  int insert_interface(int facet);
+  // An interface element with no cohesion (a pre-existing open crack, e.g. Sneddon's).
+  int insert_open_crack(int facet);
+
+  std::uint64_t topology_version() const { return topology_->version(); }
+  double contact_stiffness() const { return contact_stiffness_; }
+  // Nodes of interface `i`: face 0 (a, b), face 1 (a, b).
+  InterfaceNodes interface_nodes(int i) const;
+
+ private:
+  void update_masses();
+  std::array<Vec2, 4> interface_displacement(const InterfaceNodes& n, const Eigen::VectorXd& x) const;
+
+  Mesh mesh_;
+  std::unique_ptr<Topology> topology_;
+  std::vector<ElasticMaterial> materials_;
+  std::vector<Eigen::Matrix3d> elasticity_;  // per material
+  std::vector<FractureProperties> fracture_;
+  std::vector<int> facet_properties_;
+  std::vector<std::unique_ptr<PprLaw>> laws_;  // per fracture property set
+  std::vector<T3> elements_;
+  std::vector<InterfaceElement> interfaces_;
+  SolidSettings settings_;
+  double contact_stiffness_ = 0;
+  Eigen::VectorXd mass_;
+};
+
+}  // namespace hydrofrac::solid

@@ -1,0 +1,77 @@
+#include "hydrofrac/solid/dynamic_relaxation.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace hydrofrac::solid {
+
+DynamicRelaxation::DynamicRelaxation(SolidModel& model, RelaxationSettings settings)
+    : model_(model), settings_(settings) {
+  model_changed();
+  damping_ = settings_.damping_per_s;
+}
+
+void DynamicRelaxation::model_changed() {
+  const double stable = model_.stable_time_step();
+  if (settings_.dt_s > stable) {
+    std::ostringstream os;
+    os << "dynamic relaxation step " << settings_.dt_s << " s is above the stable step " << stable
+       << " s of this mesh (0.9 x the Gerschgorin bound with the contact penalty); use dt <= " << stable
+       << " s, a coarser mesh or a smaller contact stiffness";
+    throw std::invalid_argument(os.str());
+  }
+  dt_ = settings_.dt_s > 0 ? settings_.dt_s : stable;
+  if (forces_.residual.size() != model_.dofs()) forces_ = Forces{};
+}
+
+double DynamicRelaxation::estimate_damping(const Forces& f) const {
+  // Rayleigh quotient of the current shape: omega_min^2 ~ u.K u / u.M u = u.f_int / u.M u
+  // (exact for the lowest mode, an upper bound otherwise); critical damping c = 2 omega.
+  const Eigen::VectorXd& u = model_.u;
+  const double num = u.dot(f.internal);
+  const double den = u.dot(model_.mass().cwiseProduct(u));
+  if (!(num > 0) || !(den > 0)) return damping_;
+  // c h < 2 keeps the update a contraction of the velocity.
+  return std::min(2.0 * std::sqrt(num / den), 1.9 / dt_);
+}
+
+RelaxationResult DynamicRelaxation::run(std::uint64_t steps) { return iterate(steps, false); }
+
+RelaxationResult DynamicRelaxation::run_until_converged(std::uint64_t max_steps) { return iterate(max_steps, true); }
+
+RelaxationResult DynamicRelaxation::iterate(std::uint64_t max_steps, bool stop_at_tolerance) {
+  RelaxationResult result;
+  const double h = dt_;
+  const Eigen::VectorXd& m = model_.mass();
+  model_.evaluate(model_.u, forces_);
+  for (std::uint64_t it = 0; it < max_steps; ++it) {
+    if (stop_at_tolerance && forces_.relative_residual() <= settings_.tolerance) break;
+    if (settings_.damping == Damping::Adaptive || damping_ <= 0) {
+      const double c = estimate_damping(forces_);
+      if (settings_.damping == Damping::Adaptive || it >= 10) damping_ = c;  // fixed: estimate once
+    }
+    const double c = damping_;
+    // eq. 1 by central differences; masses are lumped, so each dof is independent.
+    for (int d = 0; d < model_.dofs(); ++d) {
+      if (model_.fixed[d]) {
+        model_.v[d] = 0;
+        continue;
+      }
+      model_.v[d] = ((2 - c * h) * model_.v[d] + 2 * h * forces_.residual[d] / m[d]) / (2 + c * h);
+      model_.u[d] += h * model_.v[d];
+    }
+    model_.evaluate(model_.u, forces_);
+    ++result.iterations;
+  }
+  result.residual = forces_.relative_residual();
+  if (!std::isfinite(result.residual))
+    throw std::runtime_error("dynamic relaxation diverged (residual " + std::to_string(result.residual) + ") after " +
+                             std::to_string(result.iterations) + " iterations at step " + std::to_string(h) +
+                             " s: reduce the step below the stable one or check the loads");
+  result.converged = result.residual <= settings_.tolerance;
+  result.damping_per_s = damping_;
+  return result;
+}
+
+}  // namespace hydrofrac::solid

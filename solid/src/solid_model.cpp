@@ -1,0 +1,218 @@
+#include "hydrofrac/solid/solid_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hydrofrac::solid {
+
+double Forces::relative_residual() const {
+  const double scale = std::max(applied_norm, internal_norm);
+  return scale > 0 ? residual.norm() / scale : 0.0;
+}
+
+SolidModel::SolidModel(Mesh mesh, std::vector<ElasticMaterial> materials, std::vector<FractureProperties> fracture,
+                       std::vector<int> facet_properties, SolidSettings settings)
+    : mesh_(std::move(mesh)),
+      materials_(std::move(materials)),
+      fracture_(std::move(fracture)),
+      facet_properties_(std::move(facet_properties)),
+      settings_(settings) {
+  mesh_.validate();
+  for (std::size_t m = 0; m < materials_.size(); ++m) {
+    materials_[m].validate("material " + std::to_string(m));
+    elasticity_.push_back(materials_[m].elasticity(settings_.plane));
+  }
+  for (int t = 0; t < mesh_.triangle_count(); ++t)
+    if (mesh_.material[t] < 0 || mesh_.material[t] >= static_cast<int>(materials_.size()))
+      throw std::invalid_argument("mesh triangle " + std::to_string(t) + " has material " +
+                                  std::to_string(mesh_.material[t]) + ", but only " +
+                                  std::to_string(materials_.size()) + " are defined");
+  topology_ = std::make_unique<Topology>(mesh_);
+  if (static_cast<int>(facet_properties_.size()) != topology_->facet_count())
+    throw std::invalid_argument("facet property list has " + std::to_string(facet_properties_.size()) +
+                                " entries for " + std::to_string(topology_->facet_count()) + " facets");
+  for (int p : facet_properties_)
+    if (p < 0 || p >= static_cast<int>(fracture_.size()))
+      throw std::invalid_argument("facet property index " + std::to_string(p) + " is out of range");
+
+  double h_min = INFINITY, e_max = 0;
+  for (int t = 0; t < mesh_.triangle_count(); ++t) {
+    elements_.push_back(T3::from_nodes(mesh_.nodes[mesh_.triangles[t][0]], mesh_.nodes[mesh_.triangles[t][1]],
+                                       mesh_.nodes[mesh_.triangles[t][2]]));
+    h_min = std::min(h_min, mesh_.min_altitude(t));
+    e_max = std::max(e_max, material_of(t).plane_modulus_pa(settings_.plane));
+  }
+  contact_stiffness_ = settings_.contact_stiffness_pa_per_m > 0 ? settings_.contact_stiffness_pa_per_m : e_max / h_min;
+  for (std::size_t s = 0; s < fracture_.size(); ++s) {
+    fracture_[s].validate("fracture property set " + std::to_string(s));
+    laws_.push_back(std::make_unique<PprLaw>(fracture_[s], contact_stiffness_));
+  }
+  u = v = f_ext = Eigen::VectorXd::Zero(dofs());
+  fixed.assign(dofs(), 0);
+  update_masses();
+}
+
+void SolidModel::update_masses() {
+  mass_ = Eigen::VectorXd::Zero(dofs());
+  for (int t = 0; t < mesh_.triangle_count(); ++t) {
+    const double m = material_of(t).density_kg_per_m3 * elements_[t].area_m2 / 3.0;  // lumped
+    for (int n : mesh_.triangles[t]) {
+      mass_[2 * n] += m;
+      mass_[2 * n + 1] += m;
+    }
+  }
+}
+
+InterfaceNodes SolidModel::interface_nodes(int i) const {
+  const int f = interfaces_[i].facet;
+  return {topology_->face_nodes(f, 0), topology_->face_nodes(f, 1)};
+}
+
+std::array<Vec2, 4> SolidModel::interface_displacement(const InterfaceNodes& n, const Eigen::VectorXd& x) const {
+  auto at = [&](int node) { return Vec2(x[2 * node], x[2 * node + 1]); };
+  return {at(n.face0[0]), at(n.face0[1]), at(n.face1[0]), at(n.face1[1])};
+}
+
+void SolidModel::evaluate(const Eigen::VectorXd& x, Forces& out) {
+  const int n = dofs();
+  out.internal.setZero(n);
+  out.residual = f_ext;
+  Eigen::VectorXd fluid = Eigen::VectorXd::Zero(n);
+  for (int t = 0; t < mesh_.triangle_count(); ++t) {
+    const Triangle& tri = mesh_.triangles[t];
+    Vector6 ue;
+    for (int k = 0; k < 3; ++k) ue.segment<2>(2 * k) = x.segment<2>(2 * tri[k]);
+    const Vector6 fe = elements_[t].internal_force(elasticity_[mesh_.material[t]], ue);
+    for (int k = 0; k < 3; ++k) out.internal.segment<2>(2 * tri[k]) += fe.segment<2>(2 * k);
+  }
+  out.residual -= out.internal;
+  out.max_cohesive_stiffness = 0;
+  for (int i = 0; i < static_cast<int>(interfaces_.size()); ++i) {
+    InterfaceElement& ie = interfaces_[i];
+    const InterfaceNodes nodes = interface_nodes(i);
+    const InterfaceResult r =
+        cohesive_forces(ie.geometry, interface_displacement(nodes, x), *laws_[ie.properties], ie.history);
+    for (int q = 0; q < kInterfacePoints; ++q) ie.trial[q] = r.points[q].history;
+    out.max_cohesive_stiffness = std::max(out.max_cohesive_stiffness, r.max_stiffness_pa_per_m);
+    const int ids[4] = {nodes.face0[0], nodes.face0[1], nodes.face1[0], nodes.face1[1]};
+    for (int k = 0; k < 4; ++k) out.residual.segment<2>(2 * ids[k]) += r.nodal_force.segment<2>(2 * k);
+    // Fluid on the walls (eq. 26, fig. 5d): the pressure pushes each face into its own
+    // triangle (face 0 along -n, face 1 along +n), half of p L on each node of the face.
+    if (ie.pressure_pa != 0 || ie.shear_pa != 0) {
+      const Vec2 push = 0.5 * ie.geometry.length_m * ie.pressure_pa * ie.geometry.normal;
+      const Vec2 drag = 0.5 * ie.geometry.length_m * ie.shear_pa * ie.geometry.tangent;
+      for (int k = 0; k < 2; ++k) fluid.segment<2>(2 * ids[k]) += -push + drag;
+      for (int k = 2; k < 4; ++k) fluid.segment<2>(2 * ids[k]) += push + drag;
+    }
+  }
+  out.residual += fluid;
+  double applied2 = 0, internal2 = 0;
+  for (int d = 0; d < n; ++d) {
+    if (fixed[d]) {
+      out.residual[d] = 0;
+      continue;
+    }
+    applied2 += (f_ext[d] + fluid[d]) * (f_ext[d] + fluid[d]);
+    internal2 += out.internal[d] * out.internal[d];
+  }
+  out.applied_norm = std::sqrt(applied2);
+  out.internal_norm = std::sqrt(internal2);
+}
+
+void SolidModel::commit() {
+  for (InterfaceElement& ie : interfaces_) ie.history = ie.trial;
+}
+
+double SolidModel::stable_time_step() const {
+  // Gerschgorin: row sums of |K| (element by element, an upper bound) over the lumped mass.
+  Eigen::VectorXd row = Eigen::VectorXd::Zero(dofs());
+  for (int t = 0; t < mesh_.triangle_count(); ++t) {
+    const Eigen::Matrix<double, 6, 6> k = elements_[t].stiffness(elasticity_[mesh_.material[t]]);
+    const Triangle& tri = mesh_.triangles[t];
+    for (int a = 0; a < 6; ++a) row[2 * tri[a / 2] + a % 2] += k.row(a).cwiseAbs().sum();
+  }
+  // Interface elements at their stiffest (the contact penalty): each node couples to the node
+  // across, k_p L / 2 per component on the diagonal and as much off it.
+  for (int i = 0; i < static_cast<int>(interfaces_.size()); ++i) {
+    const InterfaceNodes nodes = interface_nodes(i);
+    const double k = contact_stiffness_ * 0.5 * interfaces_[i].geometry.length_m;
+    for (int node : {nodes.face0[0], nodes.face0[1], nodes.face1[0], nodes.face1[1]}) {
+      row[2 * node] += 2 * k;
+      row[2 * node + 1] += 2 * k;
+    }
+  }
+  double lambda = 0;
+  for (int d = 0; d < dofs(); ++d)
+    if (mass_[d] > 0) lambda = std::max(lambda, row[d] / mass_[d]);
+  return 0.9 * 2.0 / std::sqrt(lambda);
+}
+
+Eigen::SparseMatrix<double> SolidModel::stiffness_matrix() const {
+  std::vector<Eigen::Triplet<double>> entries;
+  entries.reserve(36 * elements_.size());
+  for (int t = 0; t < mesh_.triangle_count(); ++t) {
+    const Eigen::Matrix<double, 6, 6> k = elements_[t].stiffness(elasticity_[mesh_.material[t]]);
+    const Triangle& tri = mesh_.triangles[t];
+    for (int a = 0; a < 6; ++a)
+      for (int b = 0; b < 6; ++b) entries.emplace_back(2 * tri[a / 2] + a % 2, 2 * tri[b / 2] + b % 2, k(a, b));
+  }
+  Eigen::SparseMatrix<double> K(dofs(), dofs());
+  K.setFromTriplets(entries.begin(), entries.end());
+  return K;
+}
+
+Eigen::Vector3d SolidModel::stress(int t) const {
+  const Triangle& tri = mesh_.triangles[t];
+  Vector6 ue;
+  for (int k = 0; k < 3; ++k) ue.segment<2>(2 * k) = u.segment<2>(2 * tri[k]);
+  return elements_[t].stress(elasticity_[mesh_.material[t]], ue);
+}
+
+Eigen::Vector2d SolidModel::facet_traction(int facet) const {
+  const Facet& f = topology_->facets()[facet];
+  Eigen::Vector3d s = stress(f.triangle[0]);
+  if (!f.boundary()) s = 0.5 * (s + stress(f.triangle[1]));
+  const InterfaceGeometry g =
+      InterfaceGeometry::from_nodes(mesh_.nodes[f.origin_nodes[0]], mesh_.nodes[f.origin_nodes[1]]);
+  Eigen::Matrix2d sigma;
+  sigma << s[0], s[2], s[2], s[1];
+  const Vec2 t = sigma * g.normal;
+  return {g.normal.dot(t), g.tangent.dot(t)};
+}
+
+int SolidModel::insert_interface(int facet) {
+  const Insertion ins = topology_->insert(facet);
+  const int old = u.size();
+  const int grown = dofs();
+  u.conservativeResize(grown);
+  v.conservativeResize(grown);
+  f_ext.conservativeResize(grown);
+  fixed.resize(grown, 0);
+  for (int d = old; d < grown; ++d) f_ext[d] = 0;
+  for (auto [copy, source] : ins.new_nodes) {
+    for (int c = 0; c < 2; ++c) {
+      u[2 * copy + c] = u[2 * source + c];
+      v[2 * copy + c] = v[2 * source + c];
+      fixed[2 * copy + c] = fixed[2 * source + c];
+    }
+  }
+  InterfaceElement ie;
+  ie.facet = facet;
+  const auto [a, b] = topology_->face_nodes(facet, 0);
+  ie.geometry = InterfaceGeometry::from_nodes(mesh_.nodes[a], mesh_.nodes[b]);
+  ie.properties = facet_properties_[facet];
+  interfaces_.push_back(ie);
+  update_masses();
+  return ins.interface;
+}
+
+int SolidModel::insert_open_crack(int facet) {
+  const int i = insert_interface(facet);
+  for (auto& h : interfaces_[i].history) h.failed = true;
+  interfaces_[i].trial = interfaces_[i].history;
+  return i;
+}
+
+}  // namespace hydrofrac::solid
