@@ -7,6 +7,7 @@ add_library(hydrofrac_solid
   src/elastic_material.cpp
   src/fracture_properties.cpp
   src/interface_element.cpp
+  src/linear_static_solve.cpp
   src/mesh.cpp
   src/ppr_law.cpp
   src/solid_model.cpp

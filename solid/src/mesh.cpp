@@ -50,10 +50,23 @@ Mesh structured_rectangle(double x0, double y0, double width, double height, int
   if (nx < 1 || ny < 1 || !(width > 0) || !(height > 0))
     throw std::invalid_argument("structured mesh needs nx, ny >= 1 and a positive size, got nx = " +
                                 std::to_string(nx) + ", ny = " + std::to_string(ny));
+  std::vector<double> xs(nx + 1), ys(ny + 1);
+  for (int i = 0; i <= nx; ++i) xs[i] = x0 + width * i / nx;
+  for (int j = 0; j <= ny; ++j) ys[j] = y0 + height * j / ny;
+  return structured_grid(xs, ys);
+}
+
+Mesh structured_grid(const std::vector<double>& xs, const std::vector<double>& ys) {
+  const int nx = static_cast<int>(xs.size()) - 1, ny = static_cast<int>(ys.size()) - 1;
+  if (nx < 1 || ny < 1) throw std::invalid_argument("structured grid needs at least two coordinates per direction");
+  for (int i = 0; i < nx; ++i)
+    if (!(xs[i + 1] > xs[i])) throw std::invalid_argument("structured grid x coordinates must increase");
+  for (int j = 0; j < ny; ++j)
+    if (!(ys[j + 1] > ys[j])) throw std::invalid_argument("structured grid y coordinates must increase");
   Mesh m;
   m.nodes.reserve(static_cast<std::size_t>(nx + 1) * (ny + 1));
   for (int j = 0; j <= ny; ++j)
-    for (int i = 0; i <= nx; ++i) m.nodes.emplace_back(x0 + width * i / nx, y0 + height * j / ny);
+    for (int i = 0; i <= nx; ++i) m.nodes.emplace_back(xs[i], ys[j]);
   auto id = [nx](int i, int j) { return j * (nx + 1) + i; };
   for (int j = 0; j < ny; ++j) {
     for (int i = 0; i < nx; ++i) {
@@ -69,6 +82,29 @@ Mesh structured_rectangle(double x0, double y0, double width, double height, int
   }
   m.material.assign(m.triangles.size(), 0);
   return m;
+}
+
+std::vector<double> graded_coordinates(double lo, double hi, double fine_lo, double fine_hi, double h, double growth) {
+  if (!(lo <= fine_lo && fine_lo < fine_hi && fine_hi <= hi && h > 0 && growth >= 1))
+    throw std::invalid_argument("graded grid needs lo <= fine_lo < fine_hi <= hi, h > 0 and growth >= 1");
+  const int n = static_cast<int>(std::round((fine_hi - fine_lo) / h));
+  std::vector<double> fine;
+  for (int i = 0; i <= n; ++i) fine.push_back(fine_lo + (fine_hi - fine_lo) * i / n);
+  std::vector<double> left, right;
+  for (double x = fine_lo, d = h * growth; x > lo;) {
+    x = (x - d - lo < 0.5 * d) ? lo : x - d;  // do not leave a sliver at the edge
+    left.push_back(x);
+    d *= growth;
+  }
+  for (double x = fine_hi, d = h * growth; x < hi;) {
+    x = (hi - x - d < 0.5 * d) ? hi : x + d;
+    right.push_back(x);
+    d *= growth;
+  }
+  std::vector<double> out(left.rbegin(), left.rend());
+  out.insert(out.end(), fine.begin(), fine.end());
+  out.insert(out.end(), right.begin(), right.end());
+  return out;
 }
 
 }  // namespace hydrofrac::solid

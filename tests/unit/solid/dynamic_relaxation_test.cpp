@@ -1,6 +1,7 @@
 // Dynamic relaxation: its equilibrium equals a direct sparse solve of the same linear system,
 // both damping modes converge, and a step above the stable one is refused with both numbers.
 #include "hydrofrac/solid/dynamic_relaxation.hpp"
+#include "hydrofrac/solid/linear_static_solve.hpp"
 
 #include <gtest/gtest.h>
 
@@ -34,32 +35,11 @@ std::unique_ptr<SolidModel> loaded_plate(int nx, int ny) {
   return model;
 }
 
-Eigen::VectorXd direct_solution(const SolidModel& model) {
-  const int n = model.dofs();
-  std::vector<int> free, map(n, -1);
-  for (int d = 0; d < n; ++d)
-    if (!model.fixed[d]) map[d] = static_cast<int>(free.size()), free.push_back(d);
-  const Eigen::SparseMatrix<double> K = model.stiffness_matrix();
-  std::vector<Eigen::Triplet<double>> kff;
-  for (int col = 0; col < K.outerSize(); ++col)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it)
-      if (map[it.row()] >= 0 && map[col] >= 0) kff.emplace_back(map[it.row()], map[col], it.value());
-  Eigen::SparseMatrix<double> Kff(free.size(), free.size());
-  Kff.setFromTriplets(kff.begin(), kff.end());
-  Eigen::VectorXd f(free.size());
-  for (std::size_t k = 0; k < free.size(); ++k) f[k] = model.f_ext[free[k]];
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(Kff);
-  const Eigen::VectorXd uf = ldlt.solve(f);
-  Eigen::VectorXd u = Eigen::VectorXd::Zero(n);
-  for (std::size_t k = 0; k < free.size(); ++k) u[free[k]] = uf[k];
-  return u;
-}
-
 class DrAgainstDirect : public ::testing::TestWithParam<Damping> {};
 
 TEST_P(DrAgainstDirect, EquilibriumMatchesTheSparseSolveWithinTheTolerance) {
   auto model = loaded_plate(16, 8);
-  const Eigen::VectorXd exact = direct_solution(*model);
+  const Eigen::VectorXd exact = solve_linear_static(*model);
   RelaxationSettings s;
   s.damping = GetParam();
   s.tolerance = 1e-7;

@@ -34,4 +34,12 @@ struct Mesh {
 // y = y0 + k height / ny is representable.
 Mesh structured_rectangle(double x0, double y0, double width, double height, int nx, int ny);
 
+// The same pattern on a tensor grid with the given (increasing) coordinates.
+Mesh structured_grid(const std::vector<double>& xs, const std::vector<double>& ys);
+
+// Coordinates from lo to hi with spacing h inside [fine_lo, fine_hi], growing by `growth` per
+// cell outside it (a graded grid: fine where the crack is, coarse far away). Includes 0 when
+// fine_lo < 0 < fine_hi and (fine_hi - fine_lo) / h is an integer multiple of 2.
+std::vector<double> graded_coordinates(double lo, double hi, double fine_lo, double fine_hi, double h, double growth);
+
 }  // namespace hydrofrac::solid
