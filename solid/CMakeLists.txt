@@ -6,6 +6,7 @@ add_library(hydrofrac_solid
   src/dynamic_relaxation.cpp
   src/elastic_material.cpp
   src/fracture_properties.cpp
+  src/insertion.cpp
   src/interface_element.cpp
   src/linear_static_solve.cpp
   src/mesh.cpp

@@ -1,0 +1,146 @@
+// Insertion: a bar in tension cracks when the facet stress reaches sigma_max, and on the
+// weakened facets when some are weaker; a block in shear cracks on tau_max; the inserted
+// cracks then open and soften.
+#include "hydrofrac/solid/insertion.hpp"
+
+#include <gtest/gtest.h>
+
+#include "solid_fixtures.hpp"
+
+namespace hydrofrac::solid {
+namespace {
+
+constexpr double kL = 0.4, kH = 0.1;  // bar, m
+constexpr int kNx = 16, kNy = 4;
+
+// Bar clamped in x on the left (and in y at one node), stretched on the right by `strain`.
+// Facet set 0 = rock, 1 = weakened (vertical facets at x = L/2 when `weak_line`).
+std::unique_ptr<SolidModel> bar(double sigma_weak_fraction, bool weak_line, double phi_weak = 20) {
+  Mesh mesh = structured_rectangle(0, 0, kL, kH, kNx, kNy);
+  Topology probe(mesh);
+  std::vector<int> sets(probe.facet_count(), 0);
+  if (weak_line)
+    for (int f = 0; f < probe.facet_count(); ++f) {
+      const auto o = probe.facets()[f].origin_nodes;
+      if (std::abs(mesh.nodes[o[0]].x() - kL / 2) < 1e-12 && std::abs(mesh.nodes[o[1]].x() - kL / 2) < 1e-12) sets[f] = 1;
+    }
+  FractureProperties weak = testing::strong();
+  weak.sigma_max_pa *= sigma_weak_fraction;
+  weak.tau_max_pa *= sigma_weak_fraction;
+  weak.phi_n_j_per_m2 = weak.phi_t_j_per_m2 = phi_weak;
+  auto model = std::make_unique<SolidModel>(std::move(mesh), std::vector<ElasticMaterial>{testing::rock()},
+                                            std::vector<FractureProperties>{testing::strong(), weak}, sets,
+                                            SolidSettings{PlaneModel::Stress, 0});
+  for (int n = 0; n < model->mesh().node_count(); ++n) {
+    const Vec2& p = model->mesh().nodes[n];
+    if (p.x() < 1e-12) model->fix(n, 0);
+    if (p.x() > kL - 1e-12) model->fix(n, 0);
+    if (p.x() < 1e-12 && p.y() < 1e-12) model->fix(n, 1);
+  }
+  return model;
+}
+
+void stretch(SolidModel& m, double strain) {
+  for (int n = 0; n < m.mesh().node_count(); ++n)
+    if (m.mesh().nodes[n].x() > kL - 1e-12) m.u[2 * n] = strain * kL;
+}
+
+// Uniaxial stress in a plane-stress bar: sigma_xx = E strain.
+double strain_for(double stress_pa) { return stress_pa / testing::rock().youngs_modulus_pa; }
+
+TEST(Insertion, BarCracksWhenTheFacetStressReachesTheStrength) {
+  auto model = bar(1.0, false);
+  RelaxationSettings s;
+  s.tolerance = 1e-8;
+  DynamicRelaxation dr(*model, s);
+  stretch(*model, strain_for(0.99 * testing::strong().sigma_max_pa));
+  EXPECT_EQ(insert_and_relax(*model, dr).inserted, 0) << "inserted below the strength";
+  stretch(*model, strain_for(1.01 * testing::strong().sigma_max_pa));
+  const InsertRelaxResult r = insert_and_relax(*model, dr);
+  ASSERT_GT(r.inserted, 0);
+  // Every inserted facet is vertical (normal along the load), and it was inserted at the first
+  // load step above sigma_max.
+  for (int f : r.facets) {
+    const auto o = model->topology().facets()[f].origin_nodes;
+    EXPECT_NEAR(model->mesh().nodes[o[0]].x(), model->mesh().nodes[o[1]].x(), 1e-12) << "facet " << f;
+  }
+}
+
+TEST(Insertion, WeakenedFacetsCrackFirstAndOnlyThey) {
+  // A ductile weak line (phi 200 N/m, final width 0.5 mm) so that the cut bar softens stably:
+  // with phi 20 the final width (0.05 mm) is below the bar's elastic stretch at the strength
+  // (0.064 mm) and the response snaps back, which no displacement control can follow.
+  auto model = bar(0.8, true, 200);
+  RelaxationSettings s;
+  s.tolerance = 1e-8;
+  DynamicRelaxation dr(*model, s);
+  stretch(*model, strain_for(0.79 * testing::strong().sigma_max_pa));
+  EXPECT_EQ(insert_and_relax(*model, dr).inserted, 0);
+  stretch(*model, strain_for(0.82 * testing::strong().sigma_max_pa));
+  const InsertRelaxResult r = insert_and_relax(*model, dr);
+  EXPECT_EQ(r.inserted, kNy) << "the whole weak line, nothing else";
+  for (int f : r.facets) EXPECT_EQ(model->facet_properties(f), 1);
+  // Once the line is cracked from edge to edge the bar is cut: its nodes were duplicated and
+  // the cohesive elements carry the load, softening as the bar is stretched further.
+  EXPECT_EQ(model->mesh().node_count(), (kNx + 1) * (kNy + 1) + (kNy + 1));
+
+  // Pull the right end further: the bulk unloads and the cut opens by about the extra
+  // displacement. Linear softening (alpha = 2): at half the final width the cohesive traction,
+  // hence the mean stress carried by the bar, is half the weak strength; past the final width
+  // the bar carries nothing.
+  const double sigma_weak = 0.8 * testing::strong().sigma_max_pa;
+  const double dn = 2 * 200.0 / sigma_weak;
+  auto carried_stress = [&](double opening) {
+    // Total right-end displacement = elastic stretch at the carried stress + opening; iterate
+    // the split once with the elastic part at the expected stress.
+    for (int n = 0; n < model->mesh().node_count(); ++n)
+      if (model->mesh().nodes[n].x() > kL - 1e-12) model->u[2 * n] = opening + strain_for(sigma_weak * (1 - opening / dn)) * kL;
+    dr.run_until_converged(400000);
+    Forces f;
+    model->evaluate(model->u, f);
+    double reaction = 0;
+    for (int n = 0; n < model->mesh().node_count(); ++n)
+      if (model->mesh().nodes[n].x() > kL - 1e-12) reaction += f.internal[2 * n];
+    return reaction / kH;
+  };
+  EXPECT_NEAR(carried_stress(0.5 * dn), 0.5 * sigma_weak, 0.02 * sigma_weak);
+  EXPECT_NEAR(carried_stress(1.2 * dn), 0.0, 1e-3 * sigma_weak);
+}
+
+TEST(Insertion, BlockInShearCracksOnTauMax) {
+  Mesh mesh = structured_rectangle(0, 0, 0.1, 0.1, 6, 6);
+  Topology probe(mesh);
+  FractureProperties p = testing::strong();
+  p.tau_max_pa = 0.4 * p.sigma_max_pa;  // shear-weak: tau_max is reached first
+  auto model = std::make_unique<SolidModel>(std::move(mesh), std::vector<ElasticMaterial>{testing::rock()},
+                                            std::vector<FractureProperties>{p}, std::vector<int>(probe.facet_count(), 0));
+  // Simple shear u_x = gamma y on every boundary node, so the field is uniform: tau_xy = G gamma.
+  const double G = testing::rock().youngs_modulus_pa / (2 * (1 + testing::rock().poisson_ratio));
+  auto load = [&](double tau) {
+    for (int n = 0; n < model->mesh().node_count(); ++n) {
+      const Vec2& x = model->mesh().nodes[n];
+      if (x.x() < 1e-12 || x.x() > 0.1 - 1e-12 || x.y() < 1e-12 || x.y() > 0.1 - 1e-12) {
+        model->fix(n, 0);
+        model->fix(n, 1);
+        model->u[2 * n] = tau / G * x.y();
+        model->u[2 * n + 1] = 0;
+      }
+    }
+  };
+  RelaxationSettings s;
+  s.tolerance = 1e-8;
+  DynamicRelaxation dr(*model, s);
+  load(0.98 * p.tau_max_pa);
+  EXPECT_EQ(insert_and_relax(*model, dr).inserted, 0);
+  load(1.01 * p.tau_max_pa);
+  const auto candidates = facets_at_strength(*model);
+  ASSERT_FALSE(candidates.empty());
+  for (const FacetCandidate& c : candidates) {
+    EXPECT_GE(std::abs(c.shear_pa), p.tau_max_pa) << "facet " << c.facet;
+    EXPECT_LT(c.normal_pa, p.sigma_max_pa) << "facet " << c.facet;
+  }
+  EXPECT_GT(insert_and_relax(*model, dr).inserted, 0);
+}
+
+}  // namespace
+}  // namespace hydrofrac::solid
