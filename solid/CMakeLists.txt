@@ -5,7 +5,9 @@
 add_library(hydrofrac_solid
   src/dynamic_relaxation.cpp
   src/elastic_material.cpp
+  src/facet_properties.cpp
   src/fracture_properties.cpp
+  src/image_materials.cpp
   src/insertion.cpp
   src/interface_element.cpp
   src/linear_static_solve.cpp
