@@ -31,6 +31,9 @@ find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Gmsh ships no CMake package on Debian: find its C++ API by hand (package libgmsh-dev).
+find_library(GMSH_LIBRARY gmsh REQUIRED)
+find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
 add_subdirectory(messages)   # protocol schemas, codec, transport, participant runtime
 add_subdirectory(solid)      # solid participants

@@ -7,6 +7,7 @@ add_library(hydrofrac_solid
   src/elastic_material.cpp
   src/facet_properties.cpp
   src/fracture_properties.cpp
+  src/gmsh_mesh.cpp
   src/image_materials.cpp
   src/insertion.cpp
   src/interface_element.cpp
@@ -17,7 +18,7 @@ add_library(hydrofrac_solid
   src/t3_element.cpp
   src/topology.cpp)
 target_include_directories(hydrofrac_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hydrofrac_solid PUBLIC Eigen3::Eigen)
+target_link_libraries(hydrofrac_solid PUBLIC Eigen3::Eigen PRIVATE ${GMSH_LIBRARY})
 
 add_library(hydrofrac_reference_solid reference/compliant_slot.cpp)
 target_include_directories(hydrofrac_reference_solid PUBLIC ${PROJECT_SOURCE_DIR})

@@ -25,7 +25,8 @@ add_executable(hydrofrac_unit_tests
   unit/solid/topology_test.cpp
   unit/solid/sneddon_test.cpp
   unit/solid/insertion_test.cpp
-  unit/solid/heterogeneity_test.cpp)
+  unit/solid/heterogeneity_test.cpp
+  unit/solid/gmsh_mesh_test.cpp)
 target_link_libraries(hydrofrac_unit_tests PRIVATE
   hydrofrac_coupler hydrofrac_solid hydrofrac_reference_solid hydrofrac_reference_fluid hydrofrac_test_support GTest::gtest_main)
 gtest_discover_tests(hydrofrac_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
