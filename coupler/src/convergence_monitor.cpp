@@ -24,7 +24,9 @@ void ConvergenceMonitor::check(const ParticipantReport& report, const Window& wi
   msg << who << " residual " << d.residual << " > coupling.residual_tolerance " << settings_.residual_tolerance << at
       << " after " << d.substeps << " sub-steps";
   if (settings_.on_unconverged == OnUnconverged::Error)
-    throw ConvergenceError(msg.str() + "; raise coupling.substeps or set coupling.until_converged = true");
+    throw ConvergenceError(msg.str() + (settings_.until_converged
+                                            ? "; raise coupling.max_substeps or relax coupling.residual_tolerance"
+                                            : "; raise coupling.substeps or set coupling.until_converged = true"));
   if (unconverged_ <= 3)
     std::fprintf(stderr, "[coupler] warning: %s%s\n", msg.str().c_str(),
                  unconverged_ == 3 ? " (further warnings suppressed; the count is in the result file)" : "");

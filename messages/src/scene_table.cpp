@@ -130,6 +130,44 @@ bool SceneTable::boolean_or(std::string_view key, bool fallback) const {
   return node->as_boolean()->get();
 }
 
+std::vector<double> SceneTable::numbers(std::string_view key, std::size_t size) const {
+  const toml::node* node = find(key);
+  const std::string expected = size ? "an array of " + std::to_string(size) + " numbers" : "an array of numbers";
+  if (!node) fail(key, "is missing (expected " + expected + ")");
+  const toml::array* array = node->as_array();
+  if (!array) fail(key, "must be " + expected + ", got " + type_name(*node));
+  if (size && array->size() != size) fail(key, "must be " + expected + ", got " + std::to_string(array->size()));
+  std::vector<double> out;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& item = *array->get(i);
+    if (const auto* f = item.as_floating_point()) out.push_back(f->get());
+    else if (const auto* n = item.as_integer()) out.push_back(static_cast<double>(n->get()));
+    else fail(key, "must be " + expected + ", but element " + std::to_string(i) + " is " + type_name(item));
+    if (!std::isfinite(out.back())) fail(key, "element " + std::to_string(i) + " is not finite");
+  }
+  return out;
+}
+
+std::vector<SceneTable> SceneTable::tables(std::string_view key) const {
+  const toml::node* node = find(key);
+  if (!node) return {};
+  const toml::array* array = node->as_array();
+  if (!array) fail(key, "must be an array of tables ([[" + full_key(key) + "]]), got " + type_name(*node));
+  std::vector<SceneTable> out;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::table* t = array->get(i)->as_table();
+    if (!t) fail(key, "element " + std::to_string(i) + " must be a table, got " + type_name(*array->get(i)));
+    out.push_back(SceneTable(*t, source_, full_key(key) + "[" + std::to_string(i) + "]"));
+  }
+  return out;
+}
+
+std::vector<std::string> SceneTable::keys() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : table_) out.emplace_back(k.str());
+  return out;
+}
+
 SceneTable SceneTable::section(std::string_view key) const {
   const toml::node* node = find(key);
   if (!node) fail(key, "is missing (expected a table [" + full_key(key) + "])");

@@ -36,17 +36,19 @@ double DynamicRelaxation::estimate_damping(const Forces& f) const {
   return std::min(2.0 * std::sqrt(num / den), 1.9 / dt_);
 }
 
-RelaxationResult DynamicRelaxation::run(std::uint64_t steps) { return iterate(steps, false); }
+RelaxationResult DynamicRelaxation::run(std::uint64_t steps) { return iterate(steps, false, settings_.tolerance); }
 
-RelaxationResult DynamicRelaxation::run_until_converged(std::uint64_t max_steps) { return iterate(max_steps, true); }
+RelaxationResult DynamicRelaxation::run_until_converged(std::uint64_t max_steps, double tolerance) {
+  return iterate(max_steps, true, tolerance > 0 ? tolerance : settings_.tolerance);
+}
 
-RelaxationResult DynamicRelaxation::iterate(std::uint64_t max_steps, bool stop_at_tolerance) {
+RelaxationResult DynamicRelaxation::iterate(std::uint64_t max_steps, bool stop_at_tolerance, double tolerance) {
   RelaxationResult result;
   const double h = dt_;
   const Eigen::VectorXd& m = model_.mass();
   model_.evaluate(model_.u, forces_);
   for (std::uint64_t it = 0; it < max_steps; ++it) {
-    if (stop_at_tolerance && forces_.relative_residual() <= settings_.tolerance) break;
+    if (stop_at_tolerance && forces_.relative_residual() <= tolerance) break;
     if (settings_.damping == Damping::Adaptive || damping_ <= 0) {
       const double c = estimate_damping(forces_);
       if (settings_.damping == Damping::Adaptive || it >= 10) damping_ = c;  // fixed: estimate once
@@ -69,7 +71,7 @@ RelaxationResult DynamicRelaxation::iterate(std::uint64_t max_steps, bool stop_a
     throw std::runtime_error("dynamic relaxation diverged (residual " + std::to_string(result.residual) + ") after " +
                              std::to_string(result.iterations) + " iterations at step " + std::to_string(h) +
                              " s: reduce the step below the stable one or check the loads");
-  result.converged = result.residual <= settings_.tolerance;
+  result.converged = result.residual <= tolerance;
   result.damping_per_s = damping_;
   return result;
 }

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -47,6 +48,13 @@ class SceneTable {
   std::string string(std::string_view key) const;
   std::string string_or(std::string_view key, std::string fallback) const;
   bool boolean_or(std::string_view key, bool fallback) const;
+
+  // An array of numbers, e.g. from = [0.0, 1.5]; `size` > 0 requires exactly that many.
+  std::vector<double> numbers(std::string_view key, std::size_t size = 0) const;
+  // An array of tables ([[key]] in the file), possibly empty when the key is absent.
+  std::vector<SceneTable> tables(std::string_view key) const;
+  // Keys of this table, in file order.
+  std::vector<std::string> keys() const;
 
   SceneTable section(std::string_view key) const;
   std::optional<SceneTable> optional_section(std::string_view key) const;

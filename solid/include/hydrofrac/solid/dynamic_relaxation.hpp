@@ -39,15 +39,15 @@ class DynamicRelaxation {
 
   // Exactly `steps` iterations (the coupled schedule's n_sc), then the residual.
   RelaxationResult run(std::uint64_t steps);
-  // Until the residual is at most the tolerance, at most `max_steps`.
-  RelaxationResult run_until_converged(std::uint64_t max_steps);
+  // Until the residual is at most `tolerance` (default: the settings'), at most `max_steps`.
+  RelaxationResult run_until_converged(std::uint64_t max_steps, double tolerance = -1);
 
   double time_step() const { return dt_; }
   // The model's topology or masses changed (insertion): re-check the step, keep velocities.
   void model_changed();
 
  private:
-  RelaxationResult iterate(std::uint64_t max_steps, bool stop_at_tolerance);
+  RelaxationResult iterate(std::uint64_t max_steps, bool stop_at_tolerance, double tolerance);
   double estimate_damping(const Forces& f) const;
 
   SolidModel& model_;

@@ -1,0 +1,56 @@
+#pragma once
+// The solid as a protocol participant (process hydrofrac-solid): builds the model from its
+// scene section, and per Advance applies the fluid's wall pressures (or, with no fluid, the
+// prescribed crack pressure), runs n_sc dynamic-relaxation sub-steps per fluid step with those
+// loads held fixed (eq. 27) — or until converged —, inserts interface elements where facets
+// reach their strength, and publishes the wall mesh of the crack connected to the notch.
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "hydrofrac/messages/solver.hpp"
+#include "hydrofrac/solid/solid_scene.hpp"
+
+namespace hydrofrac::solid {
+
+class SolidParticipant final : public protocol::Solver {
+ public:
+  protocol::Role role() const override { return protocol::Role::Solid; }
+  std::vector<std::string> capabilities() const override { return {"checkpoint", "until-converged"}; }
+
+  protocol::Ack configure(const protocol::Configure& request) override;
+  protocol::AdvanceResult advance(const protocol::Advance& request) override;
+  void checkpoint(std::uint32_t id) override;
+  void restore(std::uint32_t id) override;
+
+  const SolidModel& model() const { return *built_.model; }
+  // Interfaces of the crack connected to the notch (the fluid's region), in id order.
+  std::vector<int> connected_interfaces() const;
+
+ private:
+  struct Saved {
+    std::vector<int> inserted;  // facets, in insertion order (after the notches)
+    Eigen::VectorXd u, v;
+    std::vector<std::array<CohesiveHistory, kInterfacePoints>> history;
+    std::vector<double> pressure;
+    std::vector<std::pair<int, int>> published;
+  };
+
+  void rebuild();
+  void apply_pressures(const protocol::Advance& request);
+  protocol::WallMesh wall_mesh();
+  protocol::Diagnostics diagnostics(double residual, std::uint32_t substeps, int inserted, double pressure) const;
+  double dr_step(double dt_s, std::uint32_t substeps) const;
+
+  SolidScene scene_;
+  BuiltModel built_;
+  std::unique_ptr<DynamicRelaxation> dr_;
+  std::vector<int> inserted_;
+  std::vector<std::pair<int, int>> published_;  // (interface, side) of each published segment
+  std::uint64_t published_version_ = 0;
+  double dt_s_ = 0;
+  std::uint32_t substeps_ = 1;
+  std::map<std::uint32_t, Saved> checkpoints_;
+};
+
+}  // namespace hydrofrac::solid

@@ -1,0 +1,52 @@
+#pragma once
+// The [solid] section of a scene, read and checked into everything needed to build the model:
+// mesh (structured, Gmsh-generated or from a file), materials (optionally from an image),
+// fracture property sets and which facets get them, notches (pre-inserted open cracks),
+// supports, relaxation and insertion controls, and the prescribed crack pressure used when
+// no fluid participant runs. Every error names the key (protocol::SceneError).
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hydrofrac/messages/scene_table.hpp"
+#include "hydrofrac/solid/dynamic_relaxation.hpp"
+#include "hydrofrac/solid/facet_properties.hpp"
+#include "hydrofrac/solid/gmsh_mesh.hpp"
+#include "hydrofrac/solid/insertion.hpp"
+#include "hydrofrac/solid/solid_model.hpp"
+
+namespace hydrofrac::solid {
+
+struct Support {
+  enum class Edge { Left, Right, Bottom, Top, Outer } edge = Edge::Outer;
+  bool x = true, y = true;
+};
+
+struct SolidScene {
+  Mesh mesh;
+  std::vector<ElasticMaterial> materials;
+  std::vector<std::string> material_names;
+  std::vector<FractureProperties> fracture;
+  std::vector<std::string> fracture_names;
+  FacetPropertyRules facet_rules;
+  SolidSettings settings;
+  std::vector<Segment> notches;
+  Vec2 injection_point{0, 0};
+  std::vector<Support> supports;
+  RelaxationSettings relaxation;
+  bool insertion_enabled = true;
+  InsertionSettings insertion;
+  double initial_pressure_pa = 0;     // crack pressure when no fluid loads arrive ...
+  double pressure_rate_pa_per_s = 0;  // ... rising at this rate
+};
+
+SolidScene read_solid_scene(const protocol::SceneTable& section);
+
+// Builds the model: facet properties, notches inserted as open cracks, supports.
+struct BuiltModel {
+  std::unique_ptr<SolidModel> model;
+  std::vector<int> notch_interfaces;
+};
+BuiltModel build_model(const SolidScene& scene);
+
+}  // namespace hydrofrac::solid

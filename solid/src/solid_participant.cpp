@@ -1,0 +1,238 @@
+#include "hydrofrac/solid/solid_participant.hpp"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "hydrofrac/messages/wall_geometry.hpp"
+
+namespace hydrofrac::solid {
+
+namespace {
+constexpr double kHugeResidual = 1e300;
+}
+
+void SolidParticipant::rebuild() {
+  built_ = build_model(scene_);
+  inserted_.clear();
+  published_.clear();
+}
+
+double SolidParticipant::dr_step(double dt_s, std::uint32_t substeps) const {
+  // eq. 27: n_sc = dt / dt_dr, so the DR step is the fluid step over the sub-step count.
+  return dt_s / std::max<std::uint32_t>(substeps, 1);
+}
+
+protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
+  const auto section = protocol::SceneTable::parse(request.scene, "the scene (section sent in Configure)", "solid");
+  scene_ = read_solid_scene(section);
+  rebuild();
+  dt_s_ = request.dt_s;
+  substeps_ = request.substeps;
+  RelaxationSettings rs = scene_.relaxation;
+  rs.dt_s = dr_step(dt_s_, substeps_);
+  const double stable = built_.model->stable_time_step();
+  if (rs.dt_s > stable) {
+    std::ostringstream os;
+    os << "the DR step dt / n_sc = " << dt_s_ << " s / " << substeps_ << " = " << rs.dt_s
+       << " s is above the stable step " << stable << " s of this mesh; raise coupling.substeps to at least "
+       << static_cast<long long>(std::ceil(dt_s_ / stable)) << " or lower run.dt_s";
+    throw std::invalid_argument(os.str());
+  }
+  dr_ = std::make_unique<DynamicRelaxation>(*built_.model, rs);
+  protocol::Ack ack;
+  ack.output.wall_mesh = wall_mesh();
+  ack.diagnostics = diagnostics(0.0, 0, 0, 0.0);
+  return ack;
+}
+
+std::vector<int> SolidParticipant::connected_interfaces() const {
+  const SolidModel& m = *built_.model;
+  const auto& topo = m.topology();
+  // Breadth-first over interface elements sharing an end node (input numbering).
+  std::map<int, std::vector<int>> by_node;
+  for (int i = 0; i < static_cast<int>(m.interfaces().size()); ++i)
+    for (int n : topo.facets()[m.interfaces()[i].facet].origin_nodes) by_node[n].push_back(i);
+  std::set<int> seen(built_.notch_interfaces.begin(), built_.notch_interfaces.end());
+  std::vector<int> queue(seen.begin(), seen.end());
+  while (!queue.empty()) {
+    const int i = queue.back();
+    queue.pop_back();
+    for (int n : topo.facets()[m.interfaces()[i].facet].origin_nodes)
+      for (int j : by_node[n])
+        if (seen.insert(j).second) queue.push_back(j);
+  }
+  return {seen.begin(), seen.end()};
+}
+
+void SolidParticipant::apply_pressures(const protocol::Advance& request) {
+  SolidModel& m = *built_.model;
+  for (InterfaceElement& ie : m.interfaces()) ie.pressure_pa = 0;
+  if (request.input.wall_loads) {
+    const protocol::WallLoads& loads = *request.input.wall_loads;
+    if (loads.topology_version != published_version_ && loads.segments.size() != published_.size())
+      throw std::runtime_error("solid: wall loads for topology version " + std::to_string(loads.topology_version) +
+                               " do not match the last published wall mesh (version " +
+                               std::to_string(published_version_) + ", " + std::to_string(published_.size()) +
+                               " segments)");
+    // The loads follow the segment order of the wall mesh the fluid saw; interface ids are
+    // stable, so new interfaces simply carry no pressure until the fluid has seen them.
+    std::vector<double> sum(m.interfaces().size(), 0.0);
+    std::vector<int> count(m.interfaces().size(), 0);
+    for (std::size_t s = 0; s < loads.segments.size() && s < published_.size(); ++s) {
+      if (!loads.segments[s].wetted) continue;
+      sum[published_[s].first] += loads.segments[s].pressure_pa;
+      ++count[published_[s].first];
+    }
+    for (std::size_t i = 0; i < sum.size(); ++i)
+      if (count[i]) m.interfaces()[i].pressure_pa = sum[i] / count[i];
+    return;
+  }
+  const double p = scene_.initial_pressure_pa + scene_.pressure_rate_pa_per_s * request.t_start_s;
+  for (int i : connected_interfaces()) m.interfaces()[i].pressure_pa = p;
+}
+
+protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& request) {
+  SolidModel& m = *built_.model;
+  if (request.dt_s != dt_s_ || request.substeps != substeps_) {
+    // A scheme may change the window; the DR step must stay stable.
+    RelaxationSettings rs = scene_.relaxation;
+    rs.dt_s = dr_step(request.dt_s, request.substeps);
+    dr_ = std::make_unique<DynamicRelaxation>(m, rs);
+    dt_s_ = request.dt_s;
+    substeps_ = request.substeps;
+  }
+  apply_pressures(request);
+  const std::uint64_t fixed_steps = static_cast<std::uint64_t>(request.n_steps) * request.substeps;
+  RelaxationResult r;
+  int inserted = 0;
+  if (request.until_converged) {
+    r = dr_->run(fixed_steps);
+    if (r.residual > request.tolerance && request.max_substeps > fixed_steps) {
+      const RelaxationResult more = dr_->run_until_converged(request.max_substeps - fixed_steps, request.tolerance);
+      r.iterations += more.iterations;
+      r.residual = more.residual;
+    }
+  } else {
+    r = dr_->run(fixed_steps);
+  }
+  m.commit();
+  if (scene_.insertion_enabled) {
+    // One insertion pass per window: the facets at the largest ratio above strength; the next
+    // window's sub-steps relax them (the schedule's form of the insert-relax loop).
+    const std::vector<FacetCandidate> over = facets_at_strength(m);
+    if (!over.empty()) {
+      const double cut = over.front().ratio * (1.0 - scene_.insertion.simultaneous);
+      for (const FacetCandidate& c : over) {
+        if (c.ratio < cut) break;
+        m.insert_interface(c.facet);
+        inserted_.push_back(c.facet);
+        ++inserted;
+      }
+      dr_->model_changed();
+    }
+  }
+  double pressure = 0;
+  int loaded = 0;
+  for (const InterfaceElement& ie : m.interfaces())
+    if (ie.pressure_pa > 0) pressure += ie.pressure_pa, ++loaded;
+  protocol::AdvanceResult result;
+  result.t_end_s = request.t_start_s + request.dt_s * request.n_steps;
+  result.output.wall_mesh = wall_mesh();
+  result.diagnostics = diagnostics(r.residual, static_cast<std::uint32_t>(r.iterations), inserted,
+                                   loaded ? pressure / loaded : 0.0);
+  result.diagnostics.converged = r.residual <= request.tolerance;
+  return result;
+}
+
+protocol::WallMesh SolidParticipant::wall_mesh() {
+  const SolidModel& m = *built_.model;
+  protocol::WallMesh mesh;
+  mesh.topology_version = m.topology_version();
+  published_.clear();
+  std::map<int, std::uint32_t> node_index;
+  auto node = [&](int n) {
+    if (node_index.emplace(n, 0).second) {
+      const Vec2 x = m.mesh().nodes[n] + Vec2(m.u[2 * n], m.u[2 * n + 1]);
+      mesh.nodes.push_back({static_cast<std::uint32_t>(n), x.x(), x.y(), m.v[2 * n], m.v[2 * n + 1]});
+    }
+    return static_cast<std::uint32_t>(n);
+  };
+  for (int i : connected_interfaces()) {
+    const InterfaceNodes n = m.interface_nodes(i);
+    // Fluid on the left of n1 -> n2: face 0's triangle lies left of a -> b, so face 0 runs
+    // b -> a; face 1's triangle lies right of a -> b, so face 1 runs a -> b.
+    mesh.segments.push_back({node(n.face0[1]), node(n.face0[0]), static_cast<std::uint32_t>(i), 0});
+    published_.emplace_back(i, 0);
+    mesh.segments.push_back({node(n.face1[0]), node(n.face1[1]), static_cast<std::uint32_t>(i), 1});
+    published_.emplace_back(i, 1);
+  }
+  mesh.injection_points.push_back({scene_.injection_point.x(), scene_.injection_point.y()});
+  published_version_ = mesh.topology_version;
+  return mesh;
+}
+
+protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32_t substeps, int inserted,
+                                                    double pressure) const {
+  const SolidModel& m = *built_.model;
+  double length = 0, max_opening = 0, wellbore = 0, nearest = INFINITY;
+  for (int i : connected_interfaces()) {
+    const InterfaceElement& ie = m.interfaces()[i];
+    const InterfaceNodes n = m.interface_nodes(i);
+    std::array<Vec2, 4> d;
+    const int ids[4] = {n.face0[0], n.face0[1], n.face1[0], n.face1[1]};
+    for (int k = 0; k < 4; ++k) d[k] = Vec2(m.u[2 * ids[k]], m.u[2 * ids[k] + 1]);
+    const double opening = mid_separation(ie.geometry, d)[0];
+    length += ie.geometry.length_m;
+    max_opening = std::max(max_opening, opening);
+    const Vec2 mid = 0.5 * (m.mesh().nodes[n.face0[0]] + m.mesh().nodes[n.face0[1]]);
+    const double dist = (mid - scene_.injection_point).norm();
+    if (dist < nearest) nearest = dist, wellbore = opening;
+  }
+  protocol::Diagnostics d;
+  d.residual = std::isfinite(residual) ? residual : kHugeResidual;
+  d.substeps = substeps;
+  d.scalars = {{"crack_length_m", length},
+               {"max_opening_m", max_opening},
+               {"wellbore_opening_m", wellbore},
+               {"crack_pressure_pa", pressure},
+               {"interfaces", static_cast<double>(m.interfaces().size())},
+               {"inserted", static_cast<double>(inserted)},
+               {"dr_step_s", dr_ ? dr_->time_step() : 0.0}};
+  return d;
+}
+
+void SolidParticipant::checkpoint(std::uint32_t id) {
+  const SolidModel& m = *built_.model;
+  Saved s{inserted_, m.u, m.v, {}, {}, published_};
+  for (const InterfaceElement& ie : m.interfaces()) {
+    s.history.push_back(ie.history);
+    s.pressure.push_back(ie.pressure_pa);
+  }
+  checkpoints_[id] = std::move(s);
+}
+
+void SolidParticipant::restore(std::uint32_t id) {
+  auto it = checkpoints_.find(id);
+  if (it == checkpoints_.end()) throw std::runtime_error("solid: no checkpoint with id " + std::to_string(id));
+  const Saved& s = it->second;
+  // Topology changes are replayed: rebuild from the scene and insert the same facets in order,
+  // which gives the same node and interface numbering.
+  rebuild();
+  SolidModel& m = *built_.model;
+  for (int f : s.inserted) m.insert_interface(f);
+  inserted_ = s.inserted;
+  m.u = s.u;
+  m.v = s.v;
+  for (std::size_t i = 0; i < m.interfaces().size(); ++i) {
+    m.interfaces()[i].history = m.interfaces()[i].trial = s.history[i];
+    m.interfaces()[i].pressure_pa = s.pressure[i];
+  }
+  published_ = s.published;
+  RelaxationSettings rs = scene_.relaxation;
+  rs.dt_s = dr_step(dt_s_, substeps_);
+  dr_ = std::make_unique<DynamicRelaxation>(m, rs);
+}
+
+}  // namespace hydrofrac::solid

@@ -1,0 +1,143 @@
+// The solid participant in-process: a notch under rising prescribed pressure grows along its
+// own line, symmetrically, once the pressure is high enough; wall meshes are closed and
+// oriented; checkpoint/restore returns to the same state through insertions; a DR step above
+// the stable one is refused at Configure with both numbers.
+#include "hydrofrac/solid/solid_participant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "hydrofrac/messages/wall_geometry.hpp"
+
+namespace hydrofrac::solid {
+namespace {
+
+// The [solid] section of configs/notch_growth.toml, read from the file.
+std::string notch_section() {
+  std::ifstream in(std::string(HYDROFRAC_SOURCE_DIR) + "/configs/notch_growth.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto scene = protocol::SceneTable::parse(text.str(), "notch_growth.toml");
+  return scene.section("solid").to_toml();
+}
+
+protocol::Configure configure_request(double dt, std::uint32_t substeps) {
+  return {notch_section(), 0, dt, substeps, 1, 0.1, 5};
+}
+
+double scalar(const protocol::Diagnostics& d, const std::string& name) {
+  for (const auto& s : d.scalars)
+    if (s.name == name) return s.value;
+  throw std::runtime_error("no scalar " + name);
+}
+
+protocol::Advance step(std::uint64_t k, double dt, std::uint32_t substeps) {
+  protocol::Advance a;
+  a.step = k;
+  a.t_start_s = k * dt;
+  a.dt_s = dt;
+  a.n_steps = 1;
+  a.substeps = substeps;
+  a.tolerance = 1.0;
+  return a;
+}
+
+TEST(SolidParticipant, NotchGrowsAlongItsLineSymmetricallyUnderRisingPressure) {
+  SolidParticipant solid;
+  const double dt = 1e-3;
+  const protocol::Ack ack = solid.configure(configure_request(dt, 500));
+  ASSERT_TRUE(ack.output.wall_mesh.has_value());
+  double length = 0, first_growth_pressure = -1;
+  for (std::uint64_t k = 0; k < 60; ++k) {
+    const protocol::AdvanceResult r = solid.advance(step(k, dt, 500));
+    const double l = scalar(r.diagnostics, "crack_length_m");
+    EXPECT_GE(l, length - 1e-12) << "the crack shrank at step " << k;
+    if (l > 0.2 + 1e-9 && first_growth_pressure < 0) first_growth_pressure = scalar(r.diagnostics, "crack_pressure_pa");
+    length = l;
+  }
+  ASSERT_GT(length, 0.25) << "the notch (0.2 m) did not grow";
+  // Growth starts between the cohesive estimate and the LEFM breakdown of 0.8 MPa (the
+  // cohesive length 0.1 m equals the notch half-length, so it starts a little before).
+  EXPECT_GT(first_growth_pressure, 0.4e6);
+  EXPECT_LT(first_growth_pressure, 1.0e6);
+  // Every interface of the connected crack lies on y = 0, and the crack is symmetric in x.
+  const SolidModel& m = solid.model();
+  double left = 0, right = 0;
+  for (int i : solid.connected_interfaces()) {
+    const auto o = m.topology().facets()[m.interfaces()[i].facet].origin_nodes;
+    const Vec2 &p = m.mesh().nodes[o[0]], &q = m.mesh().nodes[o[1]];
+    EXPECT_NEAR(p.y(), 0.0, 1e-12);
+    EXPECT_NEAR(q.y(), 0.0, 1e-12);
+    left = std::min({left, p.x(), q.x()});
+    right = std::max({right, p.x(), q.x()});
+  }
+  EXPECT_NEAR(left, -right, 1e-9);
+}
+
+TEST(SolidParticipant, WallMeshIsClosedAndCounterClockwiseAroundTheCrack) {
+  SolidParticipant solid;
+  solid.configure(configure_request(1e-3, 500));
+  protocol::Advance a = step(0, 1e-3, 500);
+  a.t_start_s = 0.03;  // 0.6 MPa: open, no growth yet
+  const protocol::AdvanceResult r = solid.advance(a);
+  const protocol::WallMesh& w = *r.output.wall_mesh;
+  // Area enclosed by the walls = the opening integrated along the crack (> 0 only if every
+  // segment has the fluid on its left).
+  const double area = protocol::enclosed_area(w);
+  EXPECT_GT(area, 0);
+  const double wellbore = scalar(r.diagnostics, "wellbore_opening_m");
+  // Sneddon-like profile: area = pi/2 w0 a for an ellipse of half-length a = 0.1 m.
+  EXPECT_NEAR(area, M_PI / 2 * wellbore * 0.1, 0.15 * area);
+  // Every node appears in exactly two segments: the wall is a closed loop.
+  std::map<std::uint32_t, int> uses;
+  for (const auto& s : w.segments) ++uses[s.n1], ++uses[s.n2];
+  for (const auto& [n, count] : uses) EXPECT_EQ(count, 2) << "node " << n;
+}
+
+TEST(SolidParticipant, RestoreReplaysInsertionsAndReturnsToTheSavedState) {
+  SolidParticipant solid;
+  const double dt = 1e-3;
+  solid.configure(configure_request(dt, 500));
+  for (std::uint64_t k = 0; k < 46; ++k) solid.advance(step(k, dt, 500));
+  solid.checkpoint(1);
+  const int interfaces = static_cast<int>(solid.model().interfaces().size());
+  const protocol::AdvanceResult reference = solid.advance(step(46, dt, 500));
+  for (std::uint64_t k = 47; k < 52; ++k) solid.advance(step(k, dt, 500));
+  ASSERT_GT(static_cast<int>(solid.model().interfaces().size()), interfaces) << "nothing was inserted to undo";
+  solid.restore(1);
+  EXPECT_EQ(static_cast<int>(solid.model().interfaces().size()), interfaces);
+  const protocol::AdvanceResult again = solid.advance(step(46, dt, 500));
+  EXPECT_EQ(scalar(again.diagnostics, "wellbore_opening_m"), scalar(reference.diagnostics, "wellbore_opening_m"));
+  EXPECT_EQ(scalar(again.diagnostics, "crack_length_m"), scalar(reference.diagnostics, "crack_length_m"));
+  EXPECT_THROW(solid.restore(7), std::runtime_error);
+}
+
+TEST(SolidParticipant, UnstableDrStepIsRefusedWithBothNumbers) {
+  SolidParticipant solid;
+  try {
+    solid.configure(configure_request(1e-3, 5));  // 2e-4 s, far above the stable step
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("0.0002 s is above the stable step"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("raise coupling.substeps to at least"), std::string::npos) << msg;
+  }
+}
+
+TEST(SolidParticipant, SceneErrorsNameTheKey) {
+  SolidParticipant solid;
+  protocol::Configure c = configure_request(1e-3, 500);
+  c.scene += "\n[[fracture]]\nname = \"bad\"\nsigma_max_pa = -1\nphi_n_j_per_m2 = 1\n";
+  try {
+    solid.configure(c);
+    FAIL();
+  } catch (const protocol::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("'solid.fracture[1].sigma_max_pa' = -1"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hydrofrac::solid
