@@ -5,7 +5,7 @@ include(GoogleTest)
 add_library(hydrofrac_test_support
   support/subprocess.cpp
   support/h5_reader.cpp)
-target_include_directories(hydrofrac_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
+target_include_directories(hydrofrac_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/unit/solid ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hydrofrac_test_support PUBLIC ${HDF5_C_LIBRARIES})
 target_compile_definitions(hydrofrac_test_support PUBLIC
   HYDROFRAC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
@@ -19,11 +19,8 @@ add_executable(hydrofrac_unit_tests
   unit/coupler/serial_explicit_scheme_test.cpp
   unit/coupler/convergence_monitor_test.cpp
   unit/coupler/run_file_test.cpp
-  unit/solid/ppr_law_test.cpp
   unit/solid/t3_element_test.cpp
-  unit/solid/dynamic_relaxation_test.cpp
   unit/solid/topology_test.cpp
-  unit/solid/sneddon_test.cpp
   unit/solid/insertion_test.cpp
   unit/solid/heterogeneity_test.cpp
   unit/solid/gmsh_mesh_test.cpp
@@ -33,11 +30,23 @@ target_link_libraries(hydrofrac_unit_tests PRIVATE
 target_compile_definitions(hydrofrac_unit_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hydrofrac_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
 
+# Verification: against analytic solutions or independent computations, each with a stated
+# tolerance (PPR energy, DR against a direct solve, Sneddon).
+add_executable(hydrofrac_verification_tests
+  verification/solid/ppr_law_test.cpp
+  verification/solid/dynamic_relaxation_test.cpp
+  verification/solid/sneddon_test.cpp)
+target_link_libraries(hydrofrac_verification_tests PRIVATE hydrofrac_solid hydrofrac_test_support GTest::gtest_main)
+gtest_discover_tests(hydrofrac_verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 30)
+
 add_executable(hydrofrac_integration_tests
   integration/reference_run.cpp
   integration/coupled_reference_test.cpp
-  integration/peer_failure_test.cpp)
+  integration/peer_failure_test.cpp
+  integration/solid_scenes_test.cpp)
 target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support cppzmq GTest::gtest_main)
 # The processes under test must be built before the tests run.
-add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir)
+add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir
+  hydrofrac-solid)
+target_compile_definitions(hydrofrac_integration_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 30)
