@@ -5,7 +5,7 @@ include(GoogleTest)
 add_library(hydrofrac_test_support
   support/subprocess.cpp
   support/h5_reader.cpp)
-target_include_directories(hydrofrac_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/unit/solid ${HDF5_INCLUDE_DIRS})
+target_include_directories(hydrofrac_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hydrofrac_test_support PUBLIC ${HDF5_C_LIBRARIES})
 target_compile_definitions(hydrofrac_test_support PUBLIC
   HYDROFRAC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "solid_fixtures.hpp"
+#include "support/solid_fixtures.hpp"
 
 namespace hydrofrac::solid {
 namespace {

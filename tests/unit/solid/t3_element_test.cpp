@@ -7,7 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 
-#include "solid_fixtures.hpp"
+#include "support/solid_fixtures.hpp"
 
 namespace hydrofrac::solid {
 namespace {

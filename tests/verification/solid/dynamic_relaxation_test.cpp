@@ -9,7 +9,7 @@
 #include <Eigen/SparseCholesky>
 #include <sstream>
 
-#include "solid_fixtures.hpp"
+#include "support/solid_fixtures.hpp"
 
 namespace hydrofrac::solid {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "hydrofrac/solid/dynamic_relaxation.hpp"
 #include "hydrofrac/solid/linear_static_solve.hpp"
-#include "solid_fixtures.hpp"
+#include "support/solid_fixtures.hpp"
 
 namespace hydrofrac::solid {
 namespace {
