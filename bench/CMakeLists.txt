@@ -1,3 +1,6 @@
 # bench/: benchmark programs (not tests: they report speed, they assert nothing).
 add_executable(hydrofrac-bench-exchange exchange_overhead.cpp)
 target_link_libraries(hydrofrac-bench-exchange PRIVATE hydrofrac_coupler)
+
+add_executable(hydrofrac-bench-solid solid_relaxation.cpp)
+target_link_libraries(hydrofrac-bench-solid PRIVATE hydrofrac_solid)
