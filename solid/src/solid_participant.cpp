@@ -68,7 +68,7 @@ std::vector<int> SolidParticipant::connected_interfaces() const {
 
 void SolidParticipant::apply_pressures(const protocol::Advance& request) {
   SolidModel& m = *built_.model;
-  for (InterfaceElement& ie : m.interfaces()) ie.pressure_pa = 0;
+  for (InterfaceElement& ie : m.interfaces()) ie.pressure_pa = ie.shear_pa = 0;
   if (request.input.wall_loads) {
     const protocol::WallLoads& loads = *request.input.wall_loads;
     if (loads.topology_version != published_version_ && loads.segments.size() != published_.size())
@@ -78,15 +78,22 @@ void SolidParticipant::apply_pressures(const protocol::Advance& request) {
                                " segments)");
     // The loads follow the segment order of the wall mesh the fluid saw; interface ids are
     // stable, so new interfaces simply carry no pressure until the fluid has seen them.
-    std::vector<double> sum(m.interfaces().size(), 0.0);
+    std::vector<double> sum(m.interfaces().size(), 0.0), shear(m.interfaces().size(), 0.0);
     std::vector<int> count(m.interfaces().size(), 0);
     for (std::size_t s = 0; s < loads.segments.size() && s < published_.size(); ++s) {
       if (!loads.segments[s].wetted) continue;
-      sum[published_[s].first] += loads.segments[s].pressure_pa;
-      ++count[published_[s].first];
+      const auto [interface, side] = published_[s];
+      sum[interface] += loads.segments[s].pressure_pa;
+      // Segment shear acts along n1 -> n2: face 0 was published b -> a (against the
+      // interface tangent), face 1 a -> b (along it).
+      shear[interface] += side == 0 ? -loads.segments[s].shear_pa : loads.segments[s].shear_pa;
+      ++count[interface];
     }
     for (std::size_t i = 0; i < sum.size(); ++i)
-      if (count[i]) m.interfaces()[i].pressure_pa = sum[i] / count[i];
+      if (count[i]) {
+        m.interfaces()[i].pressure_pa = sum[i] / count[i];
+        m.interfaces()[i].shear_pa = shear[i] / count[i];
+      }
     return;
   }
   const double p = scene_.initial_pressure_pa + scene_.pressure_rate_pa_per_s * request.t_start_s;

@@ -97,6 +97,21 @@ TEST(SolidParticipant, WallMeshIsClosedAndCounterClockwiseAroundTheCrack) {
   for (const auto& [n, count] : uses) EXPECT_EQ(count, 2) << "node " << n;
 }
 
+TEST(SolidParticipant, FluidWallPressureActsLikeThePrescribedPressure) {
+  // The same 0.5 MPa, once prescribed and once as wall loads on every published segment.
+  SolidParticipant prescribed, loaded;
+  prescribed.configure(configure_request(1e-3, 500));
+  const protocol::Ack ack = loaded.configure(configure_request(1e-3, 500));
+  protocol::Advance a = step(0, 1e-3, 500);
+  a.t_start_s = 0.025;  // 0.5 MPa at 2e7 Pa/s
+  const auto r1 = prescribed.advance(a);
+  protocol::Advance b = step(0, 1e-3, 500);
+  b.input.wall_loads = protocol::uniform_pressure_loads(*ack.output.wall_mesh, 0.5e6);
+  const auto r2 = loaded.advance(b);
+  EXPECT_DOUBLE_EQ(scalar(r2.diagnostics, "crack_pressure_pa"), 0.5e6);
+  EXPECT_NEAR(scalar(r2.diagnostics, "wellbore_opening_m"), scalar(r1.diagnostics, "wellbore_opening_m"), 1e-12);
+}
+
 TEST(SolidParticipant, RestoreReplaysInsertionsAndReturnsToTheSavedState) {
   SolidParticipant solid;
   const double dt = 1e-3;
