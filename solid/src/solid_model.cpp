@@ -41,6 +41,8 @@ SolidModel::SolidModel(Mesh mesh, std::vector<ElasticMaterial> materials, std::v
   for (int t = 0; t < mesh_.triangle_count(); ++t) {
     elements_.push_back(T3::from_nodes(mesh_.nodes[mesh_.triangles[t][0]], mesh_.nodes[mesh_.triangles[t][1]],
                                        mesh_.nodes[mesh_.triangles[t][2]]));
+    const T3& e = elements_.back();
+    gradients_.push_back({e.B(0, 0), e.B(0, 2), e.B(0, 4), e.B(1, 1), e.B(1, 3), e.B(1, 5)});
     h_min = std::min(h_min, mesh_.min_altitude(t));
     e_max = std::max(e_max, material_of(t).plane_modulus_pa(settings_.plane));
   }
@@ -79,13 +81,31 @@ void SolidModel::evaluate(const Eigen::VectorXd& x, Forces& out) {
   const int n = dofs();
   out.internal.setZero(n);
   out.residual = f_ext;
-  Eigen::VectorXd fluid = Eigen::VectorXd::Zero(n);
+  fluid_.setZero(n);
+  Eigen::VectorXd& fluid = fluid_;
+  // Bulk internal forces, f = A B^T D B u, written out for the T3's sparse B: strain from the
+  // six gradients, stress, then the forces on the three nodes.
+  double* f = out.internal.data();
+  const double* xu = x.data();
   for (int t = 0; t < mesh_.triangle_count(); ++t) {
     const Triangle& tri = mesh_.triangles[t];
-    Vector6 ue;
-    for (int k = 0; k < 3; ++k) ue.segment<2>(2 * k) = x.segment<2>(2 * tri[k]);
-    const Vector6 fe = elements_[t].internal_force(elasticity_[mesh_.material[t]], ue);
-    for (int k = 0; k < 3; ++k) out.internal.segment<2>(2 * tri[k]) += fe.segment<2>(2 * k);
+    const std::array<double, 6>& g = gradients_[t];  // dN/dx (0..2), dN/dy (3..5)
+    const Eigen::Matrix3d& D = elasticity_[mesh_.material[t]];
+    double exx = 0, eyy = 0, gxy = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double ux = xu[2 * tri[k]], uy = xu[2 * tri[k] + 1];
+      exx += g[k] * ux;
+      eyy += g[3 + k] * uy;
+      gxy += g[3 + k] * ux + g[k] * uy;
+    }
+    const double a = elements_[t].area_m2;
+    const double sxx = a * (D(0, 0) * exx + D(0, 1) * eyy + D(0, 2) * gxy);
+    const double syy = a * (D(1, 0) * exx + D(1, 1) * eyy + D(1, 2) * gxy);
+    const double sxy = a * (D(2, 0) * exx + D(2, 1) * eyy + D(2, 2) * gxy);
+    for (int k = 0; k < 3; ++k) {
+      f[2 * tri[k]] += g[k] * sxx + g[3 + k] * sxy;
+      f[2 * tri[k] + 1] += g[3 + k] * syy + g[k] * sxy;
+    }
   }
   out.residual -= out.internal;
   out.max_cohesive_stiffness = 0;

@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
 
+#include "hydrofrac/solid/solid_model.hpp"
 #include "support/solid_fixtures.hpp"
 
 namespace hydrofrac::solid {
@@ -80,6 +81,32 @@ TEST(PatchTest, DistortedMeshReproducesALinearFieldToRoundOff) {
       testing::rock().elasticity(PlaneModel::Strain) * Eigen::Vector3d(A(0, 0), A(1, 1), A(0, 1) + A(1, 0));
   for (int t = 0; t < m.triangle_count(); ++t)
     EXPECT_LT((model->stress(t) - expected).norm(), 1e-9 * expected.norm()) << "triangle " << t;
+}
+
+TEST(BulkKernel, MatchesThePlainElementByElementAssembly) {
+  // SolidModel::evaluate writes A B^T D B u out for the sparse B; compare it with the plain
+  // dense T3::internal_force assembled element by element, on a distorted mesh with two
+  // materials and a random displacement.
+  Mesh mesh = structured_rectangle(0, 0, 1, 1, 7, 5);
+  testing::perturb_interior(mesh, 0, 0, 1, 1, 0.2, 0.3);
+  for (int t = 0; t < mesh.triangle_count(); t += 3) mesh.material[t] = 1;
+  Mesh copy = mesh;
+  const Topology probe(copy);
+  SolidModel model(mesh, {testing::rock(), ElasticMaterial{50e9, 0.3, 3000}}, {testing::strong()},
+                   std::vector<int>(probe.facet_count(), 0));
+  Eigen::VectorXd u = Eigen::VectorXd::Random(model.dofs()) * 1e-4;
+  Forces f;
+  model.evaluate(u, f);
+  Eigen::VectorXd plain = Eigen::VectorXd::Zero(model.dofs());
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const auto& tri = mesh.triangles[t];
+    const T3 e = T3::from_nodes(mesh.nodes[tri[0]], mesh.nodes[tri[1]], mesh.nodes[tri[2]]);
+    Vector6 ue;
+    for (int k = 0; k < 3; ++k) ue.segment<2>(2 * k) = u.segment<2>(2 * tri[k]);
+    const Vector6 fe = e.internal_force(model.material_of(t).elasticity(PlaneModel::Strain), ue);
+    for (int k = 0; k < 3; ++k) plain.segment<2>(2 * tri[k]) += fe.segment<2>(2 * k);
+  }
+  EXPECT_LT((f.internal - plain).norm(), 1e-13 * plain.norm());
 }
 
 TEST(Mesh, InvertedTriangleIsRejectedWithItsId) {

@@ -114,6 +114,10 @@ class SolidModel {
   std::vector<int> facet_properties_;
   std::vector<std::unique_ptr<PprLaw>> laws_;  // per fracture property set
   std::vector<T3> elements_;
+  // The bulk kernel's data, per triangle: shape-function gradients (dN/dx x3, dN/dy x3) times
+  // the area, 6 doubles. B is mostly zeros; the kernel uses only these (see evaluate()).
+  std::vector<std::array<double, 6>> gradients_;
+  Eigen::VectorXd fluid_;  // scratch: fluid nodal forces of the last evaluate()
   std::vector<InterfaceElement> interfaces_;
   SolidSettings settings_;
   double contact_stiffness_ = 0;
