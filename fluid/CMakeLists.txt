@@ -1,5 +1,11 @@
-# fluid/: fluid participants. reference/ holds the analytic reference fluid used to test the
-# coupler; the D2Q9 lattice Boltzmann solver joins here.
+# fluid/: fluid participants. hydrofrac_fluid is the D2Q9 lattice Boltzmann library (He-Luo
+# pressure form, BGK, partially saturated cells); reference/ holds the analytic reference
+# fluid used to test the coupler.
+
+add_library(hydrofrac_fluid
+  src/lattice.cpp
+  src/lattice_units.cpp)
+target_include_directories(hydrofrac_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 
 add_library(hydrofrac_reference_fluid reference/compressible_reservoir.cpp)
 target_include_directories(hydrofrac_reference_fluid PUBLIC ${PROJECT_SOURCE_DIR})

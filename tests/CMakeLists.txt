@@ -35,8 +35,10 @@ gtest_discover_tests(hydrofrac_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEO
 add_executable(hydrofrac_verification_tests
   verification/solid/ppr_law_test.cpp
   verification/solid/dynamic_relaxation_test.cpp
-  verification/solid/sneddon_test.cpp)
-target_link_libraries(hydrofrac_verification_tests PRIVATE hydrofrac_solid hydrofrac_test_support GTest::gtest_main)
+  verification/solid/sneddon_test.cpp
+  verification/fluid/lattice_test.cpp)
+target_link_libraries(hydrofrac_verification_tests PRIVATE hydrofrac_solid hydrofrac_fluid hydrofrac_test_support
+  GTest::gtest_main)
 gtest_discover_tests(hydrofrac_verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 30)
 
 add_executable(hydrofrac_integration_tests

@@ -1,0 +1,83 @@
+#pragma once
+// A rectangular window of D2Q9 cells carrying He-Luo pressure distributions (paper eqs.
+// 19-22), two lattices (pull: stream, then collide), with
+//
+//   * BGK collision, tau* = 3 nu_lb + 1/2 (eq. 20);
+//   * partially saturated cells (Noble-Torczynski, eqs. 23-25): solid fraction eps in [0, 1)
+//     and a wall velocity per cell, weight B = eps (tau - 1/2) / ((1 - eps) + (tau - 1/2)) and
+//     the extra term Omega_a = p_-a - p_a + p_a^eq(p, v_wall) - p_-a^eq(p, u);
+//   * fully solid cells (eps = 1) are walls: not updated; the populations that would come
+//     from them bounce back half-way, with the moving-wall term of their wall velocity;
+//   * window edges are static walls, or periodic per direction;
+//   * a uniform body acceleration and volume sources (injection).
+//
+// Two kernels with identical results: dense (every cell of the window) and active (only the
+// listed non-solid cells, through a neighbour table), whose cost follows the wetted cells.
+#include <cstdint>
+#include <vector>
+
+#include "hydrofrac/fluid/d2q9.hpp"
+
+namespace hydrofrac::fluid {
+
+struct LatticeSettings {
+  int nx = 0, ny = 0;
+  double tau = 1.0;
+  bool periodic_x = false, periodic_y = false;
+};
+
+class Lattice {
+ public:
+  explicit Lattice(const LatticeSettings& settings);  // throws std::invalid_argument on tau <= 1/2
+
+  int nx() const { return nx_; }
+  int ny() const { return ny_; }
+  int cells() const { return nx_ * ny_; }
+  int index(int x, int y) const { return y * nx_ + x; }
+  double tau() const { return tau_; }
+
+  // Geometry, per cell. Call refresh_geometry() after changing it.
+  std::vector<double> solid_fraction;            // eps; 1 = wall
+  std::vector<double> wall_ux_lb, wall_uy_lb;    // wall velocity
+  void refresh_geometry();                       // rebuilds the active list and neighbour table
+
+  void set_body_acceleration(double ax_lb, double ay_lb) { ax_ = ax_lb, ay_ = ay_lb; }
+  // Volume source, in cells per step, spread over the given cells (negative = sink).
+  void set_source(std::vector<int> cells, double volume_per_step_lb);
+
+  void initialise(double p_lb, double ux_lb, double uy_lb);
+
+  void step_dense();
+  void step_active();
+
+  // Macroscopic values of a cell (its current populations).
+  double pressure(int cell) const;
+  void velocity(int cell, double& ux, double& uy) const;
+  // Sum of p over non-solid cells: the conserved "mass" of He-Luo (closed, static walls).
+  double total_pressure() const;
+  const std::vector<int>& active_cells() const { return active_; }
+  std::uint64_t steps() const { return steps_; }
+
+  double population(int q, int cell) const { return f_[cur_][static_cast<std::size_t>(q) * stride_ + cell]; }
+
+ private:
+  template <bool Dense>
+  void update_cell(int cell, int x, int y, const double* src, double* dst) const;
+  int neighbour(int x, int y, int q) const;  // source cell of direction q, -1 = wall/outside
+
+  int nx_, ny_;
+  double tau_;
+  bool periodic_x_, periodic_y_;
+  std::size_t stride_;  // padded cell count per direction
+  std::vector<double> f_[2];
+  int cur_ = 0;
+  double ax_ = 0, ay_ = 0;
+  std::vector<int> source_cells_;
+  std::vector<char> is_source_;
+  double source_per_cell_ = 0;
+  std::vector<int> active_;
+  std::vector<int> neighbours_;  // active_.size() x Q, source cell or -1
+  std::uint64_t steps_ = 0;
+};
+
+}  // namespace hydrofrac::fluid

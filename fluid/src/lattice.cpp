@@ -1,0 +1,206 @@
+#include "hydrofrac/fluid/lattice.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace hydrofrac::fluid {
+
+using namespace d2q9;
+
+namespace {
+// Neighbour codes: >= 0 a fluid cell; -1 outside a non-periodic edge; <= -2 the wall cell
+// -2 - index (its wall velocity enters the bounce-back).
+constexpr int kOutside = -1;
+int wall_code(int cell) { return -2 - cell; }
+}  // namespace
+
+Lattice::Lattice(const LatticeSettings& s)
+    : nx_(s.nx), ny_(s.ny), tau_(s.tau), periodic_x_(s.periodic_x), periodic_y_(s.periodic_y) {
+  if (nx_ < 1 || ny_ < 1)
+    throw std::invalid_argument("lattice needs at least one cell, got " + std::to_string(nx_) + " x " + std::to_string(ny_));
+  if (!(tau_ > 0.5)) {
+    std::ostringstream os;
+    os << "fluid: tau* = " << tau_ << " must be > 1/2 (BGK is unstable at and below it); raise the viscosity or "
+       << "dt, or refine dx less: tau* - 1/2 = 3 nu dt / dx^2";
+    throw std::invalid_argument(os.str());
+  }
+  // Pad each direction's array by 8 doubles past a multiple of 8, so that power-of-two
+  // windows do not alias in cache (DESIGN §10).
+  stride_ = (static_cast<std::size_t>(cells()) + 7) / 8 * 8 + 8;
+  for (auto& f : f_) f.assign(stride_ * Q, 0.0);
+  solid_fraction.assign(cells(), 0.0);
+  wall_ux_lb.assign(cells(), 0.0);
+  wall_uy_lb.assign(cells(), 0.0);
+  is_source_.assign(cells(), 0);
+  refresh_geometry();
+}
+
+int Lattice::neighbour(int x, int y, int q) const {
+  int sx = x - cx[q], sy = y - cy[q];
+  if (sx < 0 || sx >= nx_) {
+    if (!periodic_x_) return kOutside;
+    sx = (sx + nx_) % nx_;
+  }
+  if (sy < 0 || sy >= ny_) {
+    if (!periodic_y_) return kOutside;
+    sy = (sy + ny_) % ny_;
+  }
+  const int s = index(sx, sy);
+  return solid_fraction[s] >= 1.0 ? wall_code(s) : s;
+}
+
+void Lattice::refresh_geometry() {
+  std::vector<char> was_active(cells(), 0);
+  for (int c : active_) was_active[c] = 1;
+  const bool first = steps_ == 0 && active_.empty();
+  active_.clear();
+  for (int c = 0; c < cells(); ++c)
+    if (solid_fraction[c] < 1.0) active_.push_back(c);
+  neighbours_.assign(active_.size() * Q, kOutside);
+  for (std::size_t k = 0; k < active_.size(); ++k) {
+    const int c = active_[k];
+    for (int q = 0; q < Q; ++q) neighbours_[k * Q + q] = neighbour(c % nx_, c / nx_, q);
+  }
+  if (first) return;
+  // Cells that turned from wall to fluid start at equilibrium with the mean pressure of their
+  // fluid neighbours and the local wall velocity; cells that turned to wall hand their
+  // pressure to their fluid neighbours, so the total is conserved.
+  std::vector<char> now_active(cells(), 0);
+  for (int c : active_) now_active[c] = 1;
+  for (int c = 0; c < cells(); ++c) {
+    if (now_active[c] && !was_active[c]) {
+      double sum = 0;
+      int n = 0;
+      for (int q = 1; q < Q; ++q) {
+        const int s = neighbour(c % nx_, c / nx_, q);
+        if (s >= 0 && was_active[s]) sum += pressure(s), ++n;
+      }
+      const double p = n ? sum / n : 0.0;
+      for (int q = 0; q < Q; ++q)
+        for (auto& f : f_) f[q * stride_ + c] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
+    } else if (!now_active[c] && was_active[c]) {
+      const double p = pressure(c);
+      std::vector<int> receivers;
+      for (int q = 1; q < Q; ++q) {
+        const int s = neighbour(c % nx_, c / nx_, q);
+        if (s >= 0 && now_active[s]) receivers.push_back(s);
+      }
+      for (int s : receivers)
+        for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + s] += w[q] * p / receivers.size();
+    }
+  }
+}
+
+void Lattice::set_source(std::vector<int> cells_in, double volume_per_step_lb) {
+  std::fill(is_source_.begin(), is_source_.end(), 0);
+  source_cells_ = std::move(cells_in);
+  for (int c : source_cells_) is_source_.at(c) = 1;
+  source_per_cell_ = source_cells_.empty() ? 0.0 : volume_per_step_lb / static_cast<double>(source_cells_.size());
+}
+
+void Lattice::initialise(double p, double ux, double uy) {
+  for (int c = 0; c < cells(); ++c)
+    for (int q = 0; q < Q; ++q)
+      for (auto& f : f_) f[q * stride_ + c] = equilibrium(q, p, ux, uy);
+}
+
+template <bool Dense>
+void Lattice::update_cell(int cell, int x, int y, const double* src, double* dst) const {
+  (void)x;
+  (void)y;
+  const int* nb = nullptr;
+  if constexpr (!Dense) nb = &neighbours_[static_cast<std::size_t>(y) * Q];  // y carries the active index
+  double f[Q];
+  for (int q = 0; q < Q; ++q) {
+    int s;
+    if constexpr (Dense) s = neighbour(x, y, q);
+    else s = nb[q];
+    if (s >= 0) {
+      f[q] = src[q * stride_ + s];
+    } else {
+      // Half-way bounce-back; a moving wall adds 6 w_q p0 (c_q . u_wall) (He-Luo form).
+      f[q] = src[opposite[q] * stride_ + cell];
+      if (s <= -2) {
+        const int wc = -2 - s;
+        f[q] += 6.0 * w[q] * p0 * (cx[q] * wall_ux_lb[wc] + cy[q] * wall_uy_lb[wc]);
+      }
+    }
+  }
+  double p = 0, jx = 0, jy = 0;
+  for (int q = 0; q < Q; ++q) {
+    p += f[q];
+    jx += cx[q] * f[q];
+    jy += cy[q] * f[q];
+  }
+  const double ux = jx / p0, uy = jy / p0;  // p0 u = sum e_a p_a (eq. 22)
+  const double eps = solid_fraction[cell];
+  const double omega = 1.0 / tau_;
+  const double source = is_source_[cell] ? source_per_cell_ * cs2 : 0.0;  // K_lb dV = dV / 3
+  if (eps <= 0) {
+    for (int q = 0; q < Q; ++q) {
+      const double feq = equilibrium(q, p, ux, uy);
+      dst[q * stride_ + cell] = f[q] - omega * (f[q] - feq) + w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
+    }
+    return;
+  }
+  // Partially saturated cell, eqs. 23-25.
+  const double t = tau_ - 0.5;
+  const double B = eps * t / ((1.0 - eps) + t);
+  const double wx = wall_ux_lb[cell], wy = wall_uy_lb[cell];
+  for (int q = 0; q < Q; ++q) {
+    const int o = opposite[q];
+    const double feq = equilibrium(q, p, ux, uy);
+    const double omega_s = f[o] - f[q] + equilibrium(q, p, wx, wy) - equilibrium(o, p, ux, uy);
+    dst[q * stride_ + cell] = f[q] - omega * (1.0 - B) * (f[q] - feq) + B * omega_s +
+                              (1.0 - B) * w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
+  }
+}
+
+void Lattice::step_dense() {
+  const double* src = f_[cur_].data();
+  double* dst = f_[1 - cur_].data();
+  for (int y = 0; y < ny_; ++y)
+    for (int x = 0; x < nx_; ++x) {
+      const int c = index(x, y);
+      if (solid_fraction[c] >= 1.0) continue;
+      update_cell<true>(c, x, y, src, dst);
+    }
+  cur_ = 1 - cur_;
+  ++steps_;
+}
+
+void Lattice::step_active() {
+  const double* src = f_[cur_].data();
+  double* dst = f_[1 - cur_].data();
+  const int n = static_cast<int>(active_.size());
+  for (int k = 0; k < n; ++k) update_cell<false>(active_[k], 0, k, src, dst);
+  cur_ = 1 - cur_;
+  ++steps_;
+}
+
+double Lattice::pressure(int cell) const {
+  double p = 0;
+  for (int q = 0; q < Q; ++q) p += population(q, cell);
+  return p;
+}
+
+void Lattice::velocity(int cell, double& ux, double& uy) const {
+  double jx = 0, jy = 0;
+  for (int q = 0; q < Q; ++q) {
+    jx += cx[q] * population(q, cell);
+    jy += cy[q] * population(q, cell);
+  }
+  // Half the body acceleration of a step: the velocity at the time level of the populations.
+  ux = jx / p0 + 0.5 * ax_;
+  uy = jy / p0 + 0.5 * ay_;
+}
+
+double Lattice::total_pressure() const {
+  double s = 0;
+  for (int c : active_) s += pressure(c);
+  return s;
+}
+
+}  // namespace hydrofrac::fluid

@@ -1,0 +1,206 @@
+// The D2Q9 He-Luo lattice against analytic flows: plane Poiseuille (second-order convergence),
+// Couette by a moving wall and by a partially saturated moving wall, a channel with walls at
+// fractional cell positions, mass conservation, injection into a closed box; and the dense
+// and active kernels give the same populations.
+#include "hydrofrac/fluid/lattice.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+namespace hydrofrac::fluid {
+namespace {
+
+// Runs until the largest velocity change over 1000 steps is below `tol` of the largest velocity.
+void run_to_steady(Lattice& lat, bool active = true, double tol = 1e-11, int max_steps = 400000) {
+  std::vector<double> last(lat.cells(), 0.0);
+  for (int s = 0; s < max_steps; s += 1000) {
+    for (int k = 0; k < 1000; ++k) active ? lat.step_active() : lat.step_dense();
+    double change = 0, largest = 1e-300;
+    for (int c : lat.active_cells()) {
+      double ux, uy;
+      lat.velocity(c, ux, uy);
+      change = std::max(change, std::abs(ux - last[c]));
+      largest = std::max(largest, std::abs(ux));
+      last[c] = ux;
+    }
+    if (change < tol * largest) return;
+  }
+  ADD_FAILURE() << "not steady after " << max_steps << " steps";
+}
+
+// Poiseuille between the window's bottom and top edges (half-way bounce-back at y = -1/2 and
+// y = ny - 1/2), periodic in x, driven by a body acceleration. Returns max |u - u_exact| / u_max.
+double poiseuille_error(int ny, double tau) {
+  Lattice lat({4, ny, tau, true, false});
+  const double nu = (tau - 0.5) / 3;
+  // Diffusive scaling at fixed tau: the acceleration scales as 1/ny^3 for a fixed physical
+  // problem; the peak velocity is then ~1e-3 for every ny (low Mach).
+  const double H = ny, a = 8 * nu * 1e-3 / (H * H);
+  lat.set_body_acceleration(a, 0);
+  lat.initialise(0, 0, 0);
+  run_to_steady(lat);
+  const double umax = a * H * H / (8 * nu);
+  double worst = 0;
+  for (int y = 0; y < ny; ++y) {
+    double ux, uy;
+    lat.velocity(lat.index(1, y), ux, uy);
+    const double yc = y + 0.5;
+    worst = std::max(worst, std::abs(ux - a / (2 * nu) * yc * (H - yc)) / umax);
+  }
+  return worst;
+}
+
+TEST(LatticeFlows, PoiseuilleConvergesAtSecondOrder) {
+  // BGK with half-way bounce-back has a tau-dependent wall slip that falls like 1/H^2.
+  // Measured at tau = 0.8: 4.4e-3, 1.1e-3, 2.7e-4 for 8, 16, 32 cells across.
+  const double e8 = poiseuille_error(8, 0.8), e16 = poiseuille_error(16, 0.8), e32 = poiseuille_error(32, 0.8);
+  EXPECT_GT(e8 / e16, 3.5) << e8 << " " << e16;
+  EXPECT_GT(e16 / e32, 3.5) << e16 << " " << e32;
+  EXPECT_LT(e32, 2e-3);
+}
+
+TEST(LatticeFlows, CouetteByAMovingWallIsLinear) {
+  const int ny = 12;
+  const double U = 1e-3;
+  Lattice lat({4, ny, 0.9, true, false});
+  for (int x = 0; x < 4; ++x) {
+    lat.solid_fraction[lat.index(x, ny - 1)] = 1.0;  // moving wall row
+    lat.wall_ux_lb[lat.index(x, ny - 1)] = U;
+  }
+  lat.refresh_geometry();
+  lat.initialise(0, 0, 0);
+  run_to_steady(lat);
+  // Walls half-way: y = -1/2 (static) and y = ny - 3/2 (moving): u = U (y + 1/2) / (ny - 1).
+  for (int y = 0; y < ny - 1; ++y) {
+    double ux, uy;
+    lat.velocity(lat.index(2, y), ux, uy);
+    EXPECT_NEAR(ux, U * (y + 0.5) / (ny - 1), 1e-10 * U) << "row " << y;
+    EXPECT_NEAR(uy, 0.0, 1e-12);
+  }
+}
+
+TEST(LatticeFlows, CouetteByAPartiallySaturatedMovingWall) {
+  // The top fluid row is a PSM cell (eps = 0.5) moving with U; above it a moving wall row.
+  // The interior profile must be linear and reach U inside the PSM cell.
+  const int ny = 14;
+  const double U = 1e-3;
+  Lattice lat({4, ny, 0.9, true, false});
+  for (int x = 0; x < 4; ++x) {
+    for (int y : {ny - 2, ny - 1}) {
+      lat.solid_fraction[lat.index(x, y)] = y == ny - 1 ? 1.0 : 0.5;
+      lat.wall_ux_lb[lat.index(x, y)] = U;
+    }
+  }
+  lat.refresh_geometry();
+  lat.initialise(0, 0, 0);
+  run_to_steady(lat);
+  // Least-squares line through the pure-fluid rows 0 .. ny - 3.
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const int n = ny - 2;
+  std::vector<double> u(n);
+  for (int y = 0; y < n; ++y) {
+    double uy;
+    lat.velocity(lat.index(1, y), u[y], uy);
+    sx += y, sy += u[y], sxx += y * y, sxy += y * u[y];
+  }
+  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx), intercept = (sy - slope * sx) / n;
+  for (int y = 0; y < n; ++y) EXPECT_NEAR(u[y], intercept + slope * y, 1e-9 * U) << "row " << y;
+  // Where the line reaches U: inside the PSM row, whose cell spans [ny - 2.5, ny - 1.5].
+  const double y_wall = (U - intercept) / slope;
+  EXPECT_GT(y_wall, ny - 2.5);
+  EXPECT_LT(y_wall, ny - 1.5);
+  // And the static wall at y = -1/2 where the line reaches 0.
+  EXPECT_NEAR(-intercept / slope, -0.5, 1e-6);
+}
+
+TEST(LatticeFlows, WallsAtFractionalPositionsCarryTheEffectiveWidthsFlowRate) {
+  // Channel of 16 fluid rows with a PSM row of solid fraction eps on each side (walls at the
+  // window edges beyond): the effective width is 16 + 2 (1 - eps), and the flow rate must follow
+  // Q = a H_eff^3 / (12 nu). Measured at tau = 0.8: Q / Q_exact = 0.996, 0.998, 1.006 for
+  // eps = 0.25, 0.5, 0.75 (effective width within 0.03 cells). Tolerance 1.5 %: a wall-position
+  // error of at most 0.09 cells on a 17-cell channel.
+  for (double eps : {0.25, 0.5, 0.75}) {
+    const int ny = 18;
+    const double tau = 0.8, nu = (tau - 0.5) / 3;
+    Lattice lat({4, ny, tau, true, false});
+    for (int x = 0; x < 4; ++x) lat.solid_fraction[lat.index(x, 0)] = lat.solid_fraction[lat.index(x, ny - 1)] = eps;
+    lat.refresh_geometry();
+    const double a = 1e-7;
+    lat.set_body_acceleration(a, 0);
+    lat.initialise(0, 0, 0);
+    run_to_steady(lat);
+    double q = 0;
+    for (int y = 0; y < ny; ++y) {
+      double ux, uy;
+      lat.velocity(lat.index(1, y), ux, uy);
+      q += ux * (1 - lat.solid_fraction[lat.index(1, y)]);
+    }
+    const double h = 16 + 2 * (1 - eps);
+    const double expected = a * h * h * h / (12 * nu);
+    EXPECT_NEAR(q, expected, 0.015 * expected) << "eps = " << eps;
+  }
+}
+
+TEST(LatticeConservation, ClosedBoxWithStaticWallsConservesMassToRoundOff) {
+  Lattice lat({20, 14, 0.7, false, false});
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> d(0, 1);
+  for (int c = 0; c < lat.cells(); ++c)
+    if (d(rng) < 0.1) lat.solid_fraction[c] = d(rng) < 0.5 ? 1.0 : d(rng);  // obstacles and PSM cells
+  lat.refresh_geometry();
+  lat.initialise(1e-3, 0, 0);
+  // Stir it: a body acceleration for a while, then free decay.
+  lat.set_body_acceleration(1e-5, -2e-5);
+  for (int s = 0; s < 200; ++s) lat.step_active();
+  const double before = lat.total_pressure();
+  lat.set_body_acceleration(0, 0);
+  for (int s = 0; s < 2000; ++s) lat.step_active();
+  EXPECT_NEAR(lat.total_pressure(), before, 1e-13 * lat.cells());
+}
+
+TEST(LatticeConservation, InjectionRaisesThePressureAsTheBulkModulusSays) {
+  // Closed box of V fluid cells fed at dV per step: dp/dt = K_lb dV / V with K_lb = 1/3.
+  Lattice lat({10, 10, 0.8, false, false});
+  lat.initialise(0, 0, 0);
+  const double dv = 1e-4;
+  lat.set_source({lat.index(5, 5)}, dv);
+  const int steps = 3000;
+  for (int s = 0; s < steps; ++s) lat.step_active();
+  const double mean = lat.total_pressure() / lat.cells();
+  EXPECT_NEAR(mean, d2q9::cs2 * dv * steps / lat.cells(), 1e-12);
+}
+
+TEST(LatticeKernels, DenseAndActiveKernelsGiveTheSamePopulations) {
+  Lattice dense({16, 9, 0.75, true, false}), active({16, 9, 0.75, true, false});
+  for (Lattice* lat : {&dense, &active}) {
+    for (int x = 3; x < 9; ++x) {
+      lat->solid_fraction[lat->index(x, 4)] = 1.0;
+      lat->solid_fraction[lat->index(x, 5)] = 0.3;
+      lat->wall_ux_lb[lat->index(x, 5)] = 2e-3;
+    }
+    lat->refresh_geometry();
+    lat->set_body_acceleration(1e-6, 0);
+    lat->set_source({lat->index(1, 1)}, 1e-3);
+    lat->initialise(0, 0, 0);
+  }
+  for (int s = 0; s < 500; ++s) {
+    dense.step_dense();
+    active.step_active();
+  }
+  for (int c : dense.active_cells())
+    for (int q = 0; q < d2q9::Q; ++q) ASSERT_EQ(dense.population(q, c), active.population(q, c)) << c << " " << q;
+}
+
+TEST(LatticeGuards, TauAtOneHalfIsRefusedWithWhatToChange) {
+  try {
+    Lattice lat({4, 4, 0.5, false, false});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("tau* = 0.5 must be > 1/2"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace hydrofrac::fluid
