@@ -4,8 +4,15 @@
 
 add_library(hydrofrac_fluid
   src/lattice.cpp
-  src/lattice_units.cpp)
+  src/fluid_diagnostics.cpp
+  src/fluid_participant.cpp
+  src/lattice_units.cpp
+  src/wall_rasterizer.cpp)
 target_include_directories(hydrofrac_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hydrofrac_fluid PUBLIC hydrofrac_messages)
+
+add_executable(hydrofrac-fluid src/fluid_main.cpp)
+target_link_libraries(hydrofrac-fluid PRIVATE hydrofrac_fluid)
 
 add_library(hydrofrac_reference_fluid reference/compressible_reservoir.cpp)
 target_include_directories(hydrofrac_reference_fluid PUBLIC ${PROJECT_SOURCE_DIR})

@@ -197,6 +197,20 @@ void Lattice::velocity(int cell, double& ux, double& uy) const {
   uy = jy / p0 + 0.5 * ay_;
 }
 
+Lattice::State Lattice::save() const { return {f_[cur_], solid_fraction, wall_ux_lb, wall_uy_lb, steps_}; }
+
+void Lattice::load(const State& s) {
+  if (s.populations.size() != f_[0].size()) throw std::invalid_argument("lattice state of another size");
+  solid_fraction = s.solid_fraction;
+  wall_ux_lb = s.wall_ux;
+  wall_uy_lb = s.wall_uy;
+  active_.clear();
+  refresh_geometry();  // rebuilt from scratch: no fill or hand-over
+  f_[cur_] = s.populations;
+  f_[1 - cur_] = s.populations;
+  steps_ = s.steps;
+}
+
 double Lattice::total_pressure() const {
   double s = 0;
   for (int c : active_) s += pressure(c);

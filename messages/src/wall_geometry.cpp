@@ -49,23 +49,34 @@ double area_rate(const WallMesh& mesh) {
   return rate;
 }
 
-WallLoads uniform_pressure_loads(const WallMesh& mesh, double pressure_pa) {
+WallLoads pressure_loads(const WallMesh& mesh, const std::vector<double>& pressure_pa, const std::vector<char>& wetted) {
+  if (pressure_pa.size() != mesh.segments.size() || wetted.size() != mesh.segments.size())
+    throw ProtocolError("pressure_loads: " + std::to_string(pressure_pa.size()) + " pressures for " +
+                        std::to_string(mesh.segments.size()) + " segments");
   const auto index = index_nodes(mesh);
   WallLoads loads;
   loads.topology_version = mesh.topology_version;
-  loads.segments.assign(mesh.segments.size(), SegmentLoad{pressure_pa, 0.0, true});
+  loads.segments.resize(mesh.segments.size());
   loads.nodal_forces.resize(mesh.nodes.size());
   for (std::size_t i = 0; i < mesh.nodes.size(); ++i) loads.nodal_forces[i].id = mesh.nodes[i].id;
-  for (const WallSegment& s : mesh.segments) {
+  for (std::size_t k = 0; k < mesh.segments.size(); ++k) {
+    const WallSegment& s = mesh.segments[k];
+    const double p = wetted[k] ? pressure_pa[k] : 0.0;
+    loads.segments[k] = SegmentLoad{p, 0.0, wetted[k] != 0};
     const std::size_t ia = index.at(s.n1), ib = index.at(s.n2);
-    const double fx = 0.5 * pressure_pa * (mesh.nodes[ib].y - mesh.nodes[ia].y);
-    const double fy = -0.5 * pressure_pa * (mesh.nodes[ib].x - mesh.nodes[ia].x);
+    const double fx = 0.5 * p * (mesh.nodes[ib].y - mesh.nodes[ia].y);
+    const double fy = -0.5 * p * (mesh.nodes[ib].x - mesh.nodes[ia].x);
     for (std::size_t i : {ia, ib}) {
       loads.nodal_forces[i].fx += fx;
       loads.nodal_forces[i].fy += fy;
     }
   }
   return loads;
+}
+
+WallLoads uniform_pressure_loads(const WallMesh& mesh, double pressure_pa) {
+  return pressure_loads(mesh, std::vector<double>(mesh.segments.size(), pressure_pa),
+                        std::vector<char>(mesh.segments.size(), 1));
 }
 
 }  // namespace hydrofrac::protocol

@@ -60,6 +60,14 @@ class Lattice {
 
   double population(int q, int cell) const { return f_[cur_][static_cast<std::size_t>(q) * stride_ + cell]; }
 
+  // Whole state, for checkpoints: populations, geometry, step count.
+  struct State {
+    std::vector<double> populations, solid_fraction, wall_ux, wall_uy;
+    std::uint64_t steps = 0;
+  };
+  State save() const;
+  void load(const State& state);
+
  private:
   template <bool Dense>
   void update_cell(int cell, int x, int y, const double* src, double* dst) const;

@@ -24,8 +24,12 @@ double enclosed_area(const WallMesh& mesh);
 // d(area)/dt = integral of v.n over the walls (velocities linear along each segment).
 double area_rate(const WallMesh& mesh);
 
-// Segment loads for a uniform pressure, and the conservative nodal forces they make: each
-// segment puts p n len / 2 on each of its nodes, so the forces sum to the integral of p n.
+// Segment loads for the given pressure per segment (wetted segments only carry it), and the
+// conservative nodal forces they make: each segment puts p n len / 2 on each of its nodes, so
+// the forces sum to the integral of p n over the wetted walls.
+WallLoads pressure_loads(const WallMesh& mesh, const std::vector<double>& pressure_pa, const std::vector<char>& wetted);
+
+// The same for one pressure on every segment.
 WallLoads uniform_pressure_loads(const WallMesh& mesh, double pressure_pa);
 
 }  // namespace hydrofrac::protocol

@@ -1,0 +1,118 @@
+// Lattice Boltzmann throughput: million lattice updates per second (MLUPS) of the dense kernel
+// on 256^2, 1024^2, 2048^2 windows and of the active-cell kernel on a thin band (1 % and 10 % of
+// a 1024^2 window wetted), against a plain two-lattice reference kernel (periodic, no walls) in
+// the same run and the memory-bandwidth limit measured here (STREAM-like triad). One thread.
+//
+// Usage: hydrofrac-bench-lattice [seconds per case]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <vector>
+
+#include "hydrofrac/fluid/lattice.hpp"
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace hydrofrac::fluid;
+
+double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Triad a = b + s c over arrays far larger than the caches: bytes moved per second
+// (3 x 8 bytes per element, plus the write-allocate of a: 4 x 8 counted).
+double triad_bandwidth() {
+  const std::size_t n = 1 << 25;  // 3 x 256 MB
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  double best = 0;
+  for (int rep = 0; rep < 5; ++rep) {
+    const auto t = Clock::now();
+    for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + 0.5 * c[i];
+    best = std::max(best, 4.0 * 8 * n / seconds_since(t));
+  }
+  volatile double sink = a[n / 2];
+  (void)sink;
+  return best;
+}
+
+// Plain reference: separate arrays per direction, pull streaming with periodic wrap, BGK in
+// the He-Luo form; the simplest correct kernel, for comparison only.
+double reference_mlups(int n, double budget_s) {
+  const int cells = n * n;
+  std::vector<double> f(9 * static_cast<std::size_t>(cells)), g(f.size());
+  for (int q = 0; q < 9; ++q)
+    for (int c = 0; c < cells; ++c) f[q * cells + c] = d2q9::w[q] * 1e-3;
+  const double omega = 1.0 / 0.8;
+  std::uint64_t updates = 0;
+  const auto start = Clock::now();
+  while (seconds_since(start) < budget_s) {
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        double fin[9], p = 0, jx = 0, jy = 0;
+        for (int q = 0; q < 9; ++q) {
+          const int sx = (x - d2q9::cx[q] + n) % n, sy = (y - d2q9::cy[q] + n) % n;
+          fin[q] = f[q * cells + sy * n + sx];
+          p += fin[q];
+          jx += d2q9::cx[q] * fin[q];
+          jy += d2q9::cy[q] * fin[q];
+        }
+        const double ux = 3 * jx, uy = 3 * jy;
+        for (int q = 0; q < 9; ++q) g[q * cells + y * n + x] = fin[q] - omega * (fin[q] - d2q9::equilibrium(q, p, ux, uy));
+      }
+    std::swap(f, g);
+    updates += cells;
+  }
+  return updates / seconds_since(start) / 1e6;
+}
+
+double lattice_mlups(Lattice& lat, bool dense, double budget_s) {
+  lat.initialise(1e-3, 1e-3, 0);
+  std::uint64_t updates = 0;
+  const std::uint64_t per_step = dense ? static_cast<std::uint64_t>(lat.active_cells().size()) : lat.active_cells().size();
+  const auto start = Clock::now();
+  while (seconds_since(start) < budget_s) {
+    dense ? lat.step_dense() : lat.step_active();
+    updates += per_step;
+  }
+  return updates / seconds_since(start) / 1e6;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const double budget = argc > 1 ? std::atof(argv[1]) : 2.0;
+  const double bw = triad_bandwidth();
+  // Two-lattice update: 9 doubles read, 9 written (+ 9 write-allocate) = 216 bytes.
+  const double limit = bw / 216 / 1e6;
+  std::printf("Measured triad bandwidth (1 thread): %.1f GB/s -> two-lattice D2Q9 limit %.0f MLUPS\n\n", bw / 1e9, limit);
+  std::printf("| kernel | window | updated cells | MLUPS | share of the bandwidth limit |\n|---|---|---:|---:|---:|\n");
+  for (int n : {256, 1024, 2048}) {
+    const double ref = reference_mlups(n, budget);
+    std::printf("| plain reference (periodic) | %d^2 | %d | %.1f | %.0f %% |\n", n, n * n, ref, 100 * ref / limit);
+    Lattice lat({n, n, 0.8, true, true});
+    const double m = lattice_mlups(lat, true, budget);
+    std::printf("| hydrofrac dense | %d^2 | %d | %.1f | %.0f %% |\n", n, n * n, m, 100 * m / limit);
+    std::fflush(stdout);
+  }
+  for (double share : {0.01, 0.10}) {
+    const int n = 1024;
+    Lattice lat({n, n, 0.8, false, false});
+    // A horizontal band (a fracture) of share x n rows, with a PSM row on each side.
+    const int rows = std::max(1, static_cast<int>(share * n));
+    const int y0 = n / 2 - rows / 2;
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const bool band = y >= y0 && y < y0 + rows;
+        lat.solid_fraction[lat.index(x, y)] = band ? ((y == y0 || y == y0 + rows - 1) && rows > 2 ? 0.5 : 0.0) : 1.0;
+      }
+    lat.refresh_geometry();
+    const double a = lattice_mlups(lat, false, budget);
+    const double d = lattice_mlups(lat, true, budget);
+    std::printf("| hydrofrac active | %d^2, %.0f %% wetted | %zu | %.1f | %.0f %% |\n", n, 100 * share,
+                lat.active_cells().size(), a, 100 * a / limit);
+    std::printf("| hydrofrac dense, same band | %d^2, %.0f %% wetted | %zu | %.1f (per wetted cell) | |\n", n, 100 * share,
+                lat.active_cells().size(), d);
+    std::fflush(stdout);
+  }
+  return 0;
+}

@@ -1,0 +1,63 @@
+#pragma once
+// The fluid as a protocol participant (process hydrofrac-fluid): per Advance it rasterises the
+// solid's wall mesh onto its window (or uses the prescribed slot of a fluid-only scene), runs k
+// LB steps with injection, and returns the pressure on every wall segment with conservative
+// nodal forces, and the diagnostics of DESIGN §6 with their guards.
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "hydrofrac/fluid/fluid_diagnostics.hpp"
+#include "hydrofrac/fluid/lattice.hpp"
+#include "hydrofrac/fluid/lattice_units.hpp"
+#include "hydrofrac/fluid/wall_rasterizer.hpp"
+#include "hydrofrac/messages/solver.hpp"
+
+namespace hydrofrac::fluid {
+
+// A straight slot of prescribed opening (walls moving apart at opening_rate), split into
+// `elements` interface-like elements: the walls of a fluid-only scene.
+struct PrescribedSlot {
+  protocol::Point from{0, 0}, to{1, 0};
+  double opening_m = 1e-3;
+  double opening_rate_m_per_s = 0;
+  int elements = 10;
+  protocol::WallMesh at(double t_s) const;
+};
+
+class FluidParticipant final : public protocol::Solver {
+ public:
+  protocol::Role role() const override { return protocol::Role::Fluid; }
+
+  protocol::Ack configure(const protocol::Configure& request) override;
+  protocol::AdvanceResult advance(const protocol::Advance& request) override;
+  void checkpoint(std::uint32_t id) override;
+  void restore(std::uint32_t id) override;
+
+  const Lattice& lattice() const { return *lattice_; }
+  const LatticeUnits& units() const { return units_; }
+
+ private:
+  struct Saved {
+    Lattice::State lattice;
+    double injected_m2 = 0, initial_volume_m2 = 0;
+    bool have_initial = false;
+  };
+
+  void apply_walls(const protocol::WallMesh& walls);
+  protocol::WallLoads loads(const protocol::WallMesh& walls) const;
+  int injection_cell(const protocol::WallMesh& walls) const;
+
+  LatticeUnits units_;
+  Window window_;
+  FluidLimits limits_;
+  double injection_rate_m2_per_s_ = 0;
+  std::optional<PrescribedSlot> slot_;
+  std::unique_ptr<Lattice> lattice_;
+  Rasterized geometry_;
+  double injected_m2_ = 0, initial_volume_m2_ = 0;
+  bool have_initial_ = false;
+  std::map<std::uint32_t, Saved> checkpoints_;
+};
+
+}  // namespace hydrofrac::fluid

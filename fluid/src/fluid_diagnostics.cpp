@@ -1,0 +1,76 @@
+#include "hydrofrac/fluid/fluid_diagnostics.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace hydrofrac::fluid {
+
+FluidState measure(const Lattice& lat, const LatticeUnits& units, double largest_opening_m) {
+  FluidState s;
+  s.tau = lat.tau();
+  const double cs = 1.0 / std::sqrt(3.0), K_lb = d2q9::cs2;
+  const double cell_area = units.dx_m * units.dx_m;
+  double p_max = 0;
+  bool finite = true;
+  for (int c : lat.active_cells()) {
+    const double p = lat.pressure(c);
+    double ux, uy;
+    lat.velocity(c, ux, uy);
+    if (!std::isfinite(p) || !std::isfinite(ux) || !std::isfinite(uy)) finite = false;
+    s.max_mach = std::max(s.max_mach, std::sqrt(ux * ux + uy * uy) / cs);
+    p_max = std::max(p_max, std::abs(p));
+    // He-Luo stores p / K per cell, partially solid or not: that is the volume the lattice holds.
+    s.stored_by_compression_m2 += (p / K_lb) * cell_area;
+  }
+  if (!finite) s.max_mach = NAN;
+  s.max_pressure_pa = units.pressure_to_pa(p_max);
+  s.compressibility_ratio = p_max / K_lb;
+  s.cells_across = largest_opening_m / units.dx_m;
+  s.knudsen = s.cells_across > 0 ? (s.tau - 0.5) / (std::sqrt(3.0) * s.cells_across) : 0.0;
+  return s;
+}
+
+void check_settings(const LatticeUnits& units) {
+  units.validate();
+  if (!(units.tau() > 0.5)) {
+    std::ostringstream os;
+    os << "fluid: tau* = " << units.tau() << " (nu_lb = " << units.nu_lb()
+       << ") must be > 1/2; raise run.dt_s or fluid.viscosity_m2_per_s, or coarsen fluid.dx_m (tau* - 1/2 = 3 nu dt / dx^2)";
+    throw std::runtime_error(os.str());
+  }
+}
+
+std::vector<std::string> check(const FluidState& s, const FluidLimits& limits, std::uint64_t step) {
+  std::ostringstream at;
+  at << " at fluid step " << step;
+  if (!std::isfinite(s.max_mach) || !std::isfinite(s.max_pressure_pa))
+    throw std::runtime_error("fluid: the lattice holds a non-finite value" + at.str() +
+                             " (the run has blown up): lower run.dt_s or the injection rate, or raise tau*");
+  if (s.max_mach > limits.max_mach) {
+    std::ostringstream os;
+    os << "fluid: Mach number " << s.max_mach << " is above the limit " << limits.max_mach << at.str()
+       << ": LB is wrong at such speeds; lower run.dt_s (Mach scales with dt / dx) or the injection rate";
+    throw std::runtime_error(os.str());
+  }
+  std::vector<std::string> warnings;
+  std::ostringstream os;
+  if (s.max_mach > limits.warn_mach) {
+    os << "Mach " << s.max_mach << " > " << limits.warn_mach << at.str() << " (compressibility errors grow as Ma^2)";
+    warnings.push_back(os.str());
+    os.str("");
+  }
+  if (s.compressibility_ratio > limits.warn_compressibility) {
+    os << "p_max / K = " << s.compressibility_ratio << " > " << limits.warn_compressibility << at.str()
+       << ": the LB fluid stores much of the injected volume by compression (K = rho dx^2 / (3 dt^2)); lower run.dt_s";
+    warnings.push_back(os.str());
+    os.str("");
+  }
+  if (s.tau - 0.5 < limits.warn_tau_margin) {
+    os << "tau* - 1/2 = " << s.tau - 0.5 << " < " << limits.warn_tau_margin << ": BGK is close to instability";
+    warnings.push_back(os.str());
+  }
+  return warnings;
+}
+
+}  // namespace hydrofrac::fluid

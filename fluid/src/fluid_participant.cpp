@@ -1,0 +1,178 @@
+#include "hydrofrac/fluid/fluid_participant.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "hydrofrac/messages/scene_table.hpp"
+#include "hydrofrac/messages/wall_geometry.hpp"
+
+namespace hydrofrac::fluid {
+
+using protocol::Bounds;
+
+protocol::WallMesh PrescribedSlot::at(double t_s) const {
+  const double w = opening_m + opening_rate_m_per_s * t_s, rate = opening_rate_m_per_s;
+  const double lx = to.x - from.x, ly = to.y - from.y, len = std::hypot(lx, ly);
+  const double tx = lx / len, ty = ly / len, nx = ty, ny = -tx;  // n to the right of from -> to
+  protocol::WallMesh m;
+  m.topology_version = 1;
+  const auto n = static_cast<std::uint32_t>(elements);
+  for (std::uint32_t side = 0; side < 2; ++side)
+    for (std::uint32_t i = 0; i <= n; ++i) {
+      const double s = len * i / n, h = (side == 0 ? -0.5 : 0.5) * w, v = (side == 0 ? -0.5 : 0.5) * rate;
+      m.nodes.push_back({side * (n + 1) + i, from.x + s * tx + h * nx, from.y + s * ty + h * ny, v * nx, v * ny});
+    }
+  // As the solid publishes them: face 0 runs b -> a, face 1 a -> b (fluid on the left).
+  for (std::uint32_t i = 0; i < n; ++i) {
+    m.segments.push_back({i + 1, i, i, 0});
+    m.segments.push_back({n + 1 + i, n + 2 + i, i, 1});
+  }
+  m.injection_points.push_back({0.5 * (from.x + to.x), 0.5 * (from.y + to.y)});
+  return m;
+}
+
+protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
+  const auto s = protocol::SceneTable::parse(request.scene, "the scene (section sent in Configure)", "fluid");
+  units_.dx_m = s.number("dx_m", Bounds::positive());
+  units_.dt_s = request.dt_s;
+  units_.density_kg_per_m3 = s.number("density_kg_per_m3", Bounds::positive());
+  units_.viscosity_m2_per_s = s.number("viscosity_m2_per_s", Bounds::positive());
+  check_settings(units_);
+  const auto win = s.numbers("window", 4);  // x0, y0, width, height [m]
+  window_.x0_m = win[0];
+  window_.y0_m = win[1];
+  window_.nx = static_cast<int>(std::ceil(win[2] / units_.dx_m));
+  window_.ny = static_cast<int>(std::ceil(win[3] / units_.dx_m));
+  if (window_.nx < 1 || window_.ny < 1 || static_cast<double>(window_.nx) * window_.ny > 5e8)
+    throw protocol::SceneError("scene: key 'fluid.window' makes " + std::to_string(window_.nx) + " x " +
+                               std::to_string(window_.ny) + " cells of fluid.dx_m; give a window of 1 to 5e8 cells");
+  injection_rate_m2_per_s_ = s.number_or("injection_rate_m2_per_s", 0.0, Bounds::at_least(0));
+  limits_.max_mach = s.number_or("max_mach", limits_.max_mach, Bounds::positive());
+  if (auto slot = s.optional_section("slot")) {
+    PrescribedSlot p;
+    const auto a = slot->numbers("from", 2), b = slot->numbers("to", 2);
+    p.from = {a[0], a[1]};
+    p.to = {b[0], b[1]};
+    p.opening_m = slot->number("opening_m", Bounds::positive());
+    p.opening_rate_m_per_s = slot->number_or("opening_rate_m_per_s", 0.0);
+    p.elements = static_cast<int>(slot->integer_or("elements", 10, {1, 1e6}));
+    slot_ = p;
+  }
+  lattice_ = std::make_unique<Lattice>(LatticeSettings{window_.nx, window_.ny, units_.tau(), false, false});
+  lattice_->solid_fraction.assign(lattice_->cells(), 1.0);
+  lattice_->refresh_geometry();
+  lattice_->initialise(0, 0, 0);
+  injected_m2_ = 0;
+  have_initial_ = false;
+  std::fprintf(stderr, "[fluid] %d x %d cells of %g m, tau* = %.4f, K = %.4g Pa, c_s = %.4g m/s\n", window_.nx,
+               window_.ny, units_.dx_m, units_.tau(), units_.bulk_modulus_pa(), units_.sound_speed_m_per_s());
+  return {};
+}
+
+void FluidParticipant::apply_walls(const protocol::WallMesh& walls) {
+  geometry_ = rasterize(walls, window_, units_);
+  lattice_->solid_fraction = geometry_.solid_fraction;
+  lattice_->wall_ux_lb = geometry_.wall_ux_lb;
+  lattice_->wall_uy_lb = geometry_.wall_uy_lb;
+  lattice_->refresh_geometry();
+}
+
+int FluidParticipant::injection_cell(const protocol::WallMesh& walls) const {
+  if (walls.injection_points.empty()) return -1;
+  const protocol::Point p = walls.injection_points.front();
+  // The fluid cell nearest to the injection point.
+  int best = -1;
+  double best_d = INFINITY;
+  for (int c : lattice_->active_cells()) {
+    const double x = window_.x0_m + (c % window_.nx + 0.5) * units_.dx_m - p.x;
+    const double y = window_.y0_m + (c / window_.nx + 0.5) * units_.dx_m - p.y;
+    if (x * x + y * y < best_d) best_d = x * x + y * y, best = c;
+  }
+  return best;
+}
+
+protocol::WallLoads FluidParticipant::loads(const protocol::WallMesh& walls) const {
+  std::vector<double> pressure(walls.segments.size(), 0.0);
+  std::vector<char> wetted(walls.segments.size(), 0);
+  for (const ElementRegion& e : geometry_.elements) {
+    // Fluid-fraction-weighted mean pressure of the cells inside the element (DESIGN §6).
+    double sum = 0, area = 0;
+    for (const CellOverlap& o : e.overlaps) sum += o.area_m2 * lattice_->pressure(o.cell), area += o.area_m2;
+    if (area <= 0) continue;
+    const double p_pa = units_.pressure_to_pa(sum / area);
+    for (int side = 0; side < 2; ++side) {
+      pressure[e.segment[side]] = p_pa;
+      wetted[e.segment[side]] = 1;
+    }
+  }
+  return protocol::pressure_loads(walls, pressure, wetted);
+}
+
+protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& request) {
+  protocol::WallMesh walls;
+  if (request.input.wall_mesh) walls = *request.input.wall_mesh;
+  else if (slot_) walls = slot_->at(request.t_start_s);
+  else
+    throw std::runtime_error("fluid: Advance of step " + std::to_string(request.step) +
+                             " carries no wall mesh and the scene gives no [fluid.slot]");
+  if (request.dt_s != units_.dt_s)
+    throw std::runtime_error("fluid: the coupler changed dt to " + std::to_string(request.dt_s) +
+                             " s; the lattice was built for " + std::to_string(units_.dt_s) + " s");
+  apply_walls(walls);
+  if (!have_initial_) {
+    initial_volume_m2_ = geometry_.fluid_area_m2;
+    have_initial_ = true;
+  }
+  const int source = injection_cell(walls);
+  if (source >= 0) lattice_->set_source({source}, units_.area_rate_to_lb(injection_rate_m2_per_s_));
+  for (std::uint32_t k = 0; k < request.n_steps; ++k) lattice_->step_active();
+  if (source >= 0) injected_m2_ += injection_rate_m2_per_s_ * request.dt_s * request.n_steps;
+
+  double opening = 0;
+  const auto idx = protocol::index_nodes(walls);
+  for (const ElementRegion& e : geometry_.elements) {
+    const auto& s0 = walls.segments[e.segment[0]];
+    const auto& a = walls.nodes[idx.at(s0.n1)];
+    const auto& b = walls.nodes[idx.at(s0.n2)];
+    const double len = std::hypot(b.x - a.x, b.y - a.y);
+    if (len > 0) opening = std::max(opening, e.area_m2 / len);
+  }
+  const FluidState state = measure(*lattice_, units_, opening);
+  for (const std::string& w : check(state, limits_, request.step + request.n_steps))
+    std::fprintf(stderr, "[fluid] warning: %s\n", w.c_str());
+
+  protocol::AdvanceResult r;
+  r.t_end_s = request.t_start_s + request.dt_s * request.n_steps;
+  r.output.wall_loads = loads(walls);
+  const double fracture = geometry_.fluid_area_m2 - initial_volume_m2_;
+  const double injection_pressure = source >= 0 ? units_.pressure_to_pa(lattice_->pressure(source)) : 0.0;
+  r.diagnostics.substeps = request.n_steps;
+  r.diagnostics.scalars = {{"injection_pressure_pa", injection_pressure},
+                           {"max_mach", state.max_mach},
+                           {"compressibility_ratio", state.compressibility_ratio},
+                           {"tau", state.tau},
+                           {"knudsen", state.knudsen},
+                           {"cells_across", state.cells_across},
+                           {"injected_m2", injected_m2_},
+                           {"fracture_volume_change_m2", fracture},
+                           {"stored_by_compression_m2", state.stored_by_compression_m2},
+                           {"mass_balance_error_m2", injected_m2_ - fracture - state.stored_by_compression_m2},
+                           {"wetted_cells", static_cast<double>(lattice_->active_cells().size())}};
+  return r;
+}
+
+void FluidParticipant::checkpoint(std::uint32_t id) {
+  checkpoints_[id] = {lattice_->save(), injected_m2_, initial_volume_m2_, have_initial_};
+}
+
+void FluidParticipant::restore(std::uint32_t id) {
+  auto it = checkpoints_.find(id);
+  if (it == checkpoints_.end()) throw std::runtime_error("fluid: no checkpoint with id " + std::to_string(id));
+  lattice_->load(it->second.lattice);
+  injected_m2_ = it->second.injected_m2;
+  initial_volume_m2_ = it->second.initial_volume_m2;
+  have_initial_ = it->second.have_initial;
+}
+
+}  // namespace hydrofrac::fluid

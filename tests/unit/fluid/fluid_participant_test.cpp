@@ -1,0 +1,177 @@
+// The fluid participant in-process on a prescribed slot: the walls rasterise to the exact slot
+// area, injection raises the pressure at K Q / V, the segment loads make conservative nodal
+// forces that sum to p L per wall, checkpoints restore, and each guard stops the run with its
+// number.
+#include "hydrofrac/fluid/fluid_participant.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "hydrofrac/messages/wall_geometry.hpp"
+
+namespace hydrofrac::fluid {
+namespace {
+
+// 2 mm x 0.2 mm slot centred at the origin, walls on cell boundaries (dx = 20 um, window
+// from -1.2 mm, -0.2 mm); nu 1e-6, dt 4e-5 s: nu_lb = 0.1, tau* = 0.8, K = 83.3 Pa.
+std::string scene(double rate = 1e-9) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "dx_m = 2e-5\ndensity_kg_per_m3 = 1000\nviscosity_m2_per_s = 1e-6\n"
+     << "window = [-1.2e-3, -0.2e-3, 2.4e-3, 0.4e-3]\ninjection_rate_m2_per_s = " << rate
+     << "\n[slot]\nfrom = [-1.0e-3, 0.0]\nto = [1.0e-3, 0.0]\nopening_m = 2.0e-4\nelements = 20\n";
+  return os.str();
+}
+
+protocol::Advance window(std::uint64_t step, double dt, std::uint32_t n) {
+  protocol::Advance a;
+  a.step = step;
+  a.t_start_s = step * dt;
+  a.dt_s = dt;
+  a.n_steps = n;
+  return a;
+}
+
+double scalar(const protocol::Diagnostics& d, const std::string& name) {
+  for (const auto& s : d.scalars)
+    if (s.name == name) return s.value;
+  throw std::runtime_error("no scalar " + name);
+}
+
+TEST(FluidParticipant, InjectionIntoAClosedSlotRaisesThePressureAtKQOverV) {
+  FluidParticipant fluid;
+  const double dt = 4e-5;
+  fluid.configure({scene(), 0, dt, 1, 1, 0.1, 5});
+  const double K = fluid.units().bulk_modulus_pa();
+  EXPECT_NEAR(K, 1000 * 4e-10 / (3 * 1.6e-9), 1e-9 * K);
+  protocol::AdvanceResult r;
+  const int steps = 2000;
+  for (int k = 0; k < steps; k += 100) r = fluid.advance(window(k, dt, 100));
+  // Walls on cell boundaries: the slot is exactly 100 x 10 fluid cells, V = 4e-7 m^2.
+  EXPECT_EQ(fluid.lattice().active_cells().size(), 1000u);
+  const double t = steps * dt, V = 2e-3 * 2e-4, Q = 1e-9;
+  // Mean pressure over the slot (the injection cell itself is slightly above it).
+  double mean = 0;
+  for (int c : fluid.lattice().active_cells()) mean += fluid.lattice().pressure(c);
+  mean = fluid.units().pressure_to_pa(mean / 1000);
+  EXPECT_NEAR(mean, K * Q * t / V, 1e-9 * K * Q * t / V);
+  // Static walls: all injected volume is stored by compression.
+  EXPECT_NEAR(scalar(r.diagnostics, "mass_balance_error_m2"), 0.0, 1e-12 * Q * t);
+  EXPECT_NEAR(scalar(r.diagnostics, "tau"), 0.8, 1e-12);
+}
+
+TEST(FluidParticipant, SegmentLoadsMakeConservativeNodalForcesOfPTimesLength) {
+  FluidParticipant fluid;
+  const double dt = 4e-5;
+  fluid.configure({scene(), 0, dt, 1, 1, 0.1, 5});
+  protocol::AdvanceResult r;
+  for (int k = 0; k < 3000; k += 500) r = fluid.advance(window(k, dt, 500));
+  const protocol::WallLoads& loads = *r.output.wall_loads;
+  const PrescribedSlot slot{{-1e-3, 0}, {1e-3, 0}, 2e-4, 0, 20};
+  const protocol::WallMesh walls = slot.at(0);
+  ASSERT_EQ(loads.segments.size(), walls.segments.size());
+  // Side-1 nodes are ids 21..41, the wall at +n w/2 with n = (0, -1) (to the right of the
+  // slot's direction +x): their forces along n sum to the integral of p over that wall.
+  double top = 0, integral = 0;
+  for (const auto& f : loads.nodal_forces)
+    if (f.id >= 21) top -= f.fy;
+  for (std::size_t s = 0; s < walls.segments.size(); ++s)
+    if (walls.segments[s].side == 1) {
+      EXPECT_TRUE(loads.segments[s].wetted);
+      integral += loads.segments[s].pressure_pa * 1e-4;  // 20 segments of 0.1 mm
+    }
+  EXPECT_GT(integral, 0);
+  EXPECT_NEAR(top, integral, 1e-12 * integral);
+  // And the mean pressure on the wall is the slot's mean pressure (nearly uniform by now).
+  double mean = 0;
+  for (int c : fluid.lattice().active_cells()) mean += fluid.lattice().pressure(c);
+  mean = fluid.units().pressure_to_pa(mean / fluid.lattice().active_cells().size());
+  EXPECT_NEAR(integral / 2e-3, mean, 0.01 * mean);
+}
+
+TEST(FluidParticipant, WallsAtFractionalPositionsRasteriseToTheExactArea) {
+  // The slot shifted by a third of a cell: PSM cells on both walls, area still exact.
+  const PrescribedSlot slot{{-1e-3, 0.33e-5}, {1e-3, 0.33e-5}, 2.07e-4, 0, 20};
+  LatticeUnits u;
+  u.dx_m = 2e-5;
+  const Rasterized r = rasterize(slot.at(0), {-1.2e-3, -0.2e-3, 120, 20}, u);
+  double fluid = 0;
+  for (double eps : r.solid_fraction) fluid += (1 - eps) * u.dx_m * u.dx_m;
+  EXPECT_NEAR(fluid, 2e-3 * 2.07e-4, 1e-9 * 2e-3 * 2.07e-4);
+  int partial = 0;
+  for (double eps : r.solid_fraction) partial += eps > 0 && eps < 1;
+  EXPECT_EQ(partial, 2 * 100);
+}
+
+TEST(FluidParticipant, CheckpointRestoreReturnsToTheSameState) {
+  FluidParticipant fluid;
+  const double dt = 4e-5;
+  fluid.configure({scene(), 0, dt, 1, 1, 0.1, 5});
+  fluid.advance(window(0, dt, 200));
+  fluid.checkpoint(3);
+  const double first = scalar(fluid.advance(window(200, dt, 200)).diagnostics, "injection_pressure_pa");
+  fluid.advance(window(400, dt, 200));
+  fluid.restore(3);
+  EXPECT_EQ(scalar(fluid.advance(window(200, dt, 200)).diagnostics, "injection_pressure_pa"), first);
+}
+
+TEST(FluidGuards, ImpossibleTimeStepStopsAtConfigure) {
+  FluidParticipant fluid;
+  try {
+    fluid.configure({scene(), 0, 0.0, 1, 1, 0.1, 5});
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("dt_s = 0 must be > 0"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FluidGuards, DoubtfulValuesWarnWithTheirNumbers) {
+  FluidState s;
+  s.tau = 0.505;
+  s.max_mach = 0.15;
+  s.compressibility_ratio = 0.5;
+  const auto warnings = check(s, FluidLimits{}, 42);
+  ASSERT_EQ(warnings.size(), 3u);
+  EXPECT_NE(warnings[0].find("Mach 0.15 > 0.1 at fluid step 42"), std::string::npos) << warnings[0];
+  EXPECT_NE(warnings[1].find("p_max / K = 0.5"), std::string::npos) << warnings[1];
+  EXPECT_NE(warnings[2].find("tau* - 1/2 = 0.005"), std::string::npos) << warnings[2];
+}
+
+TEST(FluidGuards, NonFiniteStateStops) {
+  FluidState s;
+  s.tau = 0.8;
+  s.max_mach = NAN;
+  try {
+    check(s, FluidLimits{}, 7);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("non-finite value at fluid step 7"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FluidGuards, MachAboveTheLimitStopsTheRunWithTheNumber) {
+  FluidParticipant fluid;
+  const double dt = 4e-5;
+  fluid.configure({scene(1e-4), 0, dt, 1, 1, 0.1, 5});  // 1e5 x the gentle rate
+  try {
+    for (int k = 0; k < 2000; k += 50) fluid.advance(window(k, dt, 50));
+    FAIL() << "no guard fired";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_TRUE(msg.find("Mach number") != std::string::npos || msg.find("non-finite") != std::string::npos) << msg;
+    EXPECT_NE(msg.find("lower run.dt_s"), std::string::npos) << msg;
+  }
+}
+
+TEST(FluidGuards, NoWallsAndNoSlotIsNamed) {
+  FluidParticipant fluid;
+  std::string s = scene();
+  s = s.substr(0, s.find("[slot]"));
+  fluid.configure({s, 0, 4e-5, 1, 1, 0.1, 5});
+  EXPECT_THROW(fluid.advance(window(0, 4e-5, 1)), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace hydrofrac::fluid
