@@ -46,10 +46,11 @@ add_executable(hydrofrac_integration_tests
   integration/reference_run.cpp
   integration/coupled_reference_test.cpp
   integration/peer_failure_test.cpp
-  integration/solid_scenes_test.cpp)
+  integration/solid_scenes_test.cpp
+  integration/fluid_scenes_test.cpp)
 target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support cppzmq GTest::gtest_main)
 # The processes under test must be built before the tests run.
 add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir
-  hydrofrac-solid)
+  hydrofrac-solid hydrofrac-fluid)
 target_compile_definitions(hydrofrac_integration_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 30)

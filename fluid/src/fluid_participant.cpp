@@ -148,7 +148,11 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
   const double fracture = geometry_.fluid_area_m2 - initial_volume_m2_;
   const double injection_pressure = source >= 0 ? units_.pressure_to_pa(lattice_->pressure(source)) : 0.0;
   r.diagnostics.substeps = request.n_steps;
+  double mean_lb = 0;
+  for (int c : lattice_->active_cells()) mean_lb += lattice_->pressure(c);
+  if (!lattice_->active_cells().empty()) mean_lb /= static_cast<double>(lattice_->active_cells().size());
   r.diagnostics.scalars = {{"injection_pressure_pa", injection_pressure},
+                           {"mean_pressure_pa", units_.pressure_to_pa(mean_lb)},
                            {"max_mach", state.max_mach},
                            {"compressibility_ratio", state.compressibility_ratio},
                            {"tau", state.tau},

@@ -1,0 +1,32 @@
+// Fluid-only scenes through the real coupler and hydrofrac-fluid processes: no solid process is
+// started, and injection into a closed slot raises the mean pressure at K Q / V.
+#include <gtest/gtest.h>
+
+#include "support/h5_reader.hpp"
+#include "support/subprocess.hpp"
+
+namespace hydrofrac::testing {
+namespace {
+
+TEST(FluidScenes, SlotInjectionStoresTheInjectedVolumeByCompression) {
+  const std::string dir = scratch_dir("scene_slot_injection");
+  Subprocess coupler({bin("hydrofrac-coupler"), std::string(HYDROFRAC_SOURCE_DIR) + "/configs/slot_injection.toml",
+                      "--output", dir + "/run.h5"},
+                     dir + "/coupler.log");
+  const auto code = coupler.wait_for(60);
+  ASSERT_TRUE(code.has_value()) << coupler.output();
+  ASSERT_EQ(*code, 0) << coupler.output();
+  EXPECT_EQ(coupler.output().find("configured solid"), std::string::npos) << "a solid process was started";
+  H5Reader h5(dir + "/run.h5");
+  EXPECT_FALSE(h5.exists("history/solid"));
+  const auto t = h5.column("history/time_s");
+  const auto p = h5.column("history/fluid/mean_pressure_pa");
+  const double K = 1000 * 4e-10 / (3 * 1.6e-9), Q = 1e-9, V = 2e-3 * 2e-4;
+  // Static walls on cell boundaries: the lattice conserves sum p exactly, so the mean pressure
+  // is K Q t / V to round-off, at every window.
+  for (std::size_t i = 0; i < t.size(); ++i) EXPECT_NEAR(p[i], K * Q * t[i] / V, 1e-9 * K * Q * t.back() / V) << i;
+  EXPECT_NEAR(h5.column("history/fluid/mass_balance_error_m2").back(), 0.0, 1e-9 * Q * t.back());
+}
+
+}  // namespace
+}  // namespace hydrofrac::testing
