@@ -17,7 +17,8 @@ int wall_code(int cell) { return -2 - cell; }
 }  // namespace
 
 Lattice::Lattice(const LatticeSettings& s)
-    : nx_(s.nx), ny_(s.ny), tau_(s.tau), periodic_x_(s.periodic_x), periodic_y_(s.periodic_y) {
+    : nx_(s.nx), ny_(s.ny), tau_(s.tau), periodic_x_(s.periodic_x), periodic_y_(s.periodic_y),
+      collision_(s.collision), omega_minus_(1.0 / (0.5 + s.magic / (s.tau - 0.5))) {
   if (nx_ < 1 || ny_ < 1)
     throw std::invalid_argument("lattice needs at least one cell, got " + std::to_string(nx_) + " x " + std::to_string(ny_));
   if (!(tau_ > 0.5)) {
@@ -134,14 +135,29 @@ void Lattice::update_cell(int cell, int x, int y, const double* src, double* dst
     jx += cx[q] * f[q];
     jy += cy[q] * f[q];
   }
-  const double ux = jx / p0, uy = jy / p0;  // p0 u = sum e_a p_a (eq. 22)
+  // p0 u = sum e_a p_a (eq. 22), taken at mid-step with half the body force (Guo et al. 2002,
+  // linear in u): second order for forced flows, exact for Poiseuille with TRT at Lambda 3/16.
+  const double ux = jx / p0 + 0.5 * ax_, uy = jy / p0 + 0.5 * ay_;
   const double eps = solid_fraction[cell];
   const double omega = 1.0 / tau_;
   const double source = is_source_[cell] ? source_per_cell_ * cs2 : 0.0;  // K_lb dV = dV / 3
   if (eps <= 0) {
+    if (collision_ == Collision::TRT) {
+      double feq[Q];
+      for (int q = 0; q < Q; ++q) feq[q] = equilibrium(q, p, ux, uy);
+      for (int q = 0; q < Q; ++q) {
+        const int o = opposite[q];
+        const double sym = 0.5 * (f[q] + f[o]) - 0.5 * (feq[q] + feq[o]);
+        const double anti = 0.5 * (f[q] - f[o]) - 0.5 * (feq[q] - feq[o]);
+        dst[q * stride_ + cell] = f[q] - omega * sym - omega_minus_ * anti +
+                                  (1 - 0.5 * omega_minus_) * w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
+      }
+      return;
+    }
     for (int q = 0; q < Q; ++q) {
       const double feq = equilibrium(q, p, ux, uy);
-      dst[q * stride_ + cell] = f[q] - omega * (f[q] - feq) + w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
+      dst[q * stride_ + cell] =
+          f[q] - omega * (f[q] - feq) + (1 - 0.5 * omega) * w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
     }
     return;
   }
@@ -154,7 +170,7 @@ void Lattice::update_cell(int cell, int x, int y, const double* src, double* dst
     const double feq = equilibrium(q, p, ux, uy);
     const double omega_s = f[o] - f[q] + equilibrium(q, p, wx, wy) - equilibrium(o, p, ux, uy);
     dst[q * stride_ + cell] = f[q] - omega * (1.0 - B) * (f[q] - feq) + B * omega_s +
-                              (1.0 - B) * w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
+                              (1.0 - B) * (1 - 0.5 * omega) * w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
   }
 }
 
@@ -180,6 +196,14 @@ void Lattice::step_active() {
   ++steps_;
 }
 
+double Lattice::impose_pressure(int cell, double p_lb) {
+  const double before = pressure(cell);
+  double ux, uy;
+  velocity(cell, ux, uy);
+  for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + cell] = equilibrium(q, p_lb, ux, uy);
+  return p_lb - before;
+}
+
 double Lattice::pressure(int cell) const {
   double p = 0;
   for (int q = 0; q < Q; ++q) p += population(q, cell);
@@ -192,9 +216,10 @@ void Lattice::velocity(int cell, double& ux, double& uy) const {
     jx += cx[q] * population(q, cell);
     jy += cy[q] * population(q, cell);
   }
-  // Half the body acceleration of a step: the velocity at the time level of the populations.
-  ux = jx / p0 + 0.5 * ax_;
-  uy = jy / p0 + 0.5 * ay_;
+  // The stored populations are post-collision: their momentum includes the whole step's body
+  // force; the physical (mid-step) velocity has half of it.
+  ux = jx / p0 - 0.5 * ax_;
+  uy = jy / p0 - 0.5 * ay_;
 }
 
 Lattice::State Lattice::save() const { return {f_[cur_], solid_fraction, wall_ux_lb, wall_uy_lb, steps_}; }

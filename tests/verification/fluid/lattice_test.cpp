@@ -32,8 +32,8 @@ void run_to_steady(Lattice& lat, bool active = true, double tol = 1e-11, int max
 
 // Poiseuille between the window's bottom and top edges (half-way bounce-back at y = -1/2 and
 // y = ny - 1/2), periodic in x, driven by a body acceleration. Returns max |u - u_exact| / u_max.
-double poiseuille_error(int ny, double tau) {
-  Lattice lat({4, ny, tau, true, false});
+double poiseuille_error(int ny, double tau, Collision collision = Collision::BGK, double magic = 0.25) {
+  Lattice lat({4, ny, tau, true, false, collision, magic});
   const double nu = (tau - 0.5) / 3;
   // Diffusive scaling at fixed tau: the acceleration scales as 1/ny^3 for a fixed physical
   // problem; the peak velocity is then ~1e-3 for every ny (low Mach).
@@ -54,11 +54,20 @@ double poiseuille_error(int ny, double tau) {
 
 TEST(LatticeFlows, PoiseuilleConvergesAtSecondOrder) {
   // BGK with half-way bounce-back has a tau-dependent wall slip that falls like 1/H^2.
-  // Measured at tau = 0.8: 4.4e-3, 1.1e-3, 2.7e-4 for 8, 16, 32 cells across.
+  // Measured at tau = 0.8: 8.1e-3, 2.0e-3, 5.1e-4 for 8, 16, 32 cells across.
   const double e8 = poiseuille_error(8, 0.8), e16 = poiseuille_error(16, 0.8), e32 = poiseuille_error(32, 0.8);
   EXPECT_GT(e8 / e16, 3.5) << e8 << " " << e16;
   EXPECT_GT(e16 / e32, 3.5) << e16 << " " << e32;
-  EXPECT_LT(e32, 2e-3);
+  EXPECT_LT(e32, 1e-3);
+}
+
+TEST(LatticeFlows, TrtWithMagicThreeSixteenthsPlacesTheWallsExactly) {
+  // Ginzburg: with Lambda = 3/16 half-way bounce-back sits exactly half-way for Poiseuille at any
+  // tau, where BGK's wall moves with tau (error ~ (tau - 1/2)^2 / H^2).
+  const double bgk = poiseuille_error(8, 1.5);
+  const double trt = poiseuille_error(8, 1.5, Collision::TRT, 3.0 / 16);
+  EXPECT_GT(bgk, 1e-2);
+  EXPECT_LT(trt, 1e-8) << "BGK " << bgk;
 }
 
 TEST(LatticeFlows, CouetteByAMovingWallIsLinear) {
@@ -118,8 +127,8 @@ TEST(LatticeFlows, CouetteByAPartiallySaturatedMovingWall) {
 TEST(LatticeFlows, WallsAtFractionalPositionsCarryTheEffectiveWidthsFlowRate) {
   // Channel of 16 fluid rows with a PSM row of solid fraction eps on each side (walls at the
   // window edges beyond): the effective width is 16 + 2 (1 - eps), and the flow rate must follow
-  // Q = a H_eff^3 / (12 nu). Measured at tau = 0.8: Q / Q_exact = 0.996, 0.998, 1.006 for
-  // eps = 0.25, 0.5, 0.75 (effective width within 0.03 cells). Tolerance 1.5 %: a wall-position
+  // Q = a H_eff^3 / (12 nu). Measured at tau = 0.8: Q / Q_exact = 0.993, 0.995, 1.003 for
+  // eps = 0.25, 0.5, 0.75 (effective width within 0.05 cells). Tolerance 1.5 %: a wall-position
   // error of at most 0.09 cells on a 17-cell channel.
   for (double eps : {0.25, 0.5, 0.75}) {
     const int ny = 18;

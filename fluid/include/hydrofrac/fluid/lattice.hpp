@@ -20,10 +20,17 @@
 
 namespace hydrofrac::fluid {
 
+enum class Collision { BGK, TRT };
+
 struct LatticeSettings {
   int nx = 0, ny = 0;
   double tau = 1.0;
   bool periodic_x = false, periodic_y = false;
+  // TRT (Ginzburg): the symmetric part relaxes with tau, the antisymmetric one with tau_minus
+  // from the magic parameter Lambda = (tau - 1/2)(tau_minus - 1/2); 3/16 puts half-way
+  // bounce-back walls exactly for Poiseuille, 1/4 is the most stable near tau -> 1/2.
+  Collision collision = Collision::BGK;
+  double magic = 0.25;
 };
 
 class Lattice {
@@ -46,6 +53,9 @@ class Lattice {
   void set_source(std::vector<int> cells, double volume_per_step_lb);
 
   void initialise(double p_lb, double ux_lb, double uy_lb);
+  // Sets a cell to equilibrium at pressure p_lb with its current velocity (a pressure-controlled
+  // injection); returns the change of the cell's pressure (the volume it took, times K_lb).
+  double impose_pressure(int cell, double p_lb);
 
   void step_dense();
   void step_active();
@@ -76,6 +86,8 @@ class Lattice {
   int nx_, ny_;
   double tau_;
   bool periodic_x_, periodic_y_;
+  Collision collision_;
+  double omega_minus_;
   std::size_t stride_;  // padded cell count per direction
   std::vector<double> f_[2];
   int cur_ = 0;
