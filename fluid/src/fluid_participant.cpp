@@ -48,6 +48,12 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
     throw protocol::SceneError("scene: key 'fluid.window' makes " + std::to_string(window_.nx) + " x " +
                                std::to_string(window_.ny) + " cells of fluid.dx_m; give a window of 1 to 5e8 cells");
   injection_rate_m2_per_s_ = s.number_or("injection_rate_m2_per_s", 0.0, Bounds::at_least(0));
+  if (s.has("injection_pressure_pa")) {
+    if (s.has("injection_rate_m2_per_s"))
+      throw protocol::SceneError("scene: give either 'fluid.injection_rate_m2_per_s' or 'fluid.injection_pressure_pa', not both");
+    injection_pressure_pa_ = s.number("injection_pressure_pa", Bounds::at_least(0));
+    injection_pressure_rate_pa_per_s_ = s.number_or("injection_pressure_rate_pa_per_s", 0.0);
+  }
   limits_.max_mach = s.number_or("max_mach", limits_.max_mach, Bounds::positive());
   if (auto slot = s.optional_section("slot")) {
     PrescribedSlot p;
@@ -125,9 +131,22 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
     have_initial_ = true;
   }
   const int source = injection_cell(walls);
-  if (source >= 0) lattice_->set_source({source}, units_.area_rate_to_lb(injection_rate_m2_per_s_));
-  for (std::uint32_t k = 0; k < request.n_steps; ++k) lattice_->step_active();
-  if (source >= 0) injected_m2_ += injection_rate_m2_per_s_ * request.dt_s * request.n_steps;
+  if (injection_pressure_pa_) {
+    // Pressure control: the injection cell is reset to the prescribed pressure after every
+    // step; the pressure it gains is the volume injected (times K).
+    lattice_->set_source({}, 0.0);
+    for (std::uint32_t k = 0; k < request.n_steps; ++k) {
+      lattice_->step_active();
+      if (source < 0) continue;
+      const double t = request.t_start_s + (k + 1) * request.dt_s;
+      const double p = units_.pressure_to_lb(*injection_pressure_pa_ + injection_pressure_rate_pa_per_s_ * t);
+      injected_m2_ += lattice_->impose_pressure(source, p) / d2q9::cs2 * units_.dx_m * units_.dx_m;
+    }
+  } else {
+    if (source >= 0) lattice_->set_source({source}, units_.area_rate_to_lb(injection_rate_m2_per_s_));
+    for (std::uint32_t k = 0; k < request.n_steps; ++k) lattice_->step_active();
+    if (source >= 0) injected_m2_ += injection_rate_m2_per_s_ * request.dt_s * request.n_steps;
+  }
 
   double opening = 0;
   const auto idx = protocol::index_nodes(walls);

@@ -105,6 +105,23 @@ TEST(FluidParticipant, WallsAtFractionalPositionsRasteriseToTheExactArea) {
   EXPECT_EQ(partial, 2 * 100);
 }
 
+TEST(FluidParticipant, PressureControlledInjectionFillsTheSlotToThatPressure) {
+  FluidParticipant fluid;
+  const double dt = 4e-5;
+  std::string s = scene();
+  s.replace(s.find("injection_rate_m2_per_s"), std::string("injection_rate_m2_per_s = 1.0000000000000001e-09").size(),
+            "injection_pressure_pa = 0.5");
+  fluid.configure({s, 0, dt, 1, 1, 0.1, 5});
+  protocol::AdvanceResult r;
+  for (int k = 0; k < 20000; k += 1000) r = fluid.advance(window(k, dt, 1000));
+  // After many sound crossings the closed slot sits at the prescribed pressure, and the volume
+  // taken in is what that pressure stores: p V / K.
+  EXPECT_NEAR(scalar(r.diagnostics, "mean_pressure_pa"), 0.5, 0.005);
+  const double V = 2e-3 * 2e-4, K = fluid.units().bulk_modulus_pa();
+  EXPECT_NEAR(scalar(r.diagnostics, "injected_m2"), 0.5 * V / K, 0.01 * 0.5 * V / K);
+  EXPECT_NEAR(scalar(r.diagnostics, "mass_balance_error_m2"), 0.0, 1e-6 * 0.5 * V / K);
+}
+
 TEST(FluidParticipant, CheckpointRestoreReturnsToTheSameState) {
   FluidParticipant fluid;
   const double dt = 4e-5;

@@ -52,6 +52,9 @@ class FluidParticipant final : public protocol::Solver {
   Window window_;
   FluidLimits limits_;
   double injection_rate_m2_per_s_ = 0;
+  // Pressure-controlled injection instead, when set: p(t) = initial + rate t at the injection cell.
+  std::optional<double> injection_pressure_pa_;
+  double injection_pressure_rate_pa_per_s_ = 0;
   std::optional<PrescribedSlot> slot_;
   std::unique_ptr<Lattice> lattice_;
   Rasterized geometry_;
