@@ -57,8 +57,11 @@ void Lattice::refresh_geometry() {
   for (int c : active_) was_active[c] = 1;
   const bool first = steps_ == 0 && active_.empty();
   active_.clear();
-  for (int c = 0; c < cells(); ++c)
+  wall_.assign(cells(), 0);
+  for (int c = 0; c < cells(); ++c) {
     if (solid_fraction[c] < 1.0) active_.push_back(c);
+    else wall_[c] = 1;
+  }
   neighbours_.assign(active_.size() * Q, kOutside);
   for (std::size_t k = 0; k < active_.size(); ++k) {
     const int c = active_[k];
@@ -107,17 +110,10 @@ void Lattice::initialise(double p, double ux, double uy) {
       for (auto& f : f_) f[q * stride_ + c] = equilibrium(q, p, ux, uy);
 }
 
-template <bool Dense>
-void Lattice::update_cell(int cell, int x, int y, const double* src, double* dst) const {
-  (void)x;
-  (void)y;
-  const int* nb = nullptr;
-  if constexpr (!Dense) nb = &neighbours_[static_cast<std::size_t>(y) * Q];  // y carries the active index
+void Lattice::update_cell(int cell, const int* nb, const double* src, double* dst) const {
   double f[Q];
   for (int q = 0; q < Q; ++q) {
-    int s;
-    if constexpr (Dense) s = neighbour(x, y, q);
-    else s = nb[q];
+    const int s = nb[q];
     if (s >= 0) {
       f[q] = src[q * stride_ + s];
     } else {
@@ -177,12 +173,25 @@ void Lattice::update_cell(int cell, int x, int y, const double* src, double* dst
 void Lattice::step_dense() {
   const double* src = f_[cur_].data();
   double* dst = f_[1 - cur_].data();
-  for (int y = 0; y < ny_; ++y)
+  int offset[Q];
+  for (int q = 0; q < Q; ++q) offset[q] = cx[q] + cy[q] * nx_;
+  int nb[Q];
+  for (int y = 0; y < ny_; ++y) {
+    const bool edge_row = y == 0 || y == ny_ - 1;
     for (int x = 0; x < nx_; ++x) {
       const int c = index(x, y);
-      if (solid_fraction[c] >= 1.0) continue;
-      update_cell<true>(c, x, y, src, dst);
+      if (wall_[c]) continue;
+      if (edge_row || x == 0 || x == nx_ - 1) {
+        for (int q = 0; q < Q; ++q) nb[q] = neighbour(x, y, q);  // edges: periodic or walls
+      } else {
+        for (int q = 0; q < Q; ++q) {
+          const int s = c - offset[q];
+          nb[q] = wall_[s] ? wall_code(s) : s;
+        }
+      }
+      update_cell(c, nb, src, dst);
     }
+  }
   cur_ = 1 - cur_;
   ++steps_;
 }
@@ -191,7 +200,7 @@ void Lattice::step_active() {
   const double* src = f_[cur_].data();
   double* dst = f_[1 - cur_].data();
   const int n = static_cast<int>(active_.size());
-  for (int k = 0; k < n; ++k) update_cell<false>(active_[k], 0, k, src, dst);
+  for (int k = 0; k < n; ++k) update_cell(active_[k], &neighbours_[static_cast<std::size_t>(k) * Q], src, dst);
   cur_ = 1 - cur_;
   ++steps_;
 }

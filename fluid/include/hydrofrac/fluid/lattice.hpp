@@ -79,8 +79,9 @@ class Lattice {
   void load(const State& state);
 
  private:
-  template <bool Dense>
-  void update_cell(int cell, int x, int y, const double* src, double* dst) const;
+  // One cell: gather along `nb` (source cells; negative codes are walls, see lattice.cpp),
+  // collide, write. Shared by both kernels, so they cannot drift apart.
+  void update_cell(int cell, const int* nb, const double* src, double* dst) const;
   int neighbour(int x, int y, int q) const;  // source cell of direction q, -1 = wall/outside
 
   int nx_, ny_;
@@ -96,7 +97,8 @@ class Lattice {
   std::vector<char> is_source_;
   double source_per_cell_ = 0;
   std::vector<int> active_;
-  std::vector<int> neighbours_;  // active_.size() x Q, source cell or -1
+  std::vector<int> neighbours_;  // active_.size() x Q, source cell or wall code
+  std::vector<char> wall_;       // solid_fraction >= 1, per cell (for the dense kernel)
   std::uint64_t steps_ = 0;
 };
 
