@@ -30,6 +30,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(Threads REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Gmsh ships no CMake package on Debian: find its C++ API by hand (package libgmsh-dev).
 find_library(GMSH_LIBRARY gmsh REQUIRED)

@@ -10,6 +10,8 @@ add_library(hydrofrac_fluid
   src/wall_rasterizer.cpp)
 target_include_directories(hydrofrac_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hydrofrac_fluid PUBLIC hydrofrac_messages)
+# Threads over rows / active cells; OMP_NUM_THREADS picks the count (results do not depend on it).
+target_link_libraries(hydrofrac_fluid PRIVATE OpenMP::OpenMP_CXX)
 
 add_executable(hydrofrac-fluid src/fluid_main.cpp)
 target_link_libraries(hydrofrac-fluid PRIVATE hydrofrac_fluid)

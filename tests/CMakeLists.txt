@@ -29,7 +29,7 @@ add_executable(hydrofrac_unit_tests
 target_link_libraries(hydrofrac_unit_tests PRIVATE
   hydrofrac_coupler hydrofrac_solid hydrofrac_solid_participant hydrofrac_fluid hydrofrac_reference_solid hydrofrac_reference_fluid hydrofrac_test_support GTest::gtest_main)
 target_compile_definitions(hydrofrac_unit_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(hydrofrac_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(hydrofrac_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 30)
 
 # Verification: against analytic solutions or independent computations, each with a stated
 # tolerance (PPR energy, DR against a direct solve, Sneddon).
@@ -39,8 +39,10 @@ add_executable(hydrofrac_verification_tests
   verification/solid/sneddon_test.cpp
   verification/fluid/lattice_test.cpp)
 target_link_libraries(hydrofrac_verification_tests PRIVATE hydrofrac_solid hydrofrac_fluid hydrofrac_test_support
-  GTest::gtest_main)
-gtest_discover_tests(hydrofrac_verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 30)
+  OpenMP::OpenMP_CXX GTest::gtest_main)
+# One OpenMP thread per test process: ctest runs tests in parallel already.
+gtest_discover_tests(hydrofrac_verification_tests PROPERTIES LABELS verification ENVIRONMENT OMP_NUM_THREADS=1
+  DISCOVERY_TIMEOUT 30)
 
 add_executable(hydrofrac_integration_tests
   integration/reference_run.cpp
@@ -53,4 +55,5 @@ target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support
 add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir
   hydrofrac-solid hydrofrac-fluid)
 target_compile_definitions(hydrofrac_integration_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120
+  DISCOVERY_TIMEOUT 30)

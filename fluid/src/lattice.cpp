@@ -175,8 +175,11 @@ void Lattice::step_dense() {
   double* dst = f_[1 - cur_].data();
   int offset[Q];
   for (int q = 0; q < Q; ++q) offset[q] = cx[q] + cy[q] * nx_;
-  int nb[Q];
+  // Pull scheme: every cell writes only its own populations, so rows can run on any number of
+  // threads with bit-identical results.
+#pragma omp parallel for schedule(static)
   for (int y = 0; y < ny_; ++y) {
+    int nb[Q];
     const bool edge_row = y == 0 || y == ny_ - 1;
     for (int x = 0; x < nx_; ++x) {
       const int c = index(x, y);
@@ -200,6 +203,7 @@ void Lattice::step_active() {
   const double* src = f_[cur_].data();
   double* dst = f_[1 - cur_].data();
   const int n = static_cast<int>(active_.size());
+#pragma omp parallel for schedule(static)
   for (int k = 0; k < n; ++k) update_cell(active_[k], &neighbours_[static_cast<std::size_t>(k) * Q], src, dst);
   cur_ = 1 - cur_;
   ++steps_;

@@ -5,6 +5,7 @@
 #include "hydrofrac/fluid/lattice.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cmath>
 #include <random>
@@ -200,6 +201,27 @@ TEST(LatticeKernels, DenseAndActiveKernelsGiveTheSamePopulations) {
   }
   for (int c : dense.active_cells())
     for (int q = 0; q < d2q9::Q; ++q) ASSERT_EQ(dense.population(q, c), active.population(q, c)) << c << " " << q;
+}
+
+TEST(LatticeKernels, ResultsDoNotDependOnTheThreadCount) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    Lattice lat({64, 40, 0.7, false, true, Collision::TRT, 0.25});
+    for (int x = 10; x < 30; ++x) lat.solid_fraction[lat.index(x, 20)] = x % 3 == 0 ? 1.0 : 0.4;
+    lat.refresh_geometry();
+    lat.set_body_acceleration(2e-6, 1e-6);
+    lat.set_source({lat.index(5, 5)}, 1e-3);
+    lat.initialise(0, 0, 0);
+    for (int s = 0; s < 300; ++s) s % 2 ? lat.step_dense() : lat.step_active();
+    std::vector<double> out;
+    for (int c : lat.active_cells())
+      for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, c));
+    return out;
+  };
+  const auto one = run(1), two = run(2);
+  omp_set_num_threads(1);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i], two[i]) << i;
 }
 
 TEST(LatticeGuards, TauAtOneHalfIsRefusedWithWhatToChange) {
