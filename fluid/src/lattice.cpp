@@ -68,12 +68,18 @@ void Lattice::refresh_geometry() {
     for (int q = 0; q < Q; ++q) neighbours_[k * Q + q] = neighbour(c % nx_, c / nx_, q);
   }
   if (first) return;
-  // Cells that turned from wall to fluid start at equilibrium with the mean pressure of their
-  // fluid neighbours and the local wall velocity; cells that turned to wall hand their
-  // pressure to their fluid neighbours, so the total is conserved.
+  // Cells that change state keep the total mass (DESIGN §6 mass balance). In pressure units a
+  // cell holds p0 + p (rho0 + delta rho, times cs^2). A cell that turns from wall to fluid
+  // starts at equilibrium with the mean pressure of its fluid neighbours and its wall velocity,
+  // and the mass it needs is taken from the fluid that was there; a cell that turns to wall
+  // gives its mass back. Both are spread evenly over the fluid cells (the pressure evens out
+  // at the speed of sound anyway): filling new fracture volume lowers the pressure by K dV/V.
   std::vector<char> now_active(cells(), 0);
   for (int c : active_) now_active[c] = 1;
+  double moved = 0;  // mass (pressure units) handed to the old fluid cells
+  int old_fluid = 0;
   for (int c = 0; c < cells(); ++c) {
+    old_fluid += was_active[c] && now_active[c];
     if (now_active[c] && !was_active[c]) {
       double sum = 0;
       int n = 0;
@@ -84,16 +90,16 @@ void Lattice::refresh_geometry() {
       const double p = n ? sum / n : 0.0;
       for (int q = 0; q < Q; ++q)
         for (auto& f : f_) f[q * stride_ + c] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
+      moved -= p0 + p;
     } else if (!now_active[c] && was_active[c]) {
-      const double p = pressure(c);
-      std::vector<int> receivers;
-      for (int q = 1; q < Q; ++q) {
-        const int s = neighbour(c % nx_, c / nx_, q);
-        if (s >= 0 && now_active[s]) receivers.push_back(s);
-      }
-      for (int s : receivers)
-        for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + s] += w[q] * p / receivers.size();
+      moved += p0 + pressure(c);
     }
+  }
+  if (moved != 0 && old_fluid > 0) {
+    const double per_cell = moved / old_fluid;
+    for (int c = 0; c < cells(); ++c)
+      if (was_active[c] && now_active[c])
+        for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + c] += w[q] * per_cell;
   }
 }
 

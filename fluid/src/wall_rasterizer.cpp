@@ -120,6 +120,10 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
   for (int c = 0; c < cells; ++c) {
     const double share = fluid[c] / cell_area;
     r.solid_fraction[c] = share < kSliver ? 1.0 : (share > 1 - kSliver ? 0.0 : 1.0 - share);
+    // A full wall cell keeps no wall velocity: its bounce-back would then pump mass in or out
+    // for a wall moving normal to itself, on top of the hand-over when cells change state.
+    // Moving walls act through their partially saturated cells.
+    if (r.solid_fraction[c] >= 1.0) r.wall_ux_lb[c] = r.wall_uy_lb[c] = 0.0;
   }
   return r;
 }

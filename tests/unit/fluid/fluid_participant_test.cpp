@@ -62,6 +62,33 @@ TEST(FluidParticipant, InjectionIntoAClosedSlotRaisesThePressureAtKQOverV) {
   EXPECT_NEAR(scalar(r.diagnostics, "tau"), 0.8, 1e-12);
 }
 
+TEST(FluidParticipant, ClosedSlotSqueezedByMovingWallsFollowsTheBulkModulus) {
+  // Walls close from 0.2 mm to 0.16 mm (one cell each) with no injection. The fluid's mass is
+  // kept (cells that turn to wall hand theirs on), so the mean pressure is K (N0 / N - 1) with N
+  // the fluid-holding cells — PSM stores a partial cell as a whole one, so the lattice's volume
+  // lags the walls' by the partial cells' solid share — and once the walls are back on cell
+  // boundaries it is K (V0 / V - 1) = K (10/8 - 1) of the volume the walls enclose.
+  FluidParticipant fluid;
+  const double dt = 4e-5;
+  const int steps = 4000;
+  const double T = steps * dt, rate = -4e-5 / T;
+  std::ostringstream extra;
+  extra.precision(17);
+  extra << "opening_rate_m_per_s = " << rate << "\n";
+  fluid.configure({scene(0.0) + extra.str(), 0, dt, 1, 1, 0.1, 5});
+  const double K = fluid.units().bulk_modulus_pa();
+  for (int k = 0; k <= steps; k += 10) {
+    const protocol::AdvanceResult r = fluid.advance(window(k, dt, 10));
+    const double n = static_cast<double>(fluid.lattice().active_cells().size());
+    EXPECT_NEAR(scalar(r.diagnostics, "mean_pressure_pa"), K * (1000 / n - 1), 1e-9 * K) << "t = " << k * dt;
+  }
+  // The last window started with the walls at 0.16 mm, on cell boundaries.
+  EXPECT_EQ(fluid.lattice().active_cells().size(), 800u);
+  double p = 0;
+  for (int c : fluid.lattice().active_cells()) p += fluid.lattice().pressure(c);
+  EXPECT_NEAR(fluid.units().pressure_to_pa(p / 800), K * (2e-4 / 1.6e-4 - 1), 1e-9 * K);
+}
+
 TEST(FluidParticipant, SegmentLoadsMakeConservativeNodalForcesOfPTimesLength) {
   FluidParticipant fluid;
   const double dt = 4e-5;
