@@ -1,5 +1,6 @@
 #include "hydrofrac/coupler/coupled_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -13,6 +14,7 @@
 #include "hydrofrac/coupler/progress_meter.hpp"
 #include "hydrofrac/coupler/run_file.hpp"
 #include "hydrofrac/coupler/session.hpp"
+#include "hydrofrac/messages/errors.hpp"
 
 namespace hydrofrac::coupler {
 
@@ -99,8 +101,11 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
   std::unique_ptr<Session> session;
   try {
     session = std::make_unique<Session>(settings.transport);
-    note(options.log, "scene '" + settings.scene_path + "': " + std::to_string(settings.schedule.n_steps) +
-                          " fluid steps of " + std::to_string(settings.schedule.dt_s) + " s, window k = " +
+    note(options.log, "scene '" + settings.scene_path + "': " +
+                          (settings.schedule.dt_auto ? std::string("dt chosen by the fluid")
+                                                     : std::to_string(settings.schedule.n_steps) + " fluid steps of " +
+                                                           std::to_string(settings.schedule.dt_s) + " s") +
+                          ", window k = " +
                           std::to_string(settings.schedule.coupling_window) + ", n_sc = " +
                           std::to_string(settings.coupling.substeps) + ", endpoint " + session->endpoint());
 
@@ -123,19 +128,37 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
 
     std::map<protocol::Role, std::unique_ptr<Participant>> participants;
     protocol::InterfaceData initial[2];
-    for (const ParticipantSpec& p : settings.participants) {
-      auto remote = std::make_unique<RemoteParticipant>(*session, p.role);
-      protocol::Configure configure{p.section_toml,
+    // With run.dt_s = "auto" the fluid is configured first, with dt 0, and answers with the
+    // step it chose (scalar "dt_s" of its Ack); everyone else gets that step.
+    std::vector<const ParticipantSpec*> order;
+    for (const ParticipantSpec& p : settings.participants) order.push_back(&p);
+    if (settings.schedule.dt_auto)
+      std::stable_partition(order.begin(), order.end(), [](const ParticipantSpec* p) { return p->role == protocol::Role::Fluid; });
+    for (const ParticipantSpec* p : order) {
+      auto remote = std::make_unique<RemoteParticipant>(*session, p->role);
+      protocol::Configure configure{p->section_toml,
                                     0.0,
                                     settings.schedule.dt_s,
                                     settings.coupling.substeps,
                                     settings.schedule.coupling_window,
                                     settings.transport.heartbeat_interval_s,
                                     settings.transport.heartbeat_timeout_s};
-      initial[static_cast<int>(p.role)] = remote->configure(configure).output;
-      note(options.log, "configured " + remote->name() + " (pid " + std::to_string(session->peer(p.role).pid) +
-                            " on " + session->peer(p.role).host + ")");
-      participants[p.role] = std::move(remote);
+      const protocol::Ack ack = remote->configure(configure);
+      initial[static_cast<int>(p->role)] = ack.output;
+      if (settings.schedule.dt_auto && settings.schedule.dt_s == 0) {
+        for (const protocol::Scalar& s : ack.diagnostics.scalars)
+          if (s.name == "dt_s") settings.schedule.dt_s = s.value;
+        if (!(settings.schedule.dt_s > 0))
+          throw protocol::PeerError("participant '" + remote->name() +
+                                    "' was asked to choose the time step (run.dt_s = \"auto\") but answered none");
+        set_step_count(settings);
+        file.set_attribute("dt_s", settings.schedule.dt_s);
+        note(options.log, "time step chosen by " + remote->name() + ": dt = " + std::to_string(settings.schedule.dt_s) +
+                              " s, " + std::to_string(settings.schedule.n_steps) + " steps");
+      }
+      note(options.log, "configured " + remote->name() + " (pid " + std::to_string(session->peer(p->role).pid) +
+                            " on " + session->peer(p->role).host + ")");
+      participants[p->role] = std::move(remote);
     }
     auto get = [&](protocol::Role r) { return participants.count(r) ? participants[r].get() : nullptr; };
     auto scheme = make_coupling_scheme(settings.coupling, get(protocol::Role::Solid), get(protocol::Role::Fluid));

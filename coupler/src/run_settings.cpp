@@ -28,6 +28,14 @@ ParticipantSpec read_participant(const SceneTable& section, protocol::Role role)
 
 }  // namespace
 
+void set_step_count(RunSettings& s) {
+  const double steps = std::round(s.schedule.end_time_s / s.schedule.dt_s);
+  if (!(steps >= 1 && steps <= 1e12))
+    throw SceneError("scene '" + s.scene_path + "': run.end_time_s / run.dt_s = " + std::to_string(steps) +
+                     " fluid steps; must be between 1 and 1e12");
+  s.schedule.n_steps = static_cast<std::uint64_t>(steps);
+}
+
 RunSettings read_run_settings(const std::string& scene_text, const std::string& source) {
   const SceneTable scene = SceneTable::parse(scene_text, source);
   RunSettings s;
@@ -38,13 +46,16 @@ RunSettings read_run_settings(const std::string& scene_text, const std::string& 
   s.name = run.string_or("name", "run");
   s.output_path = run.string_or("output", "results/" + s.name + ".h5");
   s.schedule.end_time_s = run.number("end_time_s", Bounds::positive());
-  s.schedule.dt_s = run.number("dt_s", Bounds::positive());
+  if (run.is_string("dt_s")) {
+    if (run.string("dt_s") != "auto")
+      throw SceneError("scene '" + source + "': key 'run.dt_s' = \"" + run.string("dt_s") +
+                       "\" must be a number of seconds or \"auto\"");
+    s.schedule.dt_auto = true;
+  } else {
+    s.schedule.dt_s = run.number("dt_s", Bounds::positive());
+  }
   s.schedule.coupling_window = static_cast<std::uint32_t>(run.integer_or("coupling_window", 1, {1, 1e6}));
-  const double steps = std::round(s.schedule.end_time_s / s.schedule.dt_s);
-  if (steps < 1 || steps > 1e12)
-    throw SceneError("scene '" + source + "': run.end_time_s / run.dt_s = " + std::to_string(steps) +
-                     " fluid steps; must be between 1 and 1e12");
-  s.schedule.n_steps = static_cast<std::uint64_t>(steps);
+  if (!s.schedule.dt_auto) set_step_count(s);
   s.progress_interval_s = run.number_or("progress_interval_s", s.progress_interval_s, Bounds::positive());
 
   if (auto c = scene.optional_section("coupling")) {
@@ -82,6 +93,8 @@ RunSettings read_run_settings(const std::string& scene_text, const std::string& 
   if (auto fluid = scene.optional_section("fluid")) s.participants.push_back(read_participant(*fluid, protocol::Role::Fluid));
   if (s.participants.empty())
     throw SceneError("scene '" + source + "' has neither a [solid] nor a [fluid] section: nothing to run");
+  if (s.schedule.dt_auto && !s.find(protocol::Role::Fluid))
+    throw SceneError("scene '" + source + "': run.dt_s = \"auto\" lets the fluid choose the step, but there is no [fluid]");
   return s;
 }
 

@@ -41,6 +41,13 @@ void check_settings(const LatticeUnits& units) {
   }
 }
 
+double auto_time_step(const LatticeUnits& u, const AutoStep& a) {
+  double dt = u.dx_m * std::sqrt(u.density_kg_per_m3 * a.target_compressibility / (3.0 * a.expected_pressure_pa));
+  if (a.expected_velocity_m_per_s > 0)
+    dt = std::min(dt, a.max_mach * u.dx_m / (std::sqrt(3.0) * a.expected_velocity_m_per_s));
+  return dt;
+}
+
 std::vector<std::string> check(const FluidState& s, const FluidLimits& limits, std::uint64_t step) {
   std::ostringstream at;
   at << " at fluid step " << step;

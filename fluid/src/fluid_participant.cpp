@@ -38,6 +38,22 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
   units_.dt_s = request.dt_s;
   units_.density_kg_per_m3 = s.number("density_kg_per_m3", Bounds::positive());
   units_.viscosity_m2_per_s = s.number("viscosity_m2_per_s", Bounds::positive());
+  const bool choose_dt = request.dt_s == 0;  // run.dt_s = "auto" (docs/protocol.md)
+  if (choose_dt) {
+    const auto a = s.optional_section("auto_dt");
+    if (!a)
+      throw protocol::SceneError("scene: run.dt_s = \"auto\" needs a [fluid.auto_dt] table with expected_pressure_pa "
+                                 "(and optionally target_compressibility, expected_velocity_m_per_s, max_mach)");
+    AutoStep as;
+    as.expected_pressure_pa = a->number("expected_pressure_pa", Bounds::positive());
+    as.target_compressibility = a->number_or("target_compressibility", as.target_compressibility, Bounds::positive());
+    as.expected_velocity_m_per_s = a->number_or("expected_velocity_m_per_s", 0.0, Bounds::at_least(0));
+    as.max_mach = a->number_or("max_mach", as.max_mach, Bounds::positive());
+    units_.dt_s = auto_time_step(units_, as);
+    std::fprintf(stderr, "[fluid] dt = auto: %.6g s for p_max / K <= %g at %g Pa%s -> tau* = %.6g\n", units_.dt_s,
+                 as.target_compressibility, as.expected_pressure_pa,
+                 as.expected_velocity_m_per_s > 0 ? " and the Mach limit" : "", units_.tau());
+  }
   check_settings(units_);
   const auto win = s.numbers("window", 4);  // x0, y0, width, height [m]
   window_.x0_m = win[0];
@@ -73,7 +89,11 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
   have_initial_ = false;
   std::fprintf(stderr, "[fluid] %d x %d cells of %g m, tau* = %.4f, K = %.4g Pa, c_s = %.4g m/s\n", window_.nx,
                window_.ny, units_.dx_m, units_.tau(), units_.bulk_modulus_pa(), units_.sound_speed_m_per_s());
-  return {};
+  for (const std::string& w : check(FluidState{units_.tau()}, limits_, 0))
+    std::fprintf(stderr, "[fluid] warning: %s\n", w.c_str());
+  protocol::Ack ack;
+  ack.diagnostics.scalars = {{"dt_s", units_.dt_s}, {"tau", units_.tau()}, {"bulk_modulus_pa", units_.bulk_modulus_pa()}};
+  return ack;
 }
 
 void FluidParticipant::apply_walls(const protocol::WallMesh& walls) {

@@ -77,6 +77,11 @@ const toml::node* SceneTable::find(std::string_view key) const {
 
 bool SceneTable::has(std::string_view key) const { return find(key) != nullptr; }
 
+bool SceneTable::is_string(std::string_view key) const {
+  const toml::node* node = find(key);
+  return node && node->is_string();
+}
+
 double SceneTable::checked(std::string_view key, const toml::node& node, Bounds bounds, bool integral) const {
   double v = 0;
   if (const auto* i = node.as_integer()) {

@@ -50,6 +50,15 @@ TEST(RunSettings, UnknownSchemeIsNamed) {
   EXPECT_NE(msg.find("'coupling.scheme' = \"aitken\""), std::string::npos) << msg;
 }
 
+TEST(RunSettings, AutoTimeStepNeedsAFluidAndOnlyTheWordAuto) {
+  const std::string base = "[run]\nend_time_s = 1.0\n";
+  const auto s = read_run_settings(base + "dt_s = \"auto\"\n[fluid]\nexecutable = \"f\"\n", "scene.toml");
+  EXPECT_TRUE(s.schedule.dt_auto);
+  EXPECT_EQ(s.schedule.dt_s, 0.0);
+  EXPECT_NE(error_of(base + "dt_s = \"auto\"\n[solid]\nexecutable = \"s\"\n").find("there is no [fluid]"), std::string::npos);
+  EXPECT_NE(error_of(base + "dt_s = \"fast\"\n[fluid]\nexecutable = \"f\"\n").find("'run.dt_s' = \"fast\""), std::string::npos);
+}
+
 TEST(RunSettings, SceneWithoutSolversIsAnError) {
   EXPECT_NE(error_of(kBase).find("neither a [solid] nor a [fluid]"), std::string::npos);
 }

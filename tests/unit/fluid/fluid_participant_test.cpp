@@ -9,6 +9,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "hydrofrac/messages/scene_table.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
 
 namespace hydrofrac::fluid {
@@ -161,13 +162,41 @@ TEST(FluidParticipant, CheckpointRestoreReturnsToTheSameState) {
   EXPECT_EQ(scalar(fluid.advance(window(200, dt, 200)).diagnostics, "injection_pressure_pa"), first);
 }
 
-TEST(FluidGuards, ImpossibleTimeStepStopsAtConfigure) {
+TEST(FluidParticipant, AutoTimeStepMeetsTheCompressibilityTargetAndTheMachLimit) {
+  // dt = 0 in Configure: the fluid picks the step. Stiffness: p_max / K = target exactly.
+  FluidParticipant fluid;
+  const protocol::Ack ack =
+      fluid.configure({scene() + "[auto_dt]\nexpected_pressure_pa = 0.5\ntarget_compressibility = 0.01\n", 0, 0.0, 1, 1, 0.1, 5});
+  const double dt = scalar(ack.diagnostics, "dt_s");
+  EXPECT_EQ(fluid.units().dt_s, dt);
+  EXPECT_NEAR(0.5 / fluid.units().bulk_modulus_pa(), 0.01, 1e-12);
+  // Speed: with a fast expected flow the Mach limit binds instead.
+  FluidParticipant fast;
+  const protocol::Ack a2 = fast.configure({scene() + "[auto_dt]\nexpected_pressure_pa = 0.5\n"
+                                           "expected_velocity_m_per_s = 0.1\nmax_mach = 0.05\n",
+                                           0, 0.0, 1, 1, 0.1, 5});
+  EXPECT_LT(scalar(a2.diagnostics, "dt_s"), dt);
+  EXPECT_NEAR(0.1 / fast.units().sound_speed_m_per_s(), 0.05, 1e-12);
+  EXPECT_NEAR(scalar(a2.diagnostics, "tau"), fast.units().tau(), 1e-15);
+}
+
+TEST(FluidGuards, AutoTimeStepWithoutItsTableIsNamed) {
   FluidParticipant fluid;
   try {
     fluid.configure({scene(), 0, 0.0, 1, 1, 0.1, 5});
     FAIL();
+  } catch (const protocol::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("[fluid.auto_dt]"), std::string::npos) << e.what();
+  }
+}
+
+TEST(FluidGuards, ImpossibleTimeStepStopsAtConfigure) {
+  FluidParticipant fluid;
+  try {
+    fluid.configure({scene(), 0, -1.0, 1, 1, 0.1, 5});
+    FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("dt_s = 0 must be > 0"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("dt_s = -1 must be > 0"), std::string::npos) << e.what();
   }
 }
 

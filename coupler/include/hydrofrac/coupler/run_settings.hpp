@@ -15,7 +15,8 @@ enum class OnUnconverged { Warn, Error };
 
 struct ScheduleSettings {
   double end_time_s = 0;
-  double dt_s = 0;                      // fluid step
+  double dt_s = 0;                      // fluid step (0 until chosen when dt_auto)
+  bool dt_auto = false;                 // run.dt_s = "auto": the fluid chooses at Configure
   std::uint32_t coupling_window = 1;    // k fluid steps per exchange
   std::uint64_t n_steps = 0;            // fluid steps to reach end_time_s
 };
@@ -60,6 +61,8 @@ struct RunSettings {
 
 // Reads and checks a scene; throws protocol::SceneError naming the key and the value.
 RunSettings read_run_settings(const std::string& scene_path);
+// n_steps from end_time_s and dt_s (after dt_s is known); throws SceneError when out of range.
+void set_step_count(RunSettings& settings);
 RunSettings read_run_settings(const std::string& scene_text, const std::string& source);
 
 }  // namespace hydrofrac::coupler

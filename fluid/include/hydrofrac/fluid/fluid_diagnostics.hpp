@@ -37,4 +37,15 @@ std::vector<std::string> check(const FluidState& state, const FluidLimits& limit
 // Validates the settings before the first step (tau, Mach of the injection), same messages.
 void check_settings(const LatticeUnits& units);
 
+// dt = "auto" (DESIGN §6): the largest step for which the LB fluid is stiff enough,
+// p_max / K <= target, i.e. dt <= dx sqrt(rho target / (3 p_max)), and slow enough,
+// u_max / c_s <= max_mach, i.e. dt <= max_mach dx / (sqrt(3) u_max) (skipped when u_max = 0).
+struct AutoStep {
+  double expected_pressure_pa = 1e6;
+  double target_compressibility = 0.01;
+  double expected_velocity_m_per_s = 0;
+  double max_mach = 0.1;
+};
+double auto_time_step(const LatticeUnits& units, const AutoStep& a);
+
 }  // namespace hydrofrac::fluid

@@ -40,6 +40,7 @@ class SceneTable {
   static SceneTable parse_file(const std::string& path);
 
   bool has(std::string_view key) const;
+  bool is_string(std::string_view key) const;
 
   double number(std::string_view key, Bounds bounds = {}) const;
   double number_or(std::string_view key, double fallback, Bounds bounds = {}) const;
