@@ -84,7 +84,9 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
   lattice_ = std::make_unique<Lattice>(LatticeSettings{window_.nx, window_.ny, units_.tau(), false, false});
   lattice_->solid_fraction.assign(lattice_->cells(), 1.0);
   lattice_->refresh_geometry();
-  lattice_->initialise(0, 0, 0);
+  // Fluid at rest at the injection pressure (pressure control) or at zero (rate control): the
+  // first walls fill with it.
+  lattice_->initialise(injection_pressure_pa_ ? units_.pressure_to_lb(*injection_pressure_pa_) : 0.0, 0, 0);
   injected_m2_ = 0;
   have_initial_ = false;
   std::fprintf(stderr, "[fluid] %d x %d cells of %g m, tau* = %.4f, K = %.4g Pa, c_s = %.4g m/s\n", window_.nx,

@@ -69,7 +69,12 @@ std::vector<int> SolidParticipant::connected_interfaces() const {
 void SolidParticipant::apply_pressures(const protocol::Advance& request) {
   SolidModel& m = *built_.model;
   for (InterfaceElement& ie : m.interfaces()) ie.pressure_pa = ie.shear_pa = 0;
-  if (request.input.wall_loads) {
+  // Until the fluid wets some wall (a notch that starts closed holds no lattice cell), the
+  // prescribed priming pressure acts: it opens the notch so that the fluid can enter.
+  bool wetted = false;
+  if (request.input.wall_loads)
+    for (const auto& seg : request.input.wall_loads->segments) wetted = wetted || seg.wetted;
+  if (wetted) {
     const protocol::WallLoads& loads = *request.input.wall_loads;
     if (loads.topology_version != published_version_ && loads.segments.size() != published_.size())
       throw std::runtime_error("solid: wall loads for topology version " + std::to_string(loads.topology_version) +

@@ -112,6 +112,24 @@ TEST(SolidParticipant, FluidWallPressureActsLikeThePrescribedPressure) {
   EXPECT_NEAR(scalar(r2.diagnostics, "wellbore_opening_m"), scalar(r1.diagnostics, "wellbore_opening_m"), 1e-12);
 }
 
+TEST(SolidParticipant, PrescribedPressurePrimesTheNotchUntilTheFluidWetsIt) {
+  // Loads on which no segment is wetted (a closed notch holds no lattice cell) leave the
+  // prescribed pressure in charge; once a segment is wetted, the fluid's pressures rule.
+  SolidParticipant primed, prescribed;
+  const protocol::Ack ack = primed.configure(configure_request(1e-3, 500));
+  prescribed.configure(configure_request(1e-3, 500));
+  protocol::Advance a = step(0, 1e-3, 500);
+  a.t_start_s = 0.025;
+  protocol::WallLoads dry = protocol::uniform_pressure_loads(*ack.output.wall_mesh, 0.0);
+  for (auto& seg : dry.segments) seg.wetted = false;
+  a.input.wall_loads = dry;
+  const auto r1 = primed.advance(a);
+  a.input.wall_loads.reset();
+  const auto r2 = prescribed.advance(a);
+  EXPECT_DOUBLE_EQ(scalar(r1.diagnostics, "crack_pressure_pa"), 0.5e6);
+  EXPECT_EQ(scalar(r1.diagnostics, "wellbore_opening_m"), scalar(r2.diagnostics, "wellbore_opening_m"));
+}
+
 TEST(SolidParticipant, RestoreReplaysInsertionsAndReturnsToTheSavedState) {
   SolidParticipant solid;
   const double dt = 1e-3;

@@ -36,7 +36,7 @@ struct SolidScene {
   RelaxationSettings relaxation;
   bool insertion_enabled = true;
   InsertionSettings insertion;
-  double initial_pressure_pa = 0;     // crack pressure when no fluid loads arrive ...
+  double initial_pressure_pa = 0;     // crack pressure while no fluid wets the walls ...
   double pressure_rate_pa_per_s = 0;  // ... rising at this rate
 };
 
