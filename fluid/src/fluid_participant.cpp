@@ -149,7 +149,9 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
                              " s; the lattice was built for " + std::to_string(units_.dt_s) + " s");
   apply_walls(walls);
   if (!have_initial_) {
+    // The balance counts changes from here: the first walls' volume and what it stores.
     initial_volume_m2_ = geometry_.fluid_area_m2;
+    initial_stored_m2_ = measure(*lattice_, units_, 0.0).stored_by_compression_m2;
     have_initial_ = true;
   }
   const int source = injection_cell(walls);
@@ -202,13 +204,14 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
                            {"injected_m2", injected_m2_},
                            {"fracture_volume_change_m2", fracture},
                            {"stored_by_compression_m2", state.stored_by_compression_m2},
-                           {"mass_balance_error_m2", injected_m2_ - fracture - state.stored_by_compression_m2},
+                           {"mass_balance_error_m2",
+                            injected_m2_ - fracture - (state.stored_by_compression_m2 - initial_stored_m2_)},
                            {"wetted_cells", static_cast<double>(lattice_->active_cells().size())}};
   return r;
 }
 
 void FluidParticipant::checkpoint(std::uint32_t id) {
-  checkpoints_[id] = {lattice_->save(), injected_m2_, initial_volume_m2_, have_initial_};
+  checkpoints_[id] = {lattice_->save(), injected_m2_, initial_volume_m2_, initial_stored_m2_, have_initial_};
 }
 
 void FluidParticipant::restore(std::uint32_t id) {
@@ -217,6 +220,7 @@ void FluidParticipant::restore(std::uint32_t id) {
   lattice_->load(it->second.lattice);
   injected_m2_ = it->second.injected_m2;
   initial_volume_m2_ = it->second.initial_volume_m2;
+  initial_stored_m2_ = it->second.initial_stored_m2;
   have_initial_ = it->second.have_initial;
 }
 

@@ -133,21 +133,25 @@ TEST(FluidParticipant, WallsAtFractionalPositionsRasteriseToTheExactArea) {
   EXPECT_EQ(partial, 2 * 100);
 }
 
-TEST(FluidParticipant, PressureControlledInjectionFillsTheSlotToThatPressure) {
+TEST(FluidParticipant, PressureControlledInjectionFollowsAPressureRamp) {
+  // The slot starts at rest at 0.1 Pa (the fluid begins at the injection pressure) and the
+  // injection cell follows 0.1 + 0.5 t Pa. The slot's mean pressure follows with a lag (the
+  // volume enters through one cell; measured 0.026 Pa at t = 0.8 s), and what it took in is
+  // exactly what its pressure rise stores: (p_mean - 0.1) V / K.
   FluidParticipant fluid;
   const double dt = 4e-5;
   std::string s = scene();
   s.replace(s.find("injection_rate_m2_per_s"), std::string("injection_rate_m2_per_s = 1.0000000000000001e-09").size(),
-            "injection_pressure_pa = 0.5");
+            "injection_pressure_pa = 0.1\ninjection_pressure_rate_pa_per_s = 0.5");
   fluid.configure({s, 0, dt, 1, 1, 0.1, 5});
   protocol::AdvanceResult r;
   for (int k = 0; k < 20000; k += 1000) r = fluid.advance(window(k, dt, 1000));
-  // After many sound crossings the closed slot sits at the prescribed pressure, and the volume
-  // taken in is what that pressure stores: p V / K.
-  EXPECT_NEAR(scalar(r.diagnostics, "mean_pressure_pa"), 0.5, 0.005);
+  const double mean = scalar(r.diagnostics, "mean_pressure_pa");
+  EXPECT_LT(mean, 0.5);   // follows from below ...
+  EXPECT_GT(mean, 0.45);  // ... within 10 % of the ramp's rise
   const double V = 2e-3 * 2e-4, K = fluid.units().bulk_modulus_pa();
-  EXPECT_NEAR(scalar(r.diagnostics, "injected_m2"), 0.5 * V / K, 0.01 * 0.5 * V / K);
-  EXPECT_NEAR(scalar(r.diagnostics, "mass_balance_error_m2"), 0.0, 1e-6 * 0.5 * V / K);
+  EXPECT_NEAR(scalar(r.diagnostics, "injected_m2"), (mean - 0.1) * V / K, 1e-9 * V / K);
+  EXPECT_NEAR(scalar(r.diagnostics, "mass_balance_error_m2"), 0.0, 1e-9 * V / K);
 }
 
 TEST(FluidParticipant, CheckpointRestoreReturnsToTheSameState) {

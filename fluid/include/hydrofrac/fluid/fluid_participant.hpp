@@ -40,7 +40,7 @@ class FluidParticipant final : public protocol::Solver {
  private:
   struct Saved {
     Lattice::State lattice;
-    double injected_m2 = 0, initial_volume_m2 = 0;
+    double injected_m2 = 0, initial_volume_m2 = 0, initial_stored_m2 = 0;
     bool have_initial = false;
   };
 
@@ -58,7 +58,7 @@ class FluidParticipant final : public protocol::Solver {
   std::optional<PrescribedSlot> slot_;
   std::unique_ptr<Lattice> lattice_;
   Rasterized geometry_;
-  double injected_m2_ = 0, initial_volume_m2_ = 0;
+  double injected_m2_ = 0, initial_volume_m2_ = 0, initial_stored_m2_ = 0;
   bool have_initial_ = false;
   std::map<std::uint32_t, Saved> checkpoints_;
 };
