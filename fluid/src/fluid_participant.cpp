@@ -71,6 +71,11 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
     injection_pressure_rate_pa_per_s_ = s.number_or("injection_pressure_rate_pa_per_s", 0.0);
   }
   limits_.max_mach = s.number_or("max_mach", limits_.max_mach, Bounds::positive());
+  const std::string collision = s.string_or("collision", "bgk");
+  if (collision != "bgk" && collision != "trt")
+    throw protocol::SceneError("scene: key 'fluid.collision' = \"" + collision + "\" must be \"bgk\" or \"trt\"");
+  collision_ = collision == "trt" ? Collision::TRT : Collision::BGK;
+  trt_magic_ = s.number_or("trt_magic", 0.25, Bounds::positive());
   if (auto slot = s.optional_section("slot")) {
     PrescribedSlot p;
     const auto a = slot->numbers("from", 2), b = slot->numbers("to", 2);
@@ -81,7 +86,8 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
     p.elements = static_cast<int>(slot->integer_or("elements", 10, {1, 1e6}));
     slot_ = p;
   }
-  lattice_ = std::make_unique<Lattice>(LatticeSettings{window_.nx, window_.ny, units_.tau(), false, false});
+  lattice_ = std::make_unique<Lattice>(
+      LatticeSettings{window_.nx, window_.ny, units_.tau(), false, false, collision_, trt_magic_});
   lattice_->solid_fraction.assign(lattice_->cells(), 1.0);
   lattice_->refresh_geometry();
   // Fluid at rest at the injection pressure (pressure control) or at zero (rate control): the

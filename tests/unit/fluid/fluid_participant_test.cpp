@@ -194,6 +194,23 @@ TEST(FluidGuards, AutoTimeStepWithoutItsTableIsNamed) {
   }
 }
 
+TEST(FluidParticipant, TrtCollisionGivesTheSameStoredVolume) {
+  // The collision model changes the flow, not the mass: injection into the closed slot stores
+  // the same volume with TRT as with BGK, while the pressure field differs.
+  FluidParticipant bgk, trt, bad;
+  bgk.configure({scene(), 0, 4e-5, 1, 1, 0.1, 5});
+  std::string s = scene();
+  s.insert(s.find("[slot]"), "collision = \"trt\"\ntrt_magic = 0.1875\n");
+  trt.configure({s, 0, 4e-5, 1, 1, 0.1, 5});
+  const auto a = trt.advance(window(0, 4e-5, 500));
+  const auto b = bgk.advance(window(0, 4e-5, 500));
+  EXPECT_NEAR(scalar(a.diagnostics, "mean_pressure_pa"), scalar(b.diagnostics, "mean_pressure_pa"), 1e-12);
+  EXPECT_NE(scalar(a.diagnostics, "injection_pressure_pa"), scalar(b.diagnostics, "injection_pressure_pa"));
+  std::string wrong = scene();
+  wrong.insert(wrong.find("[slot]"), "collision = \"mrt\"\n");
+  EXPECT_THROW(bad.configure({wrong, 0, 4e-5, 1, 1, 0.1, 5}), protocol::SceneError);
+}
+
 TEST(FluidGuards, ImpossibleTimeStepStopsAtConfigure) {
   FluidParticipant fluid;
   try {

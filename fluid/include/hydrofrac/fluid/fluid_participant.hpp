@@ -51,6 +51,8 @@ class FluidParticipant final : public protocol::Solver {
   LatticeUnits units_;
   Window window_;
   FluidLimits limits_;
+  Collision collision_ = Collision::BGK;
+  double trt_magic_ = 0.25;
   double injection_rate_m2_per_s_ = 0;
   // Pressure-controlled injection instead, when set: p(t) = initial + rate t at the injection cell.
   std::optional<double> injection_pressure_pa_;
