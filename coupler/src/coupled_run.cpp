@@ -152,7 +152,6 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
           throw protocol::PeerError("participant '" + remote->name() +
                                     "' was asked to choose the time step (run.dt_s = \"auto\") but answered none");
         set_step_count(settings);
-        file.set_attribute("dt_s", settings.schedule.dt_s);
         note(options.log, "time step chosen by " + remote->name() + ": dt = " + std::to_string(settings.schedule.dt_s) +
                               " s, " + std::to_string(settings.schedule.n_steps) + " steps");
       }
@@ -160,6 +159,9 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                             " on " + session->peer(p->role).host + ")");
       participants[p->role] = std::move(remote);
     }
+    file.set_attribute("dt_s", settings.schedule.dt_s);
+    file.set_attribute("substeps", static_cast<double>(settings.coupling.substeps));
+    file.set_attribute("coupling_window", static_cast<double>(settings.schedule.coupling_window));
     auto get = [&](protocol::Role r) { return participants.count(r) ? participants[r].get() : nullptr; };
     auto scheme = make_coupling_scheme(settings.coupling, get(protocol::Role::Solid), get(protocol::Role::Fluid));
     scheme->initialize(initial[0], initial[1]);
