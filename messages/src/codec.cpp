@@ -256,6 +256,14 @@ std::vector<std::uint8_t> encode(const Message& message) {
 }
 
 Message decode(std::span<const std::uint8_t> bytes) {
+  // FlatBuffers reads scalars in place, so the buffer must be aligned; ZeroMQ keeps small
+  // frames inside the message object at any address. Such frames are copied first.
+  if (reinterpret_cast<std::uintptr_t>(bytes.data()) % alignof(std::max_align_t) != 0) {
+    thread_local std::vector<std::max_align_t> aligned;
+    aligned.resize((bytes.size() + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t));
+    std::memcpy(aligned.data(), bytes.data(), bytes.size());
+    return decode({reinterpret_cast<const std::uint8_t*>(aligned.data()), bytes.size()});
+  }
   // Layout: 4-byte little-endian size prefix, then the FlatBuffer (identifier at its bytes 4..7).
   if (bytes.size() < 12 || !w::EnvelopeBufferHasIdentifier(bytes.data() + 4))
     throw ProtocolError("received a buffer of " + std::to_string(bytes.size()) +

@@ -152,6 +152,16 @@ TEST(Codec, SmallMessagesRoundTrip) {
   EXPECT_EQ(round_trip(Heartbeat{"fluid"}).name, "fluid");
 }
 
+TEST(Codec, DecodesFromAnUnalignedBuffer) {
+  // ZeroMQ hands small frames at any address; decoding must not depend on it.
+  const auto bytes = encode(Message{9, Advance{3, 0, 1e-3, 1, 1, false, 0, 0, sample_walls()}});
+  std::vector<std::uint8_t> shifted(bytes.size() + 3);
+  std::copy(bytes.begin(), bytes.end(), shifted.begin() + 3);
+  const Message m = decode(std::span(shifted.data() + 3, bytes.size()));
+  EXPECT_EQ(m.seq, 9u);
+  expect_same(std::get<Advance>(m.body).input, sample_walls());
+}
+
 TEST(Codec, RejectsEveryTruncation) {
   const auto bytes = encode(Message{1, Advance{1, 0, 1e-3, 1, 1, false, 0, 0, sample_walls()}});
   for (std::size_t n = 0; n < bytes.size(); ++n) {
