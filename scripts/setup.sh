@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libzmq3-dev cppzmq-dev libflatbuffers-dev flatbuffers-compiler
   libhdf5-dev hdf5-tools libtomlplusplus-dev libcli11-dev
-  libgtest-dev libbenchmark-dev libstb-dev libgmsh-dev gmsh
+  libgtest-dev libbenchmark-dev libstb-dev libgmsh-dev
   python3 python3-matplotlib python3-h5py
 )
 
