@@ -18,7 +18,7 @@ int wall_code(int cell) { return -2 - cell; }
 
 Lattice::Lattice(const LatticeSettings& s)
     : nx_(s.nx), ny_(s.ny), tau_(s.tau), periodic_x_(s.periodic_x), periodic_y_(s.periodic_y),
-      collision_(s.collision), omega_minus_(1.0 / (0.5 + s.magic / (s.tau - 0.5))) {
+      collision_(s.collision), omega_minus_(1.0 / (0.5 + s.magic / (s.tau - 0.5))), row_kernel_(s.row_kernel) {
   if (nx_ < 1 || ny_ < 1)
     throw std::invalid_argument("lattice needs at least one cell, got " + std::to_string(nx_) + " x " + std::to_string(ny_));
   if (!(tau_ > 0.5)) {
@@ -62,6 +62,7 @@ void Lattice::refresh_geometry() {
     if (solid_fraction[c] < 1.0) active_.push_back(c);
     else wall_[c] = 1;
   }
+  classify_plain();
   neighbours_.assign(active_.size() * Q, kOutside);
   for (std::size_t k = 0; k < active_.size(); ++k) {
     const int c = active_[k];
@@ -108,6 +109,69 @@ void Lattice::set_source(std::vector<int> cells_in, double volume_per_step_lb) {
   source_cells_ = std::move(cells_in);
   for (int c : source_cells_) is_source_.at(c) = 1;
   source_per_cell_ = source_cells_.empty() ? 0.0 : volume_per_step_lb / static_cast<double>(source_cells_.size());
+  classify_plain();
+}
+
+void Lattice::classify_plain() {
+  plain_.assign(cells(), 0);
+  const bool bgk = collision_ == Collision::BGK && row_kernel_;  // the row path is written for BGK only
+  for (int y = 1; bgk && y < ny_ - 1; ++y)
+    for (int x = 1; x < nx_ - 1; ++x) {
+      const int c = index(x, y);
+      if (wall_.empty() || wall_[c] || solid_fraction[c] > 0 || is_source_[c]) continue;
+      bool ok = true;
+      for (int q = 1; q < Q && ok; ++q) ok = !wall_[c - (cx[q] + cy[q] * nx_)];
+      plain_[c] = ok;
+    }
+  segments_.clear();
+  longest_run_ = 1;
+  const int n = static_cast<int>(active_.size());
+  for (int k = 0; k < n;) {
+    Segment seg{k, 1, plain_[active_[k]] != 0};
+    if (seg.plain)
+      while (k + seg.length < n && plain_[active_[k + seg.length]] && active_[k + seg.length] == active_[k] + seg.length &&
+             (active_[k] % nx_) + seg.length < nx_)  // runs stay within a row
+        ++seg.length;
+    longest_run_ = std::max(longest_run_, seg.length);
+    segments_.push_back(seg);
+    k += seg.length;
+  }
+}
+
+void Lattice::update_plain_run(int first, int last, const double* src, double* dst, double* scratch) const {
+  // Same operations, in the same order, as update_cell for a fluid cell with fluid neighbours:
+  // p = sum f, j = sum c f, u = j / p0 + a / 2, post = f - omega (f - feq) + (1 - omega/2) w c.a.
+  const int n = last - first;
+  double* p = scratch;
+  double* jx = scratch + n;
+  double* jy = scratch + 2 * n;
+  for (int i = 0; i < n; ++i) p[i] = jx[i] = jy[i] = 0.0;
+  for (int q = 0; q < Q; ++q) {
+    const double* in = src + q * stride_ + first - (cx[q] + cy[q] * nx_);
+    const double ex = cx[q], ey = cy[q];
+    for (int i = 0; i < n; ++i) {
+      p[i] += in[i];
+      jx[i] += ex * in[i];
+      jy[i] += ey * in[i];
+    }
+  }
+  const double omega = 1.0 / tau_;
+  for (int i = 0; i < n; ++i) {
+    jx[i] = jx[i] / p0 + 0.5 * ax_;
+    jy[i] = jy[i] / p0 + 0.5 * ay_;
+  }
+  for (int q = 0; q < Q; ++q) {
+    const double* in = src + q * stride_ + first - (cx[q] + cy[q] * nx_);
+    double* out = dst + q * stride_ + first;
+    const double ex = cx[q], ey = cy[q], wq = w[q];
+    const double force = (1 - 0.5 * omega) * wq * (ex * ax_ + ey * ay_);
+    for (int i = 0; i < n; ++i) {
+      const double ux = jx[i], uy = jy[i];
+      const double eu = ex * ux + ey * uy;
+      const double feq = wq * (p[i] + p0 * (3.0 * eu + 4.5 * eu * eu - 1.5 * (ux * ux + uy * uy)));
+      out[i] = in[i] - omega * (in[i] - feq) + force;
+    }
+  }
 }
 
 void Lattice::initialise(double p, double ux, double uy) {
@@ -186,9 +250,17 @@ void Lattice::step_dense() {
 #pragma omp parallel for schedule(static)
   for (int y = 0; y < ny_; ++y) {
     int nb[Q];
+    std::vector<double> scratch(3 * static_cast<std::size_t>(nx_));
     const bool edge_row = y == 0 || y == ny_ - 1;
     for (int x = 0; x < nx_; ++x) {
       const int c = index(x, y);
+      if (plain_[c]) {  // a run of plain cells, row-wise
+        int end = x;
+        while (end < nx_ && plain_[index(end, y)]) ++end;
+        update_plain_run(c, index(end - 1, y) + 1, src, dst, scratch.data());
+        x = end - 1;
+        continue;
+      }
       if (wall_[c]) continue;
       if (edge_row || x == 0 || x == nx_ - 1) {
         for (int q = 0; q < Q; ++q) nb[q] = neighbour(x, y, q);  // edges: periodic or walls
@@ -208,9 +280,18 @@ void Lattice::step_dense() {
 void Lattice::step_active() {
   const double* src = f_[cur_].data();
   double* dst = f_[1 - cur_].data();
-  const int n = static_cast<int>(active_.size());
-#pragma omp parallel for schedule(static)
-  for (int k = 0; k < n; ++k) update_cell(active_[k], &neighbours_[static_cast<std::size_t>(k) * Q], src, dst);
+  const int n = static_cast<int>(segments_.size());
+#pragma omp parallel
+  {
+    std::vector<double> scratch(3 * static_cast<std::size_t>(longest_run_));
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const Segment& seg = segments_[i];
+      const int c = active_[seg.k];
+      if (seg.plain) update_plain_run(c, c + seg.length, src, dst, scratch.data());
+      else update_cell(c, &neighbours_[static_cast<std::size_t>(seg.k) * Q], src, dst);
+    }
+  }
   cur_ = 1 - cur_;
   ++steps_;
 }

@@ -203,6 +203,32 @@ TEST(LatticeKernels, DenseAndActiveKernelsGiveTheSamePopulations) {
     for (int q = 0; q < d2q9::Q; ++q) ASSERT_EQ(dense.population(q, c), active.population(q, c)) << c << " " << q;
 }
 
+TEST(LatticeKernels, RowKernelEqualsThePerCellRoutineBitForBit) {
+  // A window with a large plain-fluid region (row kernel) around walls, PSM cells and a source.
+  auto run = [](bool rows) {
+    LatticeSettings s{40, 30, 0.7, true, false};
+    s.row_kernel = rows;
+    Lattice lat(s);
+    for (int x = 12; x < 20; ++x) {
+      lat.solid_fraction[lat.index(x, 15)] = 1.0;
+      lat.solid_fraction[lat.index(x, 16)] = 0.35;
+      lat.wall_ux_lb[lat.index(x, 16)] = 1e-3;
+    }
+    lat.refresh_geometry();
+    lat.set_body_acceleration(3e-6, -1e-6);
+    lat.set_source({lat.index(30, 5)}, 2e-3);
+    lat.initialise(1e-3, 0, 0);
+    for (int step = 0; step < 400; ++step) step % 3 ? lat.step_dense() : lat.step_active();
+    std::vector<double> out;
+    for (int c : lat.active_cells())
+      for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, c));
+    return out;
+  };
+  const auto rows = run(true), cells = run(false);
+  ASSERT_EQ(rows.size(), cells.size());
+  for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(rows[i], cells[i]) << i;
+}
+
 TEST(LatticeKernels, ResultsDoNotDependOnTheThreadCount) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);

@@ -31,6 +31,9 @@ struct LatticeSettings {
   // bounce-back walls exactly for Poiseuille, 1/4 is the most stable near tau -> 1/2.
   Collision collision = Collision::BGK;
   double magic = 0.25;
+  // Update runs of plain fluid cells with the row kernel (vectorised); false sends every cell
+  // through the per-cell routine — the reference the row kernel is tested against.
+  bool row_kernel = true;
 };
 
 class Lattice {
@@ -89,6 +92,7 @@ class Lattice {
   bool periodic_x_, periodic_y_;
   Collision collision_;
   double omega_minus_;
+  bool row_kernel_;
   std::size_t stride_;  // padded cell count per direction
   std::vector<double> f_[2];
   int cur_ = 0;
@@ -99,6 +103,20 @@ class Lattice {
   std::vector<int> active_;
   std::vector<int> neighbours_;  // active_.size() x Q, source cell or wall code
   std::vector<char> wall_;       // solid_fraction >= 1, per cell (for the dense kernel)
+  // Plain cells: fluid (eps = 0), no source, inside the window, no wall neighbour. The dense
+  // kernel updates runs of them row-wise in loops the compiler vectorises, with the same
+  // arithmetic as update_cell (so both kernels stay bit-identical).
+  std::vector<char> plain_;
+  // The active list cut into runs: consecutive plain cells (updated row-wise) or one other cell.
+  struct Segment {
+    int k = 0;       // position in active_
+    int length = 1;  // cells
+    bool plain = false;
+  };
+  std::vector<Segment> segments_;
+  int longest_run_ = 1;
+  void classify_plain();
+  void update_plain_run(int first, int last, const double* src, double* dst, double* scratch) const;
   std::uint64_t steps_ = 0;
 };
 
