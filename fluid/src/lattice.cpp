@@ -247,30 +247,33 @@ void Lattice::step_dense() {
   for (int q = 0; q < Q; ++q) offset[q] = cx[q] + cy[q] * nx_;
   // Pull scheme: every cell writes only its own populations, so rows can run on any number of
   // threads with bit-identical results.
-#pragma omp parallel for schedule(static)
-  for (int y = 0; y < ny_; ++y) {
+#pragma omp parallel
+  {
+    std::vector<double> scratch(3 * static_cast<std::size_t>(nx_));  // one per thread, not per row
     int nb[Q];
-    std::vector<double> scratch(3 * static_cast<std::size_t>(nx_));
-    const bool edge_row = y == 0 || y == ny_ - 1;
-    for (int x = 0; x < nx_; ++x) {
-      const int c = index(x, y);
-      if (plain_[c]) {  // a run of plain cells, row-wise
-        int end = x;
-        while (end < nx_ && plain_[index(end, y)]) ++end;
-        update_plain_run(c, index(end - 1, y) + 1, src, dst, scratch.data());
-        x = end - 1;
-        continue;
-      }
-      if (wall_[c]) continue;
-      if (edge_row || x == 0 || x == nx_ - 1) {
-        for (int q = 0; q < Q; ++q) nb[q] = neighbour(x, y, q);  // edges: periodic or walls
-      } else {
-        for (int q = 0; q < Q; ++q) {
-          const int s = c - offset[q];
-          nb[q] = wall_[s] ? wall_code(s) : s;
+#pragma omp for schedule(static)
+    for (int y = 0; y < ny_; ++y) {
+      const bool edge_row = y == 0 || y == ny_ - 1;
+      for (int x = 0; x < nx_; ++x) {
+        const int c = index(x, y);
+        if (plain_[c]) {  // a run of plain cells, row-wise
+          int end = x;
+          while (end < nx_ && plain_[index(end, y)]) ++end;
+          update_plain_run(c, index(end - 1, y) + 1, src, dst, scratch.data());
+          x = end - 1;
+          continue;
         }
+        if (wall_[c]) continue;
+        if (edge_row || x == 0 || x == nx_ - 1) {
+          for (int q = 0; q < Q; ++q) nb[q] = neighbour(x, y, q);  // edges: periodic or walls
+        } else {
+          for (int q = 0; q < Q; ++q) {
+            const int s = c - offset[q];
+            nb[q] = wall_[s] ? wall_code(s) : s;
+          }
+        }
+        update_cell(c, nb, src, dst);
       }
-      update_cell(c, nb, src, dst);
     }
   }
   cur_ = 1 - cur_;
