@@ -105,6 +105,10 @@ void Lattice::refresh_geometry() {
 }
 
 void Lattice::set_source(std::vector<int> cells_in, double volume_per_step_lb) {
+  if (cells_in == source_cells_) {  // called every window: reclassify only when the cells change
+    source_per_cell_ = source_cells_.empty() ? 0.0 : volume_per_step_lb / static_cast<double>(source_cells_.size());
+    return;
+  }
   std::fill(is_source_.begin(), is_source_.end(), 0);
   source_cells_ = std::move(cells_in);
   for (int c : source_cells_) is_source_.at(c) = 1;

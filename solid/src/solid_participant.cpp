@@ -17,6 +17,7 @@ void SolidParticipant::rebuild() {
   built_ = build_model(scene_);
   inserted_.clear();
   published_.clear();
+  find_connected();
 }
 
 double SolidParticipant::dr_step(double dt_s, std::uint32_t substeps) const {
@@ -47,7 +48,7 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
   return ack;
 }
 
-std::vector<int> SolidParticipant::connected_interfaces() const {
+void SolidParticipant::find_connected() {
   const SolidModel& m = *built_.model;
   const auto& topo = m.topology();
   // Breadth-first over interface elements sharing an end node (input numbering).
@@ -63,7 +64,7 @@ std::vector<int> SolidParticipant::connected_interfaces() const {
       for (int j : by_node[n])
         if (seen.insert(j).second) queue.push_back(j);
   }
-  return {seen.begin(), seen.end()};
+  connected_.assign(seen.begin(), seen.end());
 }
 
 void SolidParticipant::apply_pressures(const protocol::Advance& request) {
@@ -143,6 +144,7 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
         ++inserted;
       }
       dr_->model_changed();
+      find_connected();
     }
   }
   double pressure = 0;
@@ -235,6 +237,7 @@ void SolidParticipant::restore(std::uint32_t id) {
   SolidModel& m = *built_.model;
   for (int f : s.inserted) m.insert_interface(f);
   inserted_ = s.inserted;
+  find_connected();
   m.u = s.u;
   m.v = s.v;
   for (std::size_t i = 0; i < m.interfaces().size(); ++i) {

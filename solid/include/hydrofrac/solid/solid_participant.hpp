@@ -24,8 +24,9 @@ class SolidParticipant final : public protocol::Solver {
   void restore(std::uint32_t id) override;
 
   const SolidModel& model() const { return *built_.model; }
-  // Interfaces of the crack connected to the notch (the fluid's region), in id order.
-  std::vector<int> connected_interfaces() const;
+  // Interfaces of the crack connected to the notch (the fluid's region), in id order; kept
+  // up to date whenever the topology changes.
+  const std::vector<int>& connected_interfaces() const { return connected_; }
 
  private:
   struct Saved {
@@ -37,6 +38,7 @@ class SolidParticipant final : public protocol::Solver {
   };
 
   void rebuild();
+  void find_connected();  // recomputes connected_ after the topology changed
   void apply_pressures(const protocol::Advance& request);
   protocol::WallMesh wall_mesh();
   protocol::Diagnostics diagnostics(double residual, std::uint32_t substeps, int inserted, double pressure) const;
@@ -46,6 +48,7 @@ class SolidParticipant final : public protocol::Solver {
   BuiltModel built_;
   std::unique_ptr<DynamicRelaxation> dr_;
   std::vector<int> inserted_;
+  std::vector<int> connected_;
   std::vector<std::pair<int, int>> published_;  // (interface, side) of each published segment
   std::uint64_t published_version_ = 0;
   double dt_s_ = 0;
