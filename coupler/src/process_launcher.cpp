@@ -86,14 +86,13 @@ void ProcessLauncher::release(const std::string& label) {
 
 void ProcessLauncher::check(const std::string& context) {
   for (Child& c : children_) {
-    if (c.exited || c.released) continue;
-    int status = 0;
-    if (::waitpid(c.pid, &status, WNOHANG) == c.pid) {
-      c.exited = true;
-      c.status = status;
+    if (c.released) continue;
+    // An exited child keeps being reported until it is released: the caller may read the
+    // messages it sent before exiting first and ask again.
+    if (!c.exited && ::waitpid(c.pid, &c.status, WNOHANG) == c.pid) c.exited = true;
+    if (c.exited)
       throw protocol::PeerError("participant '" + c.label + "' (" + c.program + ", pid " + std::to_string(c.pid) +
-                                ") " + describe_exit(status) + " " + context);
-    }
+                                ") " + describe_exit(c.status) + " " + context);
   }
 }
 

@@ -81,7 +81,26 @@ void Session::send_heartbeats() {
 }
 
 std::optional<Session::Received> Session::poll_once(const std::string& context) {
-  if (probe_) probe_(context);
+  if (probe_) {
+    try {
+      probe_(context);
+      exit_seen_.reset();
+    } catch (const PeerError&) {
+      // A peer that exits right after sending (its last reply, or an Error that says why) may
+      // still have that message in flight: read what is there first, so that the reply is used
+      // and the peer's own reason wins over a bare exit status. The probe reports the exit again
+      // on the next call, so nothing is lost; the drain is bounded in time so that the other
+      // peers' heartbeats cannot keep it going.
+      const auto now = Clock::now();
+      if (!exit_seen_) exit_seen_ = now;
+      const auto left = std::chrono::milliseconds(kDrainOnExitMs) - (now - *exit_seen_);
+      if (left <= Clock::duration::zero()) throw;
+      std::optional<protocol::RawIncoming> raw =
+          channel_.receive(std::chrono::duration_cast<std::chrono::milliseconds>(left) + std::chrono::milliseconds(1));
+      if (!raw) throw;
+      return handle(*raw, context);
+    }
+  }
   const auto now = Clock::now();
   for (auto& [role, p] : peers_) {
     const double silent = std::chrono::duration<double>(now - p.last_seen).count();
@@ -95,16 +114,20 @@ std::optional<Session::Received> Session::poll_once(const std::string& context) 
       std::clamp(static_cast<int>(settings_.heartbeat_interval_s * 1000 / 2), 1, 50));
   std::optional<protocol::RawIncoming> raw = channel_.receive(wait);
   if (!raw) return std::nullopt;
-  PeerInfo* from = by_routing_id(raw->peer);
+  return handle(*raw, context);
+}
+
+std::optional<Session::Received> Session::handle(const protocol::RawIncoming& raw, const std::string& context) {
+  PeerInfo* from = by_routing_id(raw.peer);
   protocol::Message message;
   try {
-    message = protocol::decode(raw->bytes());
+    message = protocol::decode(raw.bytes());
   } catch (const protocol::ProtocolError& e) {
     throw PeerError("bad message from " + (from ? describe(*from) : std::string("an unregistered connection")) +
                     " " + context + ": " + e.what());
   }
   if (auto* hello = std::get_if<protocol::Hello>(&message.body)) {
-    register_hello(raw->peer, *hello);
+    register_hello(raw.peer, *hello);
     return std::nullopt;
   }
   if (from == nullptr)
@@ -114,7 +137,7 @@ std::optional<Session::Received> Session::poll_once(const std::string& context) 
   if (std::holds_alternative<protocol::Heartbeat>(message.body)) return std::nullopt;
   if (auto* err = std::get_if<protocol::Error>(&message.body))
     throw PeerError(describe(*from) + " reported an error at step " + std::to_string(err->step) + ": " + err->message);
-  if (raw->peer != from->main_id)
+  if (raw.peer != from->main_id)
     throw PeerError(describe(*from) + " sent " + std::string(protocol::body_name(message.body)) +
                     " on its heartbeat connection " + context);
   return Received{from->role, std::move(message)};

@@ -24,8 +24,8 @@ class ProcessLauncher {
   // The child `label` has been finalized: its exit is expected from now on.
   void release(const std::string& label);
 
-  // Throws protocol::PeerError if a child has exited (any status) before being released;
-  // `context` says what the coupler was doing.
+  // Throws protocol::PeerError if a child has exited (any status) before being released, on
+  // every call until it is released; `context` says what the coupler was doing.
   void check(const std::string& context);
 
   // Waits up to `grace_s` for all children to exit, then sends SIGTERM, then SIGKILL.

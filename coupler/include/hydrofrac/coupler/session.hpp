@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,6 +70,11 @@ class Session {
     protocol::Message message;
   };
   std::optional<Received> poll_once(const std::string& context);
+  // Verifies and dispatches one incoming envelope; returns it if it is a command reply.
+  std::optional<Received> handle(const protocol::RawIncoming& raw, const std::string& context);
+  // How long to wait for a message still in flight from a peer that has exited.
+  static constexpr int kDrainOnExitMs = 100;
+  std::optional<Clock::time_point> exit_seen_;
   protocol::Message exchange(protocol::Role role, std::span<const std::uint8_t> command, std::uint64_t seq,
                              std::string_view what, std::uint64_t step);
   void register_hello(const std::string& routing_id, const protocol::Hello& hello);
