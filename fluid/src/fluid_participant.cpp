@@ -76,6 +76,8 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
     throw protocol::SceneError("scene: key 'fluid.collision' = \"" + collision + "\" must be \"bgk\" or \"trt\"");
   collision_ = collision == "trt" ? Collision::TRT : Collision::BGK;
   trt_magic_ = s.number_or("trt_magic", 0.25, Bounds::positive());
+  injection_radius_m_ = s.number_or("injection_radius_m", 0.0, Bounds::at_least(0));
+  max_wall_mach_ = s.number_or("max_wall_mach", 0.1, Bounds::positive());
   if (auto slot = s.optional_section("slot")) {
     PrescribedSlot p;
     const auto a = slot->numbers("from", 2), b = slot->numbers("to", 2);
@@ -90,9 +92,13 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
       LatticeSettings{window_.nx, window_.ny, units_.tau(), false, false, collision_, trt_magic_});
   lattice_->solid_fraction.assign(lattice_->cells(), 1.0);
   lattice_->refresh_geometry();
-  // Fluid at rest at the injection pressure (pressure control) or at zero (rate control): the
-  // first walls fill with it.
-  lattice_->initialise(injection_pressure_pa_ ? units_.pressure_to_lb(*injection_pressure_pa_) : 0.0, 0, 0);
+  // Fluid at rest at the injection pressure (pressure control) or at fluid.initial_pressure_pa
+  // (rate control; e.g. the solid's priming pressure): the first walls fill with it.
+  const double initial_pa = s.number_or("initial_pressure_pa", 0.0, Bounds::at_least(0));
+  if (injection_pressure_pa_ && s.has("initial_pressure_pa"))
+    throw protocol::SceneError("scene: 'fluid.initial_pressure_pa' is for rate control; with "
+                               "'fluid.injection_pressure_pa' the fluid starts at the injection pressure");
+  lattice_->initialise(units_.pressure_to_lb(injection_pressure_pa_ ? *injection_pressure_pa_ : initial_pa), 0, 0);
   injected_m2_ = 0;
   have_initial_ = false;
   std::fprintf(stderr, "[fluid] %d x %d cells of %g m, tau* = %.4f, K = %.4g Pa, c_s = %.4g m/s\n", window_.nx,
@@ -109,21 +115,47 @@ void FluidParticipant::apply_walls(const protocol::WallMesh& walls) {
   lattice_->solid_fraction = geometry_.solid_fraction;
   lattice_->wall_ux_lb = geometry_.wall_ux_lb;
   lattice_->wall_uy_lb = geometry_.wall_uy_lb;
+  // A dynamic-relaxation solid moves in pseudo-time: right after an insertion its crack faces
+  // snap open at speeds of the solid's waves, far above the LB sound speed. The fluid takes the
+  // geometry exactly (solid fractions, mass-keeping fills) but caps the wall velocity it imposes
+  // at fluid.max_wall_mach * c_s; how many cells were capped is reported.
+  const double cap_lb = max_wall_mach_ / std::sqrt(3.0);
+  capped_wall_cells_ = 0;
+  for (std::size_t c = 0; c < lattice_->wall_ux_lb.size(); ++c) {
+    double& ux = lattice_->wall_ux_lb[c];
+    double& uy = lattice_->wall_uy_lb[c];
+    const double speed = std::hypot(ux, uy);
+    if (speed > cap_lb) {
+      ux *= cap_lb / speed;
+      uy *= cap_lb / speed;
+      ++capped_wall_cells_;
+    }
+  }
   lattice_->refresh_geometry();
 }
 
-int FluidParticipant::injection_cell(const protocol::WallMesh& walls) const {
-  if (walls.injection_points.empty()) return -1;
+std::vector<int> FluidParticipant::injection_cells(const protocol::WallMesh& walls) const {
+  if (walls.injection_points.empty()) return {};
   const protocol::Point p = walls.injection_points.front();
-  // The fluid cell nearest to the injection point.
+  // The fluid cell nearest to the injection point first, then every other fluid cell within
+  // fluid.injection_radius_m: a rate spread over a few cells keeps the Mach number at the
+  // source down (one cell must pass Q through a single cell face on each side).
   int best = -1;
   double best_d = INFINITY;
+  std::vector<int> near;
+  const double r2 = injection_radius_m_ * injection_radius_m_;
   for (int c : lattice_->active_cells()) {
     const double x = window_.x0_m + (c % window_.nx + 0.5) * units_.dx_m - p.x;
     const double y = window_.y0_m + (c / window_.nx + 0.5) * units_.dx_m - p.y;
-    if (x * x + y * y < best_d) best_d = x * x + y * y, best = c;
+    const double d = x * x + y * y;
+    if (d < best_d) best_d = d, best = c;
+    if (d <= r2) near.push_back(c);
   }
-  return best;
+  if (best < 0) return {};
+  std::vector<int> cells{best};
+  for (int c : near)
+    if (c != best) cells.push_back(c);
+  return cells;
 }
 
 protocol::WallLoads FluidParticipant::loads(const protocol::WallMesh& walls) const {
@@ -154,13 +186,15 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
     throw std::runtime_error("fluid: the coupler changed dt to " + std::to_string(request.dt_s) +
                              " s; the lattice was built for " + std::to_string(units_.dt_s) + " s");
   apply_walls(walls);
-  if (!have_initial_) {
-    // The balance counts changes from here: the first walls' volume and what it stores.
+  if (!have_initial_ && !lattice_->active_cells().empty()) {
+    // The balance counts changes from here: the first wetted walls' volume and what it stores
+    // (a notch that starts closed holds no fluid; what first fills it was not injected).
     initial_volume_m2_ = geometry_.fluid_area_m2;
     initial_stored_m2_ = measure(*lattice_, units_, 0.0).stored_by_compression_m2;
     have_initial_ = true;
   }
-  const int source = injection_cell(walls);
+  const std::vector<int> sources = injection_cells(walls);
+  const int source = sources.empty() ? -1 : sources.front();
   if (injection_pressure_pa_) {
     // Pressure control: the injection cell is reset to the prescribed pressure after every
     // step; the pressure it gains is the volume injected (times K).
@@ -173,7 +207,7 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
       injected_m2_ += lattice_->impose_pressure(source, p) / d2q9::cs2 * units_.dx_m * units_.dx_m;
     }
   } else {
-    if (source >= 0) lattice_->set_source({source}, units_.area_rate_to_lb(injection_rate_m2_per_s_));
+    if (source >= 0) lattice_->set_source(sources, units_.area_rate_to_lb(injection_rate_m2_per_s_));
     for (std::uint32_t k = 0; k < request.n_steps; ++k) lattice_->step_active();
     if (source >= 0) injected_m2_ += injection_rate_m2_per_s_ * request.dt_s * request.n_steps;
   }
@@ -195,7 +229,10 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
   r.t_end_s = request.t_start_s + request.dt_s * request.n_steps;
   r.output.wall_loads = loads(walls);
   const double fracture = geometry_.fluid_area_m2 - initial_volume_m2_;
-  const double injection_pressure = source >= 0 ? units_.pressure_to_pa(lattice_->pressure(source)) : 0.0;
+  double injection_lb = 0;
+  for (int c : sources) injection_lb += lattice_->pressure(c);
+  const double injection_pressure =
+      sources.empty() ? 0.0 : units_.pressure_to_pa(injection_lb / static_cast<double>(sources.size()));
   r.diagnostics.substeps = request.n_steps;
   double mean_lb = 0;
   for (int c : lattice_->active_cells()) mean_lb += lattice_->pressure(c);
@@ -212,7 +249,8 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
                            {"stored_by_compression_m2", state.stored_by_compression_m2},
                            {"mass_balance_error_m2",
                             injected_m2_ - fracture - (state.stored_by_compression_m2 - initial_stored_m2_)},
-                           {"wetted_cells", static_cast<double>(lattice_->active_cells().size())}};
+                           {"wetted_cells", static_cast<double>(lattice_->active_cells().size())},
+                           {"capped_wall_cells", static_cast<double>(capped_wall_cells_)}};
   return r;
 }
 

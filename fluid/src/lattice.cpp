@@ -75,32 +75,54 @@ void Lattice::refresh_geometry() {
   // and the mass it needs is taken from the fluid that was there; a cell that turns to wall
   // gives its mass back. Both are spread evenly over the fluid cells (the pressure evens out
   // at the speed of sound anyway): filling new fracture volume lowers the pressure by K dV/V.
+  // With no old fluid at all (the first fill) nothing is taken: that fluid is the start state.
   std::vector<char> now_active(cells(), 0);
   for (int c : active_) now_active[c] = 1;
   double moved = 0;  // mass (pressure units) handed to the old fluid cells
   int old_fluid = 0;
+  double old_sum = 0;
+  std::vector<int> fresh;
   for (int c = 0; c < cells(); ++c) {
-    old_fluid += was_active[c] && now_active[c];
-    if (now_active[c] && !was_active[c]) {
+    if (was_active[c] && now_active[c]) ++old_fluid, old_sum += pressure(c);
+    if (now_active[c] && !was_active[c]) fresh.push_back(c);
+    else if (!now_active[c] && was_active[c]) moved += p0 + pressure(c);
+  }
+  auto fill = [&](int c, double p) {
+    for (int q = 0; q < Q; ++q)
+      for (auto& f : f_) f[q * stride_ + c] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
+    moved -= p0 + p;
+  };
+  // New cells are filled in waves outwards from the old fluid, each with the mean pressure of
+  // its already-filled neighbours: a whole new interface element floods at the pressure next to
+  // it, not at zero (a zero-pressure pocket at a new crack tip sucks the fluid in at Mach ~0.5).
+  std::vector<char> filled(was_active.begin(), was_active.end());
+  while (!fresh.empty()) {
+    std::vector<std::pair<int, double>> wave;
+    std::vector<int> later;
+    for (int c : fresh) {
       double sum = 0;
       int n = 0;
       for (int q = 1; q < Q; ++q) {
         const int s = neighbour(c % nx_, c / nx_, q);
-        if (s >= 0 && was_active[s]) sum += pressure(s), ++n;
+        if (s >= 0 && filled[s]) sum += pressure(s), ++n;
       }
-      const double p = n ? sum / n : 0.0;
-      for (int q = 0; q < Q; ++q)
-        for (auto& f : f_) f[q * stride_ + c] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
-      moved -= p0 + p;
-    } else if (!now_active[c] && was_active[c]) {
-      moved += p0 + pressure(c);
+      if (n) wave.emplace_back(c, sum / n);
+      else later.push_back(c);
     }
+    if (wave.empty()) break;
+    for (const auto& [c, p] : wave) fill(c, p), filled[c] = 1;
+    fresh = std::move(later);
   }
-  if (moved != 0 && old_fluid > 0) {
-    const double per_cell = moved / old_fluid;
-    for (int c = 0; c < cells(); ++c)
-      if (was_active[c] && now_active[c])
-        for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + c] += w[q] * per_cell;
+  // Cells no wave reaches (a region with no old fluid next to it): the old fluid's mean, or,
+  // when there is no old fluid at all, the pressure the cell was initialised with.
+  for (int c : fresh) fill(c, old_fluid ? old_sum / old_fluid : pressure(c));
+  // The mass moved is spread over all fluid cells, the new ones too, so that the pressure stays
+  // even: spread over the old cells only, a large flood would leave them far below the new
+  // cells and the fluid would rush back at Mach ~0.3 (seen when a closed notch first opens).
+  if (moved != 0 && old_fluid > 0 && !active_.empty()) {
+    const double per_cell = moved / static_cast<double>(active_.size());
+    for (int c : active_)
+      for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + c] += w[q] * per_cell;
   }
 }
 

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "hydrofrac/messages/wall_geometry.hpp"
+#include "hydrofrac/solid/linear_static_solve.hpp"
 
 namespace hydrofrac::solid {
 
@@ -40,6 +41,14 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
        << " s is above the stable step " << stable << " s of this mesh; raise coupling.substeps to at least "
        << static_cast<long long>(std::ceil(dt_s_ / stable)) << " or lower run.dt_s";
     throw std::invalid_argument(os.str());
+  }
+  if (scene_.start_in_equilibrium) {
+    // The notch at rest under the priming pressure: the fluid then fills it at that pressure
+    // (fluid.initial_pressure_pa) instead of chasing a crack that is still opening.
+    SolidModel& m = *built_.model;
+    for (int i : connected_interfaces()) m.interfaces()[i].pressure_pa = scene_.initial_pressure_pa;
+    m.u = solve_linear_static(m);
+    m.v.setZero();
   }
   dr_ = std::make_unique<DynamicRelaxation>(*built_.model, rs);
   protocol::Ack ack;
@@ -117,6 +126,7 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
     substeps_ = request.substeps;
   }
   apply_pressures(request);
+  const Eigen::VectorXd u_start = m.u;
   const std::uint64_t fixed_steps = static_cast<std::uint64_t>(request.n_steps) * request.substeps;
   RelaxationResult r;
   int inserted = 0;
@@ -153,14 +163,14 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
     if (ie.pressure_pa > 0) pressure += ie.pressure_pa, ++loaded;
   protocol::AdvanceResult result;
   result.t_end_s = request.t_start_s + request.dt_s * request.n_steps;
-  result.output.wall_mesh = wall_mesh();
+  result.output.wall_mesh = wall_mesh(&u_start, request.dt_s * request.n_steps);
   result.diagnostics = diagnostics(r.residual, static_cast<std::uint32_t>(r.iterations), inserted,
                                    loaded ? pressure / loaded : 0.0);
   result.diagnostics.converged = r.residual <= request.tolerance;
   return result;
 }
 
-protocol::WallMesh SolidParticipant::wall_mesh() {
+protocol::WallMesh SolidParticipant::wall_mesh(const Eigen::VectorXd* u_start, double window_s) {
   const SolidModel& m = *built_.model;
   protocol::WallMesh mesh;
   mesh.topology_version = m.topology_version();
@@ -169,7 +179,11 @@ protocol::WallMesh SolidParticipant::wall_mesh() {
   auto node = [&](int n) {
     if (node_index.emplace(n, 0).second) {
       const Vec2 x = m.mesh().nodes[n] + Vec2(m.u[2 * n], m.u[2 * n + 1]);
-      mesh.nodes.push_back({static_cast<std::uint32_t>(n), x.x(), x.y(), m.v[2 * n], m.v[2 * n + 1]});
+      // A node duplicated in this window has no start position: it keeps the model's velocity.
+      const bool averaged = u_start && window_s > 0 && 2 * n + 1 < u_start->size();
+      const double vx = averaged ? (m.u[2 * n] - (*u_start)[2 * n]) / window_s : m.v[2 * n];
+      const double vy = averaged ? (m.u[2 * n + 1] - (*u_start)[2 * n + 1]) / window_s : m.v[2 * n + 1];
+      mesh.nodes.push_back({static_cast<std::uint32_t>(n), x.x(), x.y(), vx, vy});
     }
     return static_cast<std::uint32_t>(n);
   };

@@ -187,6 +187,7 @@ SolidScene read_solid_scene(const SceneTable& s) {
   if (auto load = s.optional_section("loading")) {
     scene.initial_pressure_pa = load->number_or("initial_pressure_pa", 0.0, Bounds::at_least(0));
     scene.pressure_rate_pa_per_s = load->number_or("pressure_rate_pa_per_s", 0.0, Bounds::at_least(0));
+    scene.start_in_equilibrium = load->boolean_or("start_in_equilibrium", false);
   }
   return scene;
 }

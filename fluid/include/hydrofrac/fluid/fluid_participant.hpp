@@ -46,7 +46,7 @@ class FluidParticipant final : public protocol::Solver {
 
   void apply_walls(const protocol::WallMesh& walls);
   protocol::WallLoads loads(const protocol::WallMesh& walls) const;
-  int injection_cell(const protocol::WallMesh& walls) const;
+  std::vector<int> injection_cells(const protocol::WallMesh& walls) const;
 
   LatticeUnits units_;
   Window window_;
@@ -62,6 +62,9 @@ class FluidParticipant final : public protocol::Solver {
   Rasterized geometry_;
   double injected_m2_ = 0, initial_volume_m2_ = 0, initial_stored_m2_ = 0;
   bool have_initial_ = false;
+  double injection_radius_m_ = 0;  // rate injection spreads over the fluid cells this close
+  double max_wall_mach_ = 0.1;     // imposed wall velocities are capped at this times c_s
+  std::size_t capped_wall_cells_ = 0;
   std::map<std::uint32_t, Saved> checkpoints_;
 };
 

@@ -40,7 +40,10 @@ class SolidParticipant final : public protocol::Solver {
   void rebuild();
   void find_connected();  // recomputes connected_ after the topology changed
   void apply_pressures(const protocol::Advance& request);
-  protocol::WallMesh wall_mesh();
+  // The walls with each node's velocity over the last window, (u - u_start) / window_s (the
+  // fluid's step sees that motion; the DR's instantaneous velocity rings after an insertion).
+  // Without u_start (at Configure) the velocities are the model's.
+  protocol::WallMesh wall_mesh(const Eigen::VectorXd* u_start = nullptr, double window_s = 0);
   protocol::Diagnostics diagnostics(double residual, std::uint32_t substeps, int inserted, double pressure) const;
   double dr_step(double dt_s, std::uint32_t substeps) const;
 

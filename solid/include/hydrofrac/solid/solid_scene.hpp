@@ -38,6 +38,9 @@ struct SolidScene {
   InsertionSettings insertion;
   double initial_pressure_pa = 0;     // crack pressure while no fluid wets the walls ...
   double pressure_rate_pa_per_s = 0;  // ... rising at this rate
+  // Start from the static equilibrium under initial_pressure_pa (a direct solve) instead of
+  // from rest: a pre-pressurised notch that the fluid fills at that pressure.
+  bool start_in_equilibrium = false;
 };
 
 SolidScene read_solid_scene(const protocol::SceneTable& section);
