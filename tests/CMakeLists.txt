@@ -19,6 +19,7 @@ add_executable(hydrofrac_unit_tests
   unit/coupler/serial_explicit_scheme_test.cpp
   unit/coupler/convergence_monitor_test.cpp
   unit/coupler/run_file_test.cpp
+  unit/coupler/wall_snapshots_test.cpp
   unit/solid/t3_element_test.cpp
   unit/solid/topology_test.cpp
   unit/solid/insertion_test.cpp

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <limits>
 
@@ -14,6 +15,7 @@
 #include "hydrofrac/coupler/progress_meter.hpp"
 #include "hydrofrac/coupler/run_file.hpp"
 #include "hydrofrac/coupler/session.hpp"
+#include "hydrofrac/coupler/wall_snapshots.hpp"
 #include "hydrofrac/messages/errors.hpp"
 
 namespace hydrofrac::coupler {
@@ -166,6 +168,21 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
     auto scheme = make_coupling_scheme(settings.coupling, get(protocol::Role::Solid), get(protocol::Role::Fluid));
     scheme->initialize(initial[0], initial[1]);
 
+    // Crack snapshots at output intervals, the first from the initial walls.
+    std::optional<WallSnapshots> snapshots;
+    double next_snapshot_s = 0;
+    double last_snapshot_s = -1;
+    auto snapshot = [&](double t, bool force) {
+      const auto& walls = scheme->walls().wall_mesh;
+      if (!walls || t == last_snapshot_s || (!force && t < next_snapshot_s - 0.5 * settings.schedule.dt_s)) return;
+      if (!snapshots) snapshots.emplace(file.handle(), file.path());
+      const auto& loads = scheme->loads().wall_loads;
+      snapshots->write(t, step, *walls, loads ? &*loads : nullptr);
+      next_snapshot_s = t + settings.output_interval_s;
+      last_snapshot_s = t;
+    };
+    snapshot(0.0, false);
+
     ConvergenceMonitor monitor(settings.coupling);
     ProgressMeter progress(settings.schedule.n_steps, settings.progress_interval_s, options.log);
     HistoryRow history;
@@ -187,6 +204,7 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                                    std::chrono::duration<double>(now - window_start).count(), &summary.comm_s,
                                    options.log));
       progress.update(step, static_cast<double>(step) * dt);
+      snapshot(static_cast<double>(step) * dt, step == settings.schedule.n_steps);
     }
     summary.steps = step;
     summary.unconverged = monitor.unconverged();

@@ -57,6 +57,7 @@ RunSettings read_run_settings(const std::string& scene_text, const std::string& 
   s.schedule.coupling_window = static_cast<std::uint32_t>(run.integer_or("coupling_window", 1, {1, 1e6}));
   if (!s.schedule.dt_auto) set_step_count(s);
   s.progress_interval_s = run.number_or("progress_interval_s", s.progress_interval_s, Bounds::positive());
+  s.output_interval_s = run.number_or("output_interval_s", s.schedule.end_time_s / 50, Bounds::positive());
 
   if (auto c = scene.optional_section("coupling")) {
     s.coupling.scheme = c->string_or("scheme", s.coupling.scheme);

@@ -21,9 +21,9 @@ std::vector<double> H5Reader::column(const std::string& dataset) const {
   hid_t ds = H5Dopen2(file_, dataset.c_str(), H5P_DEFAULT);
   if (ds < 0) throw std::runtime_error("no dataset " + dataset);
   hid_t space = H5Dget_space(ds);
-  hsize_t n = 0;
-  H5Sget_simple_extent_dims(space, &n, nullptr);
-  std::vector<double> out(n);
+  // Any rank, read flat in row-major order.
+  const hssize_t n = H5Sget_simple_extent_npoints(space);
+  std::vector<double> out(n > 0 ? static_cast<std::size_t>(n) : 0);
   if (n) H5Dread(ds, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
   H5Sclose(space);
   H5Dclose(ds);

@@ -12,7 +12,7 @@ class H5Reader {
   H5Reader(const H5Reader&) = delete;
   H5Reader& operator=(const H5Reader&) = delete;
 
-  std::vector<double> column(const std::string& dataset) const;   // e.g. "history/time_s"
+  std::vector<double> column(const std::string& dataset) const;   // e.g. "history/time_s"; any rank, flat
   std::string string_dataset(const std::string& dataset) const;  // e.g. "scene"
   std::string string_attribute(const std::string& name) const;   // on the root group
   double number_attribute(const std::string& name) const;

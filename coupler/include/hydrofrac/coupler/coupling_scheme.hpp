@@ -43,6 +43,10 @@ class CouplingScheme {
   virtual std::string_view name() const = 0;
   virtual void initialize(const protocol::InterfaceData& solid_initial, const protocol::InterfaceData& fluid_initial) = 0;
   virtual WindowResult advance(const Window& window) = 0;
+  // The latest accepted interface data of each side (for output: walls from the solid, loads
+  // from the fluid); empty before the first window of a side that is absent.
+  virtual const protocol::InterfaceData& walls() const = 0;
+  virtual const protocol::InterfaceData& loads() const = 0;
 };
 
 // Builds the scheme a scene names. Either participant may be null (single-solver scenes).

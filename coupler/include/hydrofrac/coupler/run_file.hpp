@@ -27,6 +27,7 @@ class RunFile {
   ~RunFile();
 
   const std::string& path() const { return path_; }
+  hid_t handle() const { return file_; }  // for writers of other groups (fields)
 
   void set_attribute(const std::string& name, const std::string& value);
   void set_attribute(const std::string& name, double value);

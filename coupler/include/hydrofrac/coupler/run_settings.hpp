@@ -55,6 +55,7 @@ struct RunSettings {
   TransportSettings transport;
   std::vector<ParticipantSpec> participants;  // in the order [solid], [fluid]; only those present
   double progress_interval_s = 2.0;
+  double output_interval_s = 0;  // crack snapshots (/fields/walls); 0: end_time_s / 50
 
   const ParticipantSpec* find(protocol::Role role) const;
 };

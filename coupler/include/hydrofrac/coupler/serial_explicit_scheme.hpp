@@ -14,6 +14,8 @@ class SerialExplicitScheme final : public CouplingScheme {
   std::string_view name() const override { return "serial-explicit"; }
   void initialize(const protocol::InterfaceData& solid_initial, const protocol::InterfaceData& fluid_initial) override;
   WindowResult advance(const Window& window) override;
+  const protocol::InterfaceData& walls() const override { return walls_; }
+  const protocol::InterfaceData& loads() const override { return loads_; }
 
  private:
   CouplingSettings settings_;
