@@ -1,0 +1,92 @@
+// A small KGD with three real processes (configs/kgd_small.toml, started closer to breakdown
+// and cut to 1 s so that it takes ~30 s): the crack grows symmetrically along the notch axis,
+// the injection pressure peaks before each growth step and falls after it, the crack length
+// never shrinks, and the fluid's mass balance closes. The result file's crack snapshots and
+// XDMF are read back.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "support/h5_reader.hpp"
+#include "support/subprocess.hpp"
+
+namespace hydrofrac::testing {
+namespace {
+
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+TEST(CoupledKgd, CrackGrowsSymmetricallyWithPressurePeaksAndClosedMassBalance) {
+  const std::string dir = scratch_dir("coupled_kgd");
+  std::ifstream in(std::string(HYDROFRAC_SOURCE_DIR) + "/configs/kgd_small.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scene = replace_all(text.str(), "initial_pressure_pa = 3200.0", "initial_pressure_pa = 3500.0");
+  scene = replace_all(scene, "end_time_s = 2.0", "end_time_s = 1.0");
+  ASSERT_NE(scene.find("end_time_s = 1.0"), std::string::npos);
+  std::ofstream(dir + "/scene.toml") << scene;
+  Subprocess coupler({bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5", "-q"},
+                     dir + "/coupler.log");
+  const auto code = coupler.wait_for(600);
+  ASSERT_TRUE(code.has_value()) << coupler.output();
+  ASSERT_EQ(*code, 0) << coupler.output();
+
+  H5Reader h5(dir + "/run.h5");
+  const auto length = h5.column("history/solid/crack_length_m");
+  const auto p = h5.column("history/fluid/injection_pressure_pa");
+  const auto injected = h5.column("history/fluid/injected_m2");
+  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  ASSERT_GT(length.size(), 100u);
+
+  // Growth, never shrinking.
+  EXPECT_GT(length.back(), length.front() + 0.005) << "the crack grew past the notch";
+  for (std::size_t i = 1; i < length.size(); ++i) ASSERT_GE(length[i], length[i - 1] - 1e-12) << "window " << i;
+
+  // The pressure peaks before the first growth step and falls after it.
+  const auto first_growth = std::find_if(length.begin(), length.end(), [&](double l) { return l > length.front() + 1e-9; });
+  ASSERT_NE(first_growth, length.end());
+  const std::size_t g = static_cast<std::size_t>(first_growth - length.begin());
+  const double peak = *std::max_element(p.begin(), p.begin() + static_cast<long>(g) + 1);
+  EXPECT_GT(peak, p.front()) << "the pressure rose under injection";
+  const double after = *std::min_element(p.begin() + static_cast<long>(g), std::min(p.end(), p.begin() + static_cast<long>(g) + 40));
+  EXPECT_LT(after, 0.97 * peak) << "the pressure falls when the crack grows";
+
+  // Mass balance: injected = fracture volume change + stored by compression + error. The error
+  // comes from PSM cells, which store p/K of a whole cell whatever their fluid fraction, while
+  // the fracture volume counts only their fluid part (docs/fluid.md): it does not grow with the
+  // injected volume but scales with the fluid in the crack. Bound: 2 % of the lattice's fluid
+  // volume (wetted cells x dx^2); measured up to 1.3 %.
+  const auto cells = h5.column("history/fluid/wetted_cells");
+  const double dx = 4.0e-4;
+  for (std::size_t i = 0; i < error.size(); ++i)
+    ASSERT_LT(std::abs(error[i]), 0.02 * cells[i] * dx * dx) << "window " << i << ", injected " << injected[i];
+
+  // The last crack snapshot: symmetric about the injection point, along the notch axis.
+  std::vector<std::string> groups;
+  for (int n = 0; h5.exists("fields/walls/" + std::string(6 - std::to_string(n).size(), '0') + std::to_string(n)); ++n)
+    groups.push_back("fields/walls/" + std::string(6 - std::to_string(n).size(), '0') + std::to_string(n));
+  ASSERT_GE(groups.size(), 10u);
+  const auto xy = h5.column(groups.back() + "/xy");
+  double x_min = 0, x_max = 0, y_abs = 0;
+  for (std::size_t i = 0; i < xy.size(); i += 2) {
+    x_min = std::min(x_min, xy[i]);
+    x_max = std::max(x_max, xy[i]);
+    y_abs = std::max(y_abs, std::abs(xy[i + 1]));
+  }
+  EXPECT_NEAR(x_max, -x_min, 0.0026) << "both tips within one element (2.5 mm) of each other";
+  EXPECT_GT(x_max, 0.05 + 0.002) << "grown past the notch tip at 0.05 m";
+  EXPECT_LT(y_abs, 0.01) << "along the notch axis (the opening is ~7 mm)";
+  const auto wetted = h5.column(groups.back() + "/wetted");
+  EXPECT_GT(std::count(wetted.begin(), wetted.end(), 1.0), static_cast<long>(wetted.size() / 2)) << "mostly wetted";
+  EXPECT_TRUE(std::filesystem::exists(dir + "/run.xdmf"));
+}
+
+}  // namespace
+}  // namespace hydrofrac::testing
