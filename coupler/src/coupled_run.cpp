@@ -158,7 +158,9 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                               " s, " + std::to_string(settings.schedule.n_steps) + " steps");
       }
       note(options.log, "configured " + remote->name() + " (pid " + std::to_string(session->peer(p->role).pid) +
-                            " on " + session->peer(p->role).host + ")");
+                            " on " + session->peer(p->role).host +
+                            (session->peer(p->role).address.empty() ? "" : ", from " + session->peer(p->role).address) +
+                            ")");
       participants[p->role] = std::move(remote);
     }
     file.set_attribute("dt_s", settings.schedule.dt_s);

@@ -128,6 +128,12 @@ std::optional<Session::Received> Session::handle(const protocol::RawIncoming& ra
   }
   if (auto* hello = std::get_if<protocol::Hello>(&message.body)) {
     register_hello(raw.peer, *hello);
+    if (!hello->heartbeat_channel)
+      if (auto it = peers_.find(hello->role); it != peers_.end() && it->second.main_id == raw.peer) {
+        // ZeroMQ's "Peer-Address" property: the source IP of a tcp connection.
+        const char* address = zmq_msg_gets(const_cast<zmq_msg_t*>(raw.frame.handle()), "Peer-Address");
+        it->second.address = address ? address : "";
+      }
     return std::nullopt;
   }
   if (from == nullptr)

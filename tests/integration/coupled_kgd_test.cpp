@@ -86,6 +86,16 @@ TEST(CoupledKgd, CrackGrowsSymmetricallyWithPressurePeaksAndClosedMassBalance) {
   const auto wetted = h5.column(groups.back() + "/wetted");
   EXPECT_GT(std::count(wetted.begin(), wetted.end(), 1.0), static_cast<long>(wetted.size() / 2)) << "mostly wetted";
   EXPECT_TRUE(std::filesystem::exists(dir + "/run.xdmf"));
+
+  // The plot command turns the file into non-empty PNGs.
+  Subprocess plot({"/usr/bin/python3", std::string(HYDROFRAC_SOURCE_DIR) + "/scripts/plot_results.py", dir + "/run.h5", dir},
+                  dir + "/plot.log");
+  const auto plotted = plot.wait_for(120);
+  ASSERT_TRUE(plotted.has_value() && *plotted == 0) << plot.output();
+  for (const char* png : {"run_pressure.png", "run_growth.png", "run_crack_path.png"}) {
+    ASSERT_TRUE(std::filesystem::exists(dir + "/" + png)) << png;
+    EXPECT_GT(std::filesystem::file_size(dir + "/" + png), 10000u) << png;
+  }
 }
 
 }  // namespace

@@ -24,6 +24,7 @@ struct PeerInfo {
   protocol::Role role = protocol::Role::Solid;
   std::int64_t pid = 0;
   std::string host;
+  std::string address;       // the command connection's remote IP as ZeroMQ saw it ("" for ipc)
   std::string main_id;       // routing id of its command connection
   std::string heartbeat_id;  // routing id of its heartbeat connection ("" until it connects)
   std::vector<std::string> capabilities;
