@@ -134,6 +134,14 @@ void FluidParticipant::apply_walls(const protocol::WallMesh& walls) {
   lattice_->refresh_geometry();
 }
 
+void FluidParticipant::warn_once(const std::string& warning) {
+  // A doubtful setting warns at every window it persists; the history has the numbers, so
+  // each kind (the text before its first number) is printed once.
+  const std::string kind = warning.substr(0, warning.find_first_of("0123456789"));
+  if (!warned_.insert(kind).second) return;
+  std::fprintf(stderr, "[fluid] warning: %s (printed once; the history has every window)\n", warning.c_str());
+}
+
 std::vector<int> FluidParticipant::injection_cells(const protocol::WallMesh& walls) const {
   if (walls.injection_points.empty()) return {};
   const protocol::Point p = walls.injection_points.front();
@@ -223,7 +231,7 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
   }
   const FluidState state = measure(*lattice_, units_, opening);
   for (const std::string& w : check(state, limits_, request.step + request.n_steps))
-    std::fprintf(stderr, "[fluid] warning: %s\n", w.c_str());
+    warn_once(w);
 
   protocol::AdvanceResult r;
   r.t_end_s = request.t_start_s + request.dt_s * request.n_steps;

@@ -4,6 +4,7 @@
 // LB steps with injection, and returns the pressure on every wall segment with conservative
 // nodal forces, and the diagnostics of DESIGN §6 with their guards.
 #include <map>
+#include <set>
 #include <memory>
 #include <optional>
 
@@ -47,6 +48,7 @@ class FluidParticipant final : public protocol::Solver {
   void apply_walls(const protocol::WallMesh& walls);
   protocol::WallLoads loads(const protocol::WallMesh& walls) const;
   std::vector<int> injection_cells(const protocol::WallMesh& walls) const;
+  void warn_once(const std::string& warning);
 
   LatticeUnits units_;
   Window window_;
@@ -65,6 +67,7 @@ class FluidParticipant final : public protocol::Solver {
   double injection_radius_m_ = 0;  // rate injection spreads over the fluid cells this close
   double max_wall_mach_ = 0.1;     // imposed wall velocities are capped at this times c_s
   std::size_t capped_wall_cells_ = 0;
+  std::set<std::string> warned_;  // kinds of run-time warning already printed
   std::map<std::uint32_t, Saved> checkpoints_;
 };
 
