@@ -170,6 +170,33 @@ TEST(LatticeConservation, ClosedBoxWithStaticWallsConservesMassToRoundOff) {
   EXPECT_NEAR(lat.total_pressure(), before, 1e-13 * lat.cells());
 }
 
+TEST(LatticeConservation, AFloodedChannelFillsAtItsNeighboursPressureAndKeepsTheMass) {
+  // A 4-cell pocket at pressure p opens into a 20-cell channel in one step (a new interface
+  // element): every new cell must start from the pocket's pressure, not only the one touching
+  // it (the others once started at zero), and the mass p0 + p per cell is conserved, so the
+  // common pressure falls by what the new volume costs (K dV / V in lattice units).
+  Lattice lat({30, 5, 0.8, false, false});
+  lat.solid_fraction.assign(lat.cells(), 1.0);
+  for (int x = 1; x < 5; ++x) lat.solid_fraction[lat.index(x, 2)] = 0.0;
+  lat.refresh_geometry();
+  lat.initialise(0, 0, 0);
+  lat.set_source({lat.index(2, 2)}, 0.05);
+  for (int s = 0; s < 50; ++s) lat.step_active();
+  lat.set_source({}, 0);
+  for (int s = 0; s < 2000; ++s) lat.step_active();  // settles to a uniform pressure
+  const double n_before = static_cast<double>(lat.active_cells().size());
+  const double mass_before = n_before * d2q9::p0 + lat.total_pressure();
+  for (int x = 5; x < 25; ++x) lat.solid_fraction[lat.index(x, 2)] = 0.0;
+  lat.refresh_geometry();
+  const double n_after = static_cast<double>(lat.active_cells().size());
+  ASSERT_EQ(n_after, 24.0);
+  EXPECT_NEAR(n_after * d2q9::p0 + lat.total_pressure(), mass_before, 1e-12);
+  double lo = INFINITY, hi = -INFINITY;
+  for (int c : lat.active_cells()) lo = std::min(lo, lat.pressure(c)), hi = std::max(hi, lat.pressure(c));
+  EXPECT_LT(hi - lo, 1e-6) << "the new cells start at the pocket's pressure, spread evenly";
+  EXPECT_NEAR(lo, (mass_before - n_after * d2q9::p0) / n_after, 1e-6);
+}
+
 TEST(LatticeConservation, InjectionRaisesThePressureAsTheBulkModulusSays) {
   // Closed box of V fluid cells fed at dV per step: dp/dt = K_lb dV / V with K_lb = 1/3.
   Lattice lat({10, 10, 0.8, false, false});
