@@ -19,6 +19,15 @@ void SolidParticipant::rebuild() {
   inserted_.clear();
   published_.clear();
   find_connected();
+  // Length of the interior facets of each fracture law: the share a crack path is compared with.
+  const SolidModel& m = *built_.model;
+  facet_length_by_law_.assign(scene_.fracture_names.size(), 0.0);
+  for (int f = 0; f < static_cast<int>(m.topology().facets().size()); ++f) {
+    const auto& facet = m.topology().facets()[f];
+    if (facet.boundary()) continue;
+    facet_length_by_law_[m.facet_properties(f)] +=
+        (m.mesh().nodes[facet.origin_nodes[1]] - m.mesh().nodes[facet.origin_nodes[0]]).norm();
+  }
 }
 
 double SolidParticipant::dr_step(double dt_s, std::uint32_t substeps) const {
@@ -144,7 +153,16 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
   if (scene_.insertion_enabled) {
     // One insertion pass per window: the facets at the largest ratio above strength; the next
     // window's sub-steps relax them (the schedule's form of the insert-relax loop).
-    const std::vector<FacetCandidate> over = facets_at_strength(m);
+    std::vector<FacetCandidate> over = facets_at_strength(m);
+    if (scene_.connected_insertion_only) {
+      std::set<int> crack_nodes;  // input numbering, as facets name their ends
+      for (int i : connected_interfaces())
+        for (int n : m.topology().facets()[m.interfaces()[i].facet].origin_nodes) crack_nodes.insert(n);
+      std::erase_if(over, [&](const FacetCandidate& c) {
+        const auto& ends = m.topology().facets()[c.facet].origin_nodes;
+        return !crack_nodes.count(ends[0]) && !crack_nodes.count(ends[1]);
+      });
+    }
     if (!over.empty()) {
       const double cut = over.front().ratio * (1.0 - scene_.insertion.simultaneous);
       for (const FacetCandidate& c : over) {
@@ -205,8 +223,10 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
                                                     double pressure) const {
   const SolidModel& m = *built_.model;
   double length = 0, max_opening = 0, wellbore = 0, nearest = INFINITY;
+  std::vector<double> length_by_law(scene_.fracture_names.size(), 0.0);
   for (int i : connected_interfaces()) {
     const InterfaceElement& ie = m.interfaces()[i];
+    length_by_law[m.facet_properties(ie.facet)] += ie.geometry.length_m;
     const InterfaceNodes n = m.interface_nodes(i);
     std::array<Vec2, 4> d;
     const int ids[4] = {n.face0[0], n.face0[1], n.face1[0], n.face1[1]};
@@ -228,6 +248,12 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
                {"interfaces", static_cast<double>(m.interfaces().size())},
                {"inserted", static_cast<double>(inserted)},
                {"dr_step_s", dr_ ? dr_->time_step() : 0.0}};
+  // Where the crack runs: its length on each fracture law (matrix, contacts, discontinuities,
+  // minerals) next to that law's share of all interior facets.
+  for (std::size_t k = 0; k < length_by_law.size(); ++k) {
+    d.scalars.push_back({"crack_by_law_m/" + scene_.fracture_names[k], length_by_law[k]});
+    d.scalars.push_back({"facets_by_law_m/" + scene_.fracture_names[k], facet_length_by_law_[k]});
+  }
   return d;
 }
 

@@ -57,6 +57,7 @@ class SolidParticipant final : public protocol::Solver {
   double dt_s_ = 0;
   std::uint32_t substeps_ = 1;
   std::map<std::uint32_t, Saved> checkpoints_;
+  std::vector<double> facet_length_by_law_;  // interior facet length per fracture law [m]
 };
 
 }  // namespace hydrofrac::solid

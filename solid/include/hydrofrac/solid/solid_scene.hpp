@@ -41,6 +41,12 @@ struct SolidScene {
   // Start from the static equilibrium under initial_pressure_pa (a direct solve) instead of
   // from rest: a pre-pressurised notch that the fluid fills at that pressure.
   bool start_in_equilibrium = false;
+  // Insert only facets that touch the fluid-connected crack (a node of one of its interface
+  // elements): one hydraulic fracture growing from its tips and branches. Off, facets anywhere
+  // may break (granite: cracks start at several flaws). On a structured T3 mesh the averaged
+  // facet traction next to a fresh tip is highest on the facets one row above and below it,
+  // which then break apart from the crack.
+  bool connected_insertion_only = false;
 };
 
 SolidScene read_solid_scene(const protocol::SceneTable& section);

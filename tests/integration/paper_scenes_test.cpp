@@ -1,0 +1,115 @@
+// The paper's 5.2 and 5.3 scenes at their configured size, decided from the crack path. Each
+// runs the scene file without its [fluid] section, under a uniform crack pressure rising at
+// 4 kPa/s from the notch's priming pressure: the toughness regime's limit (zero viscosity, so
+// the fluid pressure is uniform), with the solid process under the real coupler. What decides
+// the path — strengths and toughness of matrix, discontinuity, contacts, and the mesh — is the
+// scene's own.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <sstream>
+
+#include "support/h5_reader.hpp"
+#include "support/subprocess.hpp"
+
+namespace hydrofrac::testing {
+namespace {
+
+std::string replace_once(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "'" << from << "' is not in the scene any more";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// configs/<name>.toml without its fluid, under a rising pressure, for end_s seconds.
+std::unique_ptr<Subprocess> start_dry(const std::string& name, const std::string& dir, double end_s) {
+  std::ifstream in(std::string(HYDROFRAC_SOURCE_DIR) + "/configs/" + name + ".toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scene = text.str();
+  scene = scene.substr(0, scene.find("\n[fluid]"));
+  scene = replace_once(scene, "start_in_equilibrium = true", "start_in_equilibrium = true\npressure_rate_pa_per_s = 4000.0");
+  scene = replace_once(scene, "end_time_s = 3.0", "end_time_s = " + std::to_string(end_s));
+  std::ofstream(dir + "/scene.toml") << scene;
+  return std::make_unique<Subprocess>(
+      std::vector<std::string>{bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5", "-q"},
+      dir + "/coupler.log");
+}
+
+void expect_completed(Subprocess& run) {
+  const auto code = run.wait_for(300);
+  ASSERT_TRUE(code.has_value()) << run.output();
+  ASSERT_EQ(*code, 0) << run.output();
+}
+
+// Positions of the crack's wall nodes in the last snapshot, as (x, y) pairs.
+std::vector<double> last_crack_nodes(const H5Reader& h5) {
+  std::string last;
+  for (int n = 0;; ++n) {
+    std::string group = std::to_string(n);
+    group = "fields/walls/" + std::string(6 - group.size(), '0') + group;
+    if (!h5.exists(group)) break;
+    last = group;
+  }
+  EXPECT_FALSE(last.empty());
+  return last.empty() ? std::vector<double>{} : h5.column(last + "/xy");
+}
+
+// Nodes inside the box |x| in [x_lo, x_hi], |y| in [y_lo, y_hi], on the side `sign` of x.
+int count_nodes(const std::vector<double>& xy, double sign, double x_lo, double x_hi, double y_lo, double y_hi) {
+  int n = 0;
+  for (std::size_t i = 0; i + 1 < xy.size(); i += 2) {
+    const double x = sign * xy[i], y = std::abs(xy[i + 1]);
+    n += x >= x_lo && x <= x_hi && y >= y_lo && y <= y_hi;
+  }
+  return n;
+}
+
+double last(const H5Reader& h5, const std::string& column) { return h5.column(column).back(); }
+
+TEST(PaperScenes, WeakDiscontinuityCapturesTheCrackAndAStrongOneIsCrossed) {
+  // Discontinuities at x = +-0.08 m, |y| <= 0.06 m; 2.5 mm elements; openings ~6 mm.
+  const std::string weak_dir = scratch_dir("discontinuity_weak"), strong_dir = scratch_dir("discontinuity_strong");
+  auto weak = start_dry("discontinuity_weak", weak_dir, 0.5);
+  auto strong = start_dry("discontinuity_strong", strong_dir, 0.5);
+  expect_completed(*weak);
+  expect_completed(*strong);
+  for (double side : {1.0, -1.0}) {
+    H5Reader w(weak_dir + "/run.h5");
+    const auto xy = last_crack_nodes(w);
+    EXPECT_GT(count_nodes(xy, side, 0.07, 0.09, 0.02, 1.0), 4) << "weak: the crack runs along the discontinuity, side " << side;
+    EXPECT_EQ(count_nodes(xy, side, 0.10, 1.0, 0.0, 0.015), 0) << "weak: nothing crosses it on the axis, side " << side;
+    H5Reader s(strong_dir + "/run.h5");
+    const auto xs = last_crack_nodes(s);
+    EXPECT_GT(count_nodes(xs, side, 0.10, 1.0, 0.0, 0.015), 4) << "strong: the crack crosses, side " << side;
+    EXPECT_EQ(count_nodes(xs, side, 0.07, 0.09, 0.02, 1.0), 0) << "strong: it does not turn into it, side " << side;
+  }
+  H5Reader w(weak_dir + "/run.h5"), s(strong_dir + "/run.h5");
+  // Crossing may open a few discontinuity facets next to the crossing point (measured 0.03 m,
+  // within |y| < 0.02 m, checked above); capture runs along it.
+  const double on_weak = last(w, "history/solid/crack_by_law_m/discontinuity");
+  const double on_strong = last(s, "history/solid/crack_by_law_m/discontinuity");
+  EXPECT_GT(on_weak, 0.1) << "weak: crack length on the discontinuities";
+  EXPECT_LT(on_strong, 0.25 * on_weak) << on_strong << " m on the strong discontinuities against " << on_weak << " m";
+}
+
+TEST(PaperScenes, CrackGoesAroundStiffInclusionsAlongTheirContacts) {
+  // Inclusions of radius 0.02 m at x = +-0.085 m on the path.
+  const std::string dir = scratch_dir("inclusions");
+  auto run = start_dry("inclusions", dir, 0.5);
+  expect_completed(*run);
+  H5Reader h5(dir + "/run.h5");
+  EXPECT_EQ(last(h5, "history/solid/crack_by_law_m/inclusion"), 0.0) << "no interface element inside an inclusion";
+  const double contact = last(h5, "history/solid/crack_by_law_m/contact");
+  const double contact_total = last(h5, "history/solid/facets_by_law_m/contact");
+  EXPECT_GT(contact, 0.25 * contact_total) << "the crack follows the contacts (" << contact << " of " << contact_total << " m)";
+  const auto xy = last_crack_nodes(h5);
+  for (double side : {1.0, -1.0})
+    EXPECT_GT(count_nodes(xy, side, 0.085 + 0.02, 1.0, 0.0, 1.0), 0) << "past the inclusion, side " << side;
+}
+
+}  // namespace
+}  // namespace hydrofrac::testing
