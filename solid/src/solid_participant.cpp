@@ -83,6 +83,22 @@ void SolidParticipant::find_connected() {
         if (seen.insert(j).second) queue.push_back(j);
   }
   connected_.assign(seen.begin(), seen.end());
+  // How many separate cracks the notches belong to (1 once cracks from all flaws have met):
+  // a breadth-first pass from each notch not yet reached.
+  crack_groups_ = 0;
+  std::set<int> reached;
+  for (int start : built_.notch_interfaces) {
+    if (!reached.insert(start).second) continue;
+    ++crack_groups_;
+    std::vector<int> todo{start};
+    while (!todo.empty()) {
+      const int i = todo.back();
+      todo.pop_back();
+      for (int n : topo.facets()[m.interfaces()[i].facet].origin_nodes)
+        for (int j : by_node[n])
+          if (reached.insert(j).second) todo.push_back(j);
+    }
+  }
 }
 
 void SolidParticipant::apply_pressures(const protocol::Advance& request) {
@@ -246,6 +262,7 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
                {"wellbore_opening_m", wellbore},
                {"crack_pressure_pa", pressure},
                {"interfaces", static_cast<double>(m.interfaces().size())},
+               {"crack_groups", static_cast<double>(crack_groups_)},
                {"inserted", static_cast<double>(inserted)},
                {"dr_step_s", dr_ ? dr_->time_step() : 0.0}};
   // Where the crack runs: its length on each fracture law (matrix, contacts, discontinuities,

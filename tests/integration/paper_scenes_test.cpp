@@ -1,14 +1,17 @@
-// The paper's 5.2 and 5.3 scenes at their configured size, decided from the crack path. Each
-// runs the scene file without its [fluid] section, under a uniform crack pressure rising at
-// 4 kPa/s from the notch's priming pressure: the toughness regime's limit (zero viscosity, so
-// the fluid pressure is uniform), with the solid process under the real coupler. What decides
-// the path — strengths and toughness of matrix, discontinuity, contacts, and the mesh — is the
-// scene's own.
+// The paper's 5.2-5.4 scenes at their configured size, decided from the crack path.
+// discontinuity_* and inclusions run the scene file without its [fluid] section, under a
+// uniform crack pressure rising at 4 kPa/s from the notch's priming pressure: the toughness
+// regime's limit (zero viscosity, so the fluid pressure is uniform), with the solid process
+// under the real coupler. granite runs as it is (its pressure rises steadily; no fluid), cut
+// short. What decides the path — strengths and toughness of matrix, discontinuity, contacts,
+// minerals, and the mesh — is each scene's own.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <fstream>
 #include <memory>
+#include <tuple>
+#include <algorithm>
 #include <sstream>
 
 #include "support/h5_reader.hpp"
@@ -25,18 +28,27 @@ std::string replace_once(std::string text, const std::string& from, const std::s
 }
 
 // configs/<name>.toml without its fluid, under a rising pressure, for end_s seconds.
-std::unique_ptr<Subprocess> start_dry(const std::string& name, const std::string& dir, double end_s) {
+std::string read_scene(const std::string& name) {
   std::ifstream in(std::string(HYDROFRAC_SOURCE_DIR) + "/configs/" + name + ".toml");
   std::stringstream text;
   text << in.rdbuf();
-  std::string scene = text.str();
-  scene = scene.substr(0, scene.find("\n[fluid]"));
-  scene = replace_once(scene, "start_in_equilibrium = true", "start_in_equilibrium = true\npressure_rate_pa_per_s = 4000.0");
-  scene = replace_once(scene, "end_time_s = 3.0", "end_time_s = " + std::to_string(end_s));
+  return text.str();
+}
+
+std::unique_ptr<Subprocess> start(const std::string& scene, const std::string& dir) {
   std::ofstream(dir + "/scene.toml") << scene;
   return std::make_unique<Subprocess>(
       std::vector<std::string>{bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5", "-q"},
       dir + "/coupler.log");
+}
+
+// configs/<name>.toml without its fluid, under a rising pressure, for end_s seconds.
+std::unique_ptr<Subprocess> start_dry(const std::string& name, const std::string& dir, double end_s) {
+  std::string scene = read_scene(name);
+  scene = scene.substr(0, scene.find("\n[fluid]"));
+  scene = replace_once(scene, "start_in_equilibrium = true", "start_in_equilibrium = true\npressure_rate_pa_per_s = 4000.0");
+  scene = replace_once(scene, "end_time_s = 3.0", "end_time_s = " + std::to_string(end_s));
+  return start(scene, dir);
 }
 
 void expect_completed(Subprocess& run) {
@@ -109,6 +121,49 @@ TEST(PaperScenes, CrackGoesAroundStiffInclusionsAlongTheirContacts) {
   const auto xy = last_crack_nodes(h5);
   for (double side : {1.0, -1.0})
     EXPECT_GT(count_nodes(xy, side, 0.085 + 0.02, 1.0, 0.0, 1.0), 0) << "past the inclusion, side " << side;
+}
+
+TEST(PaperScenes, GraniteFracturesStartAtBothFlawsRunAlongWeakGrainsAndJoin) {
+  // configs/granite.toml as it is (no fluid: the pressure rises steadily), cut at 2.4 ms
+  // (24 MPa; the flaws join at ~1.8 ms), the image found from the source tree.
+  const std::string dir = scratch_dir("granite");
+  std::string scene = replace_once(read_scene("granite"), "end_time_s = 4.0e-3", "end_time_s = 2.4e-3");
+  scene = replace_once(scene, "path = \"configs/granite_minerals.png\"",
+                       "path = \"" + std::string(HYDROFRAC_SOURCE_DIR) + "/configs/granite_minerals.png\"");
+  auto run = start(scene, dir);
+  expect_completed(*run);
+  H5Reader h5(dir + "/run.h5");
+  const auto groups = h5.column("history/solid/crack_groups");
+  EXPECT_EQ(groups.front(), 2.0) << "two separate flaws at the start";
+  EXPECT_EQ(groups.back(), 1.0) << "the cracks from the two flaws have joined";
+
+  // Cracks started at both flaws: crack nodes off each flaw's line, within 3 mm of it.
+  const auto xy = last_crack_nodes(h5);
+  for (const auto& [x0, x1, y] : {std::tuple{-0.007, -0.002, 0.001}, std::tuple{0.002, 0.007, -0.001}}) {
+    int grown = 0;
+    for (std::size_t i = 0; i + 1 < xy.size(); i += 2) {
+      const double dx = std::max({x0 - xy[i], 0.0, xy[i] - x1}), dy = xy[i + 1] - y;
+      const double d = std::hypot(dx, dy);
+      grown += d > 0.5e-3 && d < 3e-3;
+    }
+    EXPECT_GT(grown, 4) << "new crack at the flaw on y = " << y;
+  }
+
+  // The new crack runs on the weak facets (contacts and biotite) more than their share.
+  double weak_new = 0, all_new = 0, weak_facets = 0, all_facets = 0;
+  for (const char* law : {"quartz", "feldspar", "biotite", "quartz_feldspar_contact", "biotite_contact"}) {
+    const auto crack = h5.column(std::string("history/solid/crack_by_law_m/") + law);
+    const double facets = h5.column(std::string("history/solid/facets_by_law_m/") + law).back();
+    const bool weak = std::string(law) != "quartz" && std::string(law) != "feldspar";
+    (weak ? weak_new : all_new) += crack.back() - crack.front();
+    (weak ? weak_facets : all_facets) += facets;
+  }
+  all_new += weak_new;
+  all_facets += weak_facets;
+  ASSERT_GT(all_new, 0.01);
+  EXPECT_GT(weak_new / all_new, weak_facets / all_facets)
+      << "crack on contacts and biotite: " << weak_new << " of " << all_new << " m; their facets: " << weak_facets
+      << " of " << all_facets << " m";
 }
 
 }  // namespace

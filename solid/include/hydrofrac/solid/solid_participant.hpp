@@ -57,7 +57,8 @@ class SolidParticipant final : public protocol::Solver {
   double dt_s_ = 0;
   std::uint32_t substeps_ = 1;
   std::map<std::uint32_t, Saved> checkpoints_;
-  std::vector<double> facet_length_by_law_;  // interior facet length per fracture law [m]
+  std::vector<double> facet_length_by_law_;
+  int crack_groups_ = 0;  // separate cracks among the notches (1: all flaws joined)  // interior facet length per fracture law [m]
 };
 
 }  // namespace hydrofrac::solid
