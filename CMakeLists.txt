@@ -38,6 +38,7 @@ find_library(GMSH_LIBRARY gmsh REQUIRED)
 find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 
 add_subdirectory(messages)   # protocol schemas, codec, transport, participant runtime
+add_subdirectory(output)     # HDF5 arrays and XDMF for what users open
 add_subdirectory(solid)      # solid participants
 add_subdirectory(fluid)      # fluid participants
 add_subdirectory(coupler)    # the coupler library and process

@@ -13,7 +13,7 @@ add_library(hydrofrac_coupler
   src/progress_meter.cpp
   src/coupled_run.cpp)
 target_include_directories(hydrofrac_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${HDF5_INCLUDE_DIRS})
-target_link_libraries(hydrofrac_coupler PUBLIC hydrofrac_messages ${HDF5_C_LIBRARIES})
+target_link_libraries(hydrofrac_coupler PUBLIC hydrofrac_messages hydrofrac_output ${HDF5_C_LIBRARIES})
 
 add_executable(hydrofrac-coupler src/main.cpp)
 target_link_libraries(hydrofrac-coupler PRIVATE hydrofrac_coupler CLI11::CLI11)

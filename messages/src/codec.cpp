@@ -76,13 +76,14 @@ struct BodyWriter {
   }
   std::pair<w::Body, fb::Offset<void>> operator()(const Configure& m) {
     auto off = w::CreateConfigureDirect(b, m.scene.c_str(), m.start_time_s, m.dt_s, m.substeps,
-                                        m.coupling_window, m.heartbeat_interval_s, m.peer_timeout_s);
+                                        m.coupling_window, m.heartbeat_interval_s, m.peer_timeout_s,
+                                        m.fields_path.empty() ? nullptr : m.fields_path.c_str());
     return {w::Body_Configure, off.Union()};
   }
   std::pair<w::Body, fb::Offset<void>> operator()(const Advance& m) {
     auto input = put(b, m.input);
     auto off = w::CreateAdvance(b, m.step, m.t_start_s, m.dt_s, m.n_steps, m.substeps,
-                                m.until_converged, m.max_substeps, m.tolerance, input);
+                                m.until_converged, m.max_substeps, m.tolerance, input, m.write_fields);
     return {w::Body_Advance, off.Union()};
   }
   std::pair<w::Body, fb::Offset<void>> operator()(const AdvanceResult& m) {
@@ -184,13 +185,14 @@ Body get_body(const w::Envelope& e) {
     case w::Body_Configure: {
       const auto* m = e.body_as_Configure();
       return Configure{m->scene()->str(), m->start_time_s(), m->dt_s(), m->substeps(),
-                       m->coupling_window(), m->heartbeat_interval_s(), m->peer_timeout_s()};
+                       m->coupling_window(), m->heartbeat_interval_s(), m->peer_timeout_s(),
+                       m->fields_path() ? m->fields_path()->str() : std::string()};
     }
     case w::Body_Advance: {
       const auto* m = e.body_as_Advance();
       return Advance{m->step(),         m->t_start_s(),    m->dt_s(),     m->n_steps(),
                      m->substeps(),     m->until_converged(), m->max_substeps(), m->tolerance(),
-                     get(m->input())};
+                     get(m->input()),   m->write_fields()};
     }
     case w::Body_AdvanceResult: {
       const auto* m = e.body_as_AdvanceResult();

@@ -96,6 +96,7 @@ struct Configure {
   std::uint32_t coupling_window = 1;
   double heartbeat_interval_s = 0.5;
   double peer_timeout_s = 5;
+  std::string fields_path{};  // field snapshots go here (HDF5); empty: none
 };
 
 struct Advance {
@@ -108,6 +109,7 @@ struct Advance {
   std::uint32_t max_substeps = 0;
   double tolerance = 0;
   InterfaceData input;
+  bool write_fields = false;  // a field snapshot at the end of this window
 };
 
 struct AdvanceResult {
