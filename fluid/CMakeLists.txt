@@ -6,10 +6,11 @@ add_library(hydrofrac_fluid
   src/lattice.cpp
   src/fluid_diagnostics.cpp
   src/fluid_participant.cpp
+  src/lattice_fields.cpp
   src/lattice_units.cpp
   src/wall_rasterizer.cpp)
 target_include_directories(hydrofrac_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(hydrofrac_fluid PUBLIC hydrofrac_messages)
+target_link_libraries(hydrofrac_fluid PUBLIC hydrofrac_messages hydrofrac_output)
 # Threads over rows / active cells; OMP_NUM_THREADS picks the count (results do not depend on it).
 target_link_libraries(hydrofrac_fluid PRIVATE OpenMP::OpenMP_CXX)
 

@@ -21,8 +21,8 @@ target_include_directories(hydrofrac_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(hydrofrac_solid PUBLIC Eigen3::Eigen PRIVATE ${GMSH_LIBRARY})
 
 # The solid as a protocol participant: scene reading, the Solver implementation, the process.
-add_library(hydrofrac_solid_participant src/solid_scene.cpp src/solid_participant.cpp)
-target_link_libraries(hydrofrac_solid_participant PUBLIC hydrofrac_solid hydrofrac_messages)
+add_library(hydrofrac_solid_participant src/solid_scene.cpp src/solid_participant.cpp src/solid_fields.cpp)
+target_link_libraries(hydrofrac_solid_participant PUBLIC hydrofrac_solid hydrofrac_messages hydrofrac_output)
 
 add_executable(hydrofrac-solid src/solid_main.cpp)
 target_link_libraries(hydrofrac-solid PRIVATE hydrofrac_solid_participant)

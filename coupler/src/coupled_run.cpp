@@ -1,6 +1,7 @@
 #include "hydrofrac/coupler/coupled_run.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -145,6 +146,14 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                                     settings.schedule.coupling_window,
                                     settings.transport.heartbeat_interval_s,
                                     settings.transport.heartbeat_timeout_s};
+      if (settings.write_fields) {
+        // Beside the result file: <stem>.<role>.h5 (on the participant's machine when it runs
+        // elsewhere), with its own XDMF.
+        const std::filesystem::path out(file.path());
+        configure.fields_path =
+            (out.parent_path() / (out.stem().string() + "." + std::string(protocol::to_string(p->role)) + ".h5")).string();
+        file.set_attribute(std::string(protocol::to_string(p->role)) + "_fields", configure.fields_path);
+      }
       const protocol::Ack ack = remote->configure(configure);
       initial[static_cast<int>(p->role)] = ack.output;
       if (settings.schedule.dt_auto && settings.schedule.dt_s == 0) {
@@ -193,7 +202,11 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
     while (step < settings.schedule.n_steps) {
       const auto n = static_cast<std::uint32_t>(
           std::min<std::uint64_t>(settings.schedule.coupling_window, settings.schedule.n_steps - step));
-      const Window window{step, static_cast<double>(step) * dt, dt, n};
+      Window window{step, static_cast<double>(step) * dt, dt, n};
+      // Participants write their fields at the windows the crack snapshots are taken.
+      window.write_fields = settings.write_fields &&
+                            (static_cast<double>(step + n) * dt >= next_snapshot_s - 0.5 * dt ||
+                             step + n == settings.schedule.n_steps);
       const auto window_start = Clock::now();
       WindowResult result = scheme->advance(window);
       for (const ParticipantReport& r : result.reports) monitor.check(r, window);

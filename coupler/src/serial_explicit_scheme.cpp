@@ -32,6 +32,7 @@ WindowResult SerialExplicitScheme::advance(const Window& window) {
   request.dt_s = window.dt_s;
   request.n_steps = window.n_steps;
   request.tolerance = settings_.residual_tolerance;
+  request.write_fields = window.write_fields;
 
   // 1. LB steps on the current walls -> loads.
   if (fluid_) {

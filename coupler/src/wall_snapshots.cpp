@@ -65,7 +65,7 @@ void WallSnapshots::write_xdmf() const {
   std::vector<output::XdmfGrid> grids;
   for (const Entry& e : written_) {
     auto array = [&](const char* name, std::size_t rows, std::size_t columns, bool integer, bool on_cells) {
-      return output::XdmfArray{name, e.group + "/" + name, rows, columns, integer, columns == 2, on_cells};
+      return output::XdmfArray{name, e.group + "/" + name, rows, columns, 0, integer, columns == 2, on_cells};
     };
     grids.push_back({e.group, e.time_s, output::xdmf_cells(h5_name_, "Polyline", array("segments", e.segments, 2, true, true)),
                      output::xdmf_xy(h5_name_, array("xy", e.nodes, 2, false, false)),

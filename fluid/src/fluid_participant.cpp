@@ -105,6 +105,8 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
                window_.ny, units_.dx_m, units_.tau(), units_.bulk_modulus_pa(), units_.sound_speed_m_per_s());
   for (const std::string& w : check(FluidState{units_.tau()}, limits_, 0))
     std::fprintf(stderr, "[fluid] warning: %s\n", w.c_str());
+  fields_.reset();
+  if (!request.fields_path.empty()) fields_ = std::make_unique<LatticeFields>(request.fields_path, window_, units_);
   protocol::Ack ack;
   ack.diagnostics.scalars = {{"dt_s", units_.dt_s}, {"tau", units_.tau()}, {"bulk_modulus_pa", units_.bulk_modulus_pa()}};
   return ack;
@@ -259,6 +261,7 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
                             injected_m2_ - fracture - (state.stored_by_compression_m2 - initial_stored_m2_)},
                            {"wetted_cells", static_cast<double>(lattice_->active_cells().size())},
                            {"capped_wall_cells", static_cast<double>(capped_wall_cells_)}};
+  if (request.write_fields && fields_) fields_->write(r.t_end_s, *lattice_);
   return r;
 }
 

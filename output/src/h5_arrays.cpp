@@ -28,6 +28,24 @@ void write_array(hid_t where, const std::string& name, const std::vector<std::in
   write(where, name, H5T_NATIVE_INT64, data, columns);
 }
 
+void write_compressed_float(hid_t where, const std::string& name, const std::vector<float>& data,
+                            const std::vector<hsize_t>& dims) {
+  const int rank = static_cast<int>(dims.size());
+  hid_t space = H5Screate_simple(rank, dims.data(), nullptr);
+  hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
+  if (!data.empty()) {
+    H5Pset_chunk(plist, rank, dims.data());
+    H5Pset_deflate(plist, 4);
+  }
+  hid_t ds = H5Dcreate2(where, name.c_str(), H5T_NATIVE_FLOAT, space, H5P_DEFAULT, plist, H5P_DEFAULT);
+  const herr_t status =
+      ds < 0 ? -1 : data.empty() ? 0 : H5Dwrite(ds, H5T_NATIVE_FLOAT, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
+  if (ds >= 0) H5Dclose(ds);
+  H5Pclose(plist);
+  H5Sclose(space);
+  if (status < 0) throw std::runtime_error("HDF5: writing dataset '" + name + "' failed");
+}
+
 void write_attribute(hid_t object, const std::string& name, double value) {
   hid_t space = H5Screate(H5S_SCALAR);
   if (H5Aexists(object, name.c_str()) > 0) H5Adelete(object, name.c_str());

@@ -13,7 +13,8 @@ std::string data_item(const std::string& h5_name, const XdmfArray& a) {
   std::ostringstream os;
   os << "<DataItem Dimensions=\"" << a.rows;
   if (a.columns) os << " " << a.columns;
-  os << "\" NumberType=\"" << (a.integer ? "Int" : "Float") << "\" Precision=\"8\" Format=\"HDF\">" << h5_name << ":/"
+  if (a.components) os << " " << a.components;
+  os << "\" NumberType=\"" << (a.integer ? "Int" : "Float") << "\" Precision=\"" << a.precision << "\" Format=\"HDF\">" << h5_name << ":/"
      << a.dataset << "</DataItem>";
   return os.str();
 }
@@ -47,24 +48,26 @@ std::string xdmf_lattice_geometry(double x0, double y0, double dx) {
   return os.str();
 }
 
-void write_xdmf(const std::string& path, const std::string& h5_name, const std::string& collection,
-                const std::vector<XdmfGrid>& grids) {
+void write_xdmf(const std::string& path, const std::string& h5_name, const std::vector<XdmfCollection>& collections) {
   const std::string tmp = path + ".tmp";
   {
     std::ofstream out(tmp);
     out.precision(17);
-    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n<Grid Name=\"" << collection
-        << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (const XdmfGrid& g : grids) {
-      out << "  <Grid Name=\"" << g.name << "\" GridType=\"Uniform\">\n    <Time Value=\"" << g.time_s << "\"/>\n    "
-          << g.topology << "\n    " << g.geometry << "\n";
-      for (const XdmfArray& a : g.attributes)
-        out << "    <Attribute Name=\"" << a.name << "\" AttributeType=\"" << (a.vector ? "Vector" : "Scalar")
-            << "\" Center=\"" << (a.on_cells ? "Cell" : "Node") << "\">\n      " << data_item(h5_name, a)
-            << "\n    </Attribute>\n";
-      out << "  </Grid>\n";
+    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n";
+    for (const XdmfCollection& c : collections) {
+      out << "<Grid Name=\"" << c.name << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+      for (const XdmfGrid& g : c.grids) {
+        out << "  <Grid Name=\"" << g.name << "\" GridType=\"Uniform\">\n    <Time Value=\"" << g.time_s << "\"/>\n    "
+            << g.topology << "\n    " << g.geometry << "\n";
+        for (const XdmfArray& a : g.attributes)
+          out << "    <Attribute Name=\"" << a.name << "\" AttributeType=\"" << (a.vector ? "Vector" : "Scalar")
+              << "\" Center=\"" << (a.on_cells ? "Cell" : "Node") << "\">\n      " << data_item(h5_name, a)
+              << "\n    </Attribute>\n";
+        out << "  </Grid>\n";
+      }
+      out << "</Grid>\n";
     }
-    out << "</Grid>\n</Domain>\n</Xdmf>\n";
+    out << "</Domain>\n</Xdmf>\n";
     if (!out) throw std::runtime_error("cannot write '" + tmp + "'");
   }
   std::filesystem::rename(tmp, path);

@@ -60,6 +60,11 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
     m.v.setZero();
   }
   dr_ = std::make_unique<DynamicRelaxation>(*built_.model, rs);
+  fields_.reset();
+  if (!request.fields_path.empty()) {
+    fields_ = std::make_unique<SolidFields>(request.fields_path);
+    fields_->write(request.start_time_s, *built_.model);
+  }
   protocol::Ack ack;
   ack.output.wall_mesh = wall_mesh();
   ack.diagnostics = diagnostics(0.0, 0, 0, 0.0);
@@ -201,6 +206,7 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
   result.diagnostics = diagnostics(r.residual, static_cast<std::uint32_t>(r.iterations), inserted,
                                    loaded ? pressure / loaded : 0.0);
   result.diagnostics.converged = r.residual <= request.tolerance;
+  if (request.write_fields && fields_) fields_->write(result.t_end_s, m);
   return result;
 }
 

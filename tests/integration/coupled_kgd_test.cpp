@@ -87,6 +87,30 @@ TEST(CoupledKgd, CrackGrowsSymmetricallyWithPressurePeaksAndClosedMassBalance) {
   EXPECT_GT(std::count(wetted.begin(), wetted.end(), 1.0), static_cast<long>(wetted.size() / 2)) << "mostly wetted";
   EXPECT_TRUE(std::filesystem::exists(dir + "/run.xdmf"));
 
+  // Each solver wrote its fields beside the result file, at the snapshot times.
+  for (const char* file : {"run.solid.xdmf", "run.fluid.xdmf"}) EXPECT_TRUE(std::filesystem::exists(dir + "/" + file)) << file;
+  H5Reader solid(dir + "/run.solid.h5");
+  ASSERT_TRUE(solid.exists("fields/000010/displacement"));
+  const auto u = solid.column("fields/000010/displacement");
+  const double u_max = std::abs(*std::max_element(u.begin(), u.end(), [](double a, double b) { return std::abs(a) < std::abs(b); }));
+  EXPECT_GT(u_max, 1e-3) << "the crack faces have opened (mm)";
+  EXPECT_LT(u_max, 1e-2);
+  const auto opening = solid.column("fields/000010/opening_m");
+  EXPECT_FALSE(opening.empty());
+  H5Reader fluid(dir + "/run.fluid.h5");
+  const auto p_field = fluid.column("fields/000010/pressure_pa");
+  EXPECT_EQ(p_field.size(), 1500u * 40u) << "the whole window, nx x ny";
+  const double p_max = *std::max_element(p_field.begin(), p_field.end());
+  EXPECT_GT(p_max, 0.9 * p.front());
+  EXPECT_LT(p_max, 1.1 * peak) << "the field holds the pressures of the history";
+
+  // The three XDMF files parse, and every array they name is in its HDF5 file with that shape.
+  Subprocess xdmf({"/usr/bin/python3", std::string(HYDROFRAC_SOURCE_DIR) + "/scripts/check_xdmf.py", dir + "/run.xdmf",
+                   dir + "/run.solid.xdmf", dir + "/run.fluid.xdmf"},
+                  dir + "/xdmf.log");
+  const auto checked = xdmf.wait_for(120);
+  EXPECT_TRUE(checked.has_value() && *checked == 0) << xdmf.output();
+
   // The plot command turns the file into non-empty PNGs.
   Subprocess plot({"/usr/bin/python3", std::string(HYDROFRAC_SOURCE_DIR) + "/scripts/plot_results.py", dir + "/run.h5", dir},
                   dir + "/plot.log");

@@ -22,6 +22,7 @@ struct Window {
   double t_start_s = 0;
   double dt_s = 0;
   std::uint32_t n_steps = 1;     // fluid steps in this window (k, fewer for the last)
+  bool write_fields = false;     // participants write a field snapshot at its end
 };
 
 struct ParticipantReport {

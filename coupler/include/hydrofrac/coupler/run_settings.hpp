@@ -56,6 +56,7 @@ struct RunSettings {
   std::vector<ParticipantSpec> participants;  // in the order [solid], [fluid]; only those present
   double progress_interval_s = 2.0;
   double output_interval_s = 0;  // crack snapshots (/fields/walls); 0: end_time_s / 50
+  bool write_fields = true;      // participants write field files at the same times (run.fields)
 
   const ParticipantSpec* find(protocol::Role role) const;
 };

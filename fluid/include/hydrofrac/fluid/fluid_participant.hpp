@@ -10,6 +10,7 @@
 
 #include "hydrofrac/fluid/fluid_diagnostics.hpp"
 #include "hydrofrac/fluid/lattice.hpp"
+#include "hydrofrac/fluid/lattice_fields.hpp"
 #include "hydrofrac/fluid/lattice_units.hpp"
 #include "hydrofrac/fluid/wall_rasterizer.hpp"
 #include "hydrofrac/messages/solver.hpp"
@@ -67,7 +68,8 @@ class FluidParticipant final : public protocol::Solver {
   double injection_radius_m_ = 0;  // rate injection spreads over the fluid cells this close
   double max_wall_mach_ = 0.1;     // imposed wall velocities are capped at this times c_s
   std::size_t capped_wall_cells_ = 0;
-  std::set<std::string> warned_;  // kinds of run-time warning already printed
+  std::set<std::string> warned_;
+  std::unique_ptr<LatticeFields> fields_;  // when the coupler gave a fields path  // kinds of run-time warning already printed
   std::map<std::uint32_t, Saved> checkpoints_;
 };
 

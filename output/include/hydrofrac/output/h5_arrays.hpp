@@ -11,6 +11,10 @@ namespace hydrofrac::output {
 
 // `columns` = 0 writes a 1-D dataset; otherwise (size / columns) x columns.
 void write_array(hid_t where, const std::string& name, const std::vector<double>& data, hsize_t columns = 0);
+// Stored as 32-bit floats, deflate-compressed (fields on a lattice: mostly zeros in the walls).
+// `dims` gives the shape (row-major; their product is data.size()).
+void write_compressed_float(hid_t where, const std::string& name, const std::vector<float>& data,
+                            const std::vector<hsize_t>& dims);
 void write_array(hid_t where, const std::string& name, const std::vector<std::int64_t>& data, hsize_t columns = 0);
 void write_attribute(hid_t object, const std::string& name, double value);
 // Creates `path` (and the groups above it); the caller closes the returned handle.

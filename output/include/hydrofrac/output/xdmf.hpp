@@ -12,9 +12,11 @@ struct XdmfArray {
   std::string name;      // attribute name shown in ParaView (unused for topology / geometry)
   std::string dataset;   // path inside the HDF5 file
   std::size_t rows = 0, columns = 0;  // columns 0: 1-D
+  std::size_t components = 0;         // a third dimension (lattice vectors: rows x columns x 2)
   bool integer = false;
   bool vector = false;   // a 2-component node vector (written as a vector attribute)
   bool on_cells = true;  // cell or node attribute
+  int precision = 8;     // bytes per number (4: 32-bit floats)
 };
 
 struct XdmfGrid {
@@ -33,8 +35,16 @@ std::string xdmf_xy(const std::string& h5_name, const XdmfArray& xy);
 std::string xdmf_lattice_topology(std::size_t nx, std::size_t ny);
 std::string xdmf_lattice_geometry(double x0, double y0, double dx);
 
-// Writes (atomically: a temporary file, then rename) the collection of `grids` to `path`.
-void write_xdmf(const std::string& path, const std::string& h5_name, const std::string& collection,
-                const std::vector<XdmfGrid>& grids);
+struct XdmfCollection {
+  std::string name;
+  std::vector<XdmfGrid> grids;  // one per output time
+};
+
+// Writes (atomically: a temporary file, then rename) the temporal collections to `path`.
+void write_xdmf(const std::string& path, const std::string& h5_name, const std::vector<XdmfCollection>& collections);
+inline void write_xdmf(const std::string& path, const std::string& h5_name, const std::string& collection,
+                       const std::vector<XdmfGrid>& grids) {
+  write_xdmf(path, h5_name, {XdmfCollection{collection, grids}});
+}
 
 }  // namespace hydrofrac::output

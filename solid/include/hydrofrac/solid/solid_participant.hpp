@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "hydrofrac/messages/solver.hpp"
+#include "hydrofrac/solid/solid_fields.hpp"
 #include "hydrofrac/solid/solid_scene.hpp"
 
 namespace hydrofrac::solid {
@@ -58,7 +59,8 @@ class SolidParticipant final : public protocol::Solver {
   std::uint32_t substeps_ = 1;
   std::map<std::uint32_t, Saved> checkpoints_;
   std::vector<double> facet_length_by_law_;
-  int crack_groups_ = 0;  // separate cracks among the notches (1: all flaws joined)  // interior facet length per fracture law [m]
+  int crack_groups_ = 0;
+  std::unique_ptr<SolidFields> fields_;  // when the coupler gave a fields path  // separate cracks among the notches (1: all flaws joined)  // interior facet length per fracture law [m]
 };
 
 }  // namespace hydrofrac::solid
