@@ -18,6 +18,7 @@ import sys
 import tomllib
 
 import h5py
+import numpy as np
 import matplotlib
 
 matplotlib.use("Agg")
@@ -37,6 +38,26 @@ def kgd_constants(scene):
     return e_prime, k_ic, fluid["injection_rate_m2_per_s"]
 
 
+def draw_mesh(ax, solid_path, materials):
+    """The last solid snapshot's triangles, displaced, coloured by material."""
+    import matplotlib.tri as mtri
+    with h5py.File(solid_path, "r") as sf:
+        mesh_names = sorted(sf["mesh"], key=int)
+        mesh = sf["mesh"][mesh_names[-1]]
+        last = sf["fields"][sorted(sf["fields"])[-1]]
+        xy = mesh["xy"][:]
+        u = last["displacement"][:]
+        if len(u) != len(xy):  # the last field snapshot belongs to an older mesh
+            u = np.zeros_like(xy)
+        tri = mtri.Triangulation(xy[:, 0] + u[:, 0], xy[:, 1] + u[:, 1], mesh["triangles"][:])
+        material = mesh["material"][:]
+    cmap = plt.get_cmap("Pastel1", max(len(materials), 1))
+    ax.tripcolor(tri, facecolors=material, cmap=cmap, vmin=-0.5, vmax=max(len(materials), 1) - 0.5, edgecolors="0.75",
+                 linewidth=0.1)
+    for k, name in enumerate(materials):
+        ax.fill([], [], color=cmap(k), label=name)
+
+
 def main() -> int:
     if len(sys.argv) < 2:
         print(__doc__, file=sys.stderr)
@@ -51,20 +72,22 @@ def main() -> int:
         h = f["history"]
         t = h["time_s"][:]
         status = f.attrs.get("status", "?")
-        if "solid" not in h or "fluid" not in h:
-            print("hydrofrac: plot_results needs a run with a solid and a fluid; use plot_history.py", file=sys.stderr)
+        if "solid" not in h or "crack_length_m" not in h["solid"]:
+            print("hydrofrac: plot_results needs a run with the FEM solid; use plot_history.py", file=sys.stderr)
             return 1
+        coupled = "fluid" in h and "injection_pressure_pa" in h["fluid"]
         length = h["solid/crack_length_m"][:]
         opening = h["solid/wellbore_opening_m"][:]
-        p_inj = h["fluid/injection_pressure_pa"][:]
         p_wall = h["solid/crack_pressure_pa"][:]
-        dv = h["fluid/fracture_volume_change_m2"][:]
-        kgd = kgd_constants(scene)
+        p_inj = h["fluid/injection_pressure_pa"][:] if coupled else None
+        dv = h["fluid/fracture_volume_change_m2"][:] if coupled else None
+        kgd = kgd_constants(scene) if coupled else None
 
         # 1. Pressure against time.
         fig, ax = plt.subplots(figsize=(7, 3.5))
-        ax.plot(t, p_inj, lw=1, label="injection cells (fluid)")
-        ax.plot(t, p_wall, lw=1, ls="--", label="mean on the crack faces (solid)")
+        if coupled:
+            ax.plot(t, p_inj, lw=1, label="injection cells (fluid)")
+        ax.plot(t, p_wall, lw=1, ls="--" if coupled else "-", label="mean on the crack faces (solid)")
         if kgd:
             e_prime, k_ic, _ = kgd
             half = [l / 2 for l in length]
@@ -74,7 +97,7 @@ def main() -> int:
         ax.set_ylabel("pressure [Pa]")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=8)
-        ax.set_title(f"{stem}: injection pressure (run {status})")
+        ax.set_title(f"{stem}: {'injection' if coupled else 'crack'} pressure (run {status})")
         fig.tight_layout()
         written.append(os.path.join(out_dir, f"{stem}_pressure.png"))
         fig.savefig(written[-1], dpi=110)
@@ -107,30 +130,36 @@ def main() -> int:
         fig.savefig(written[-1], dpi=110)
         plt.close(fig)
 
-        # 3. The crack path: the last wall snapshot, faces coloured by wetted, earlier ones grey.
+        # 3. The crack path over the mesh coloured by material (from the solid's field file when
+        #    it wrote one), with the crack faces of the last wall snapshot.
         walls = f.get("fields/walls")
+        solid_fields = f.attrs.get("solid_fields")
         if walls is not None and len(walls):
             names = sorted(walls)
-            fig, ax = plt.subplots(figsize=(8, 3))
-            for k, name in enumerate(names):
-                g = walls[name]
-                xy, seg = g["xy"][:], g["segments"][:].astype(int)
-                last = k == len(names) - 1
-                wet = g["wetted"][:]
-                for s, (a, b) in enumerate(seg):
-                    colour = ("tab:blue" if wet[s] else "tab:red") if last else "0.8"
-                    ax.plot([xy[a, 0], xy[b, 0]], [xy[a, 1], xy[b, 1]], color=colour, lw=1.2 if last else 0.6)
-            ax.plot([], [], color="tab:blue", label="wetted face (last snapshot)")
-            ax.plot([], [], color="tab:red", label="dry face")
-            ax.plot([], [], color="0.8", label="earlier snapshots")
-            ax.set_aspect("equal", adjustable="datalim")
+            last_walls = walls[names[-1]]
+            fig, ax = plt.subplots(figsize=(8, 6))
+            materials = [m["name"] for m in scene.get("solid", {}).get("material", [])]
+            if solid_fields and os.path.exists(os.path.join(os.path.dirname(os.path.abspath(path)), os.path.basename(solid_fields))):
+                draw_mesh(ax, os.path.join(os.path.dirname(os.path.abspath(path)), os.path.basename(solid_fields)), materials)
+            xy, seg = last_walls["xy"][:], last_walls["segments"][:].astype(int)
+            wet = last_walls["wetted"][:]
+            for s_, (a, b) in enumerate(seg):
+                colour = "tab:blue" if wet[s_] or not coupled else "tab:red"
+                ax.plot([xy[a, 0], xy[b, 0]], [xy[a, 1], xy[b, 1]], color=colour, lw=1.2)
+            ax.plot([], [], color="tab:blue", label="crack face, wetted" if coupled else "crack face")
+            if coupled:
+                ax.plot([], [], color="tab:red", label="crack face, dry")
+            pad = 0.3 * max(np.ptp(xy[:, 0]), np.ptp(xy[:, 1]), 1e-9)
+            ax.set_xlim(xy[:, 0].min() - pad, xy[:, 0].max() + pad)
+            ax.set_ylim(xy[:, 1].min() - pad, xy[:, 1].max() + pad)
+            ax.set_aspect("equal")
             ax.set_xlabel("x [m]")
             ax.set_ylabel("y [m]")
             ax.legend(fontsize=8, loc="upper right")
-            ax.set_title(f"{stem}: crack faces at t = {walls[names[-1]].attrs['time_s']:.3g} s (displaced)")
+            ax.set_title(f"{stem}: crack at t = {last_walls.attrs['time_s']:.3g} s (displaced) over the mesh")
             fig.tight_layout()
             written.append(os.path.join(out_dir, f"{stem}_crack_path.png"))
-            fig.savefig(written[-1], dpi=110)
+            fig.savefig(written[-1], dpi=130)
             plt.close(fig)
     for png in written:
         print(f"hydrofrac: plot {png}")

@@ -10,8 +10,10 @@ name="$(basename "$scene" .toml)"
 output="results/${name}.h5"
 build/bin/hydrofrac-coupler "$scene" --output "$output" "$@"
 /usr/bin/python3 scripts/plot_history.py "$output"
-# Coupled runs (a solid and a fluid) also get pressure, growth and crack-path plots.
-if grep -q '^\[solid\]' "$scene" && grep -q '^\[fluid\]' "$scene"; then
+# Runs of the FEM solid also get pressure, growth and crack-path plots.
+if grep -q '^\[solid.mesh\]' "$scene"; then
   /usr/bin/python3 scripts/plot_results.py "$output"
 fi
-echo "hydrofrac: result file $output, ParaView file ${output%.h5}.xdmf (crack faces over time)"
+echo "hydrofrac: result file $output; for ParaView: ${output%.h5}.xdmf (crack faces), and where the"
+echo "           solvers wrote fields, ${output%.h5}.solid.xdmf (mesh, displacement, stress, interface elements)"
+echo "           and ${output%.h5}.fluid.xdmf (lattice pressure, velocity, solid fraction)"
