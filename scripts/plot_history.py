@@ -30,9 +30,15 @@ def main() -> int:
             names = [n for n in group if n not in ("substeps",)]
             fig, axes = plt.subplots(len(names), 1, figsize=(7, 1.8 * len(names)), sharex=True, squeeze=False)
             for ax, name in zip(axes[:, 0], names):
-                y = group[name][:]
-                positive = (y > 0).all() and (name.endswith("residual") or name.endswith("_s"))
-                (ax.semilogy if positive else ax.plot)(t, y, lw=1)
+                if isinstance(group[name], h5py.Group):
+                    # A family of columns (e.g. crack length per fracture law): one axis, a legend.
+                    for member in group[name]:
+                        ax.plot(t, group[name][member][:], lw=1, label=member)
+                    ax.legend(fontsize=6)
+                else:
+                    y = group[name][:]
+                    positive = (y > 0).all() and (name.endswith("residual") or name.endswith("_s"))
+                    (ax.semilogy if positive else ax.plot)(t, y, lw=1)
                 ax.set_ylabel(name, fontsize=8)
                 ax.grid(alpha=0.3)
             axes[-1, 0].set_xlabel("time [s]")

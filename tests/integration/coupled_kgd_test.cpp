@@ -116,7 +116,11 @@ TEST(CoupledKgd, CrackGrowsSymmetricallyWithPressurePeaksAndClosedMassBalance) {
                   dir + "/plot.log");
   const auto plotted = plot.wait_for(120);
   ASSERT_TRUE(plotted.has_value() && *plotted == 0) << plot.output();
-  for (const char* png : {"run_pressure.png", "run_growth.png", "run_crack_path.png"}) {
+  Subprocess history({"/usr/bin/python3", std::string(HYDROFRAC_SOURCE_DIR) + "/scripts/plot_history.py", dir + "/run.h5", dir},
+                     dir + "/plot_history.log");
+  const auto drawn = history.wait_for(120);
+  ASSERT_TRUE(drawn.has_value() && *drawn == 0) << history.output();
+  for (const char* png : {"run_pressure.png", "run_growth.png", "run_crack_path.png", "run_solid.png", "run_fluid.png"}) {
     ASSERT_TRUE(std::filesystem::exists(dir + "/" + png)) << png;
     EXPECT_GT(std::filesystem::file_size(dir + "/" + png), 10000u) << png;
   }
