@@ -2,8 +2,8 @@
 // discontinuity_* and inclusions run the scene file without its [fluid] section, under a
 // uniform crack pressure rising at 4 kPa/s from the notch's priming pressure: the toughness
 // regime's limit (zero viscosity, so the fluid pressure is uniform), with the solid process
-// under the real coupler. granite runs as it is (its pressure rises steadily; no fluid), cut
-// short. What decides the path — strengths and toughness of matrix, discontinuity, contacts,
+// under the real coupler. granite runs as it is (its pressure rises steadily; no fluid).
+// What decides the path — strengths and toughness of matrix, discontinuity, contacts,
 // minerals, and the mesh — is each scene's own.
 #include <gtest/gtest.h>
 
@@ -124,11 +124,10 @@ TEST(PaperScenes, CrackGoesAroundStiffInclusionsAlongTheirContacts) {
 }
 
 TEST(PaperScenes, GraniteFracturesStartAtBothFlawsRunAlongWeakGrainsAndJoin) {
-  // configs/granite.toml as it is (no fluid: the pressure rises steadily), cut at 2.4 ms
-  // (24 MPa; the flaws join at ~1.8 ms), the image found from the source tree.
+  // configs/granite.toml as it is (no fluid: the pressure rises steadily, to 24 MPa at 2.4 ms),
+  // the image found from the source tree.
   const std::string dir = scratch_dir("granite");
-  std::string scene = replace_once(read_scene("granite"), "end_time_s = 4.0e-3", "end_time_s = 2.4e-3");
-  scene = replace_once(scene, "path = \"configs/granite_minerals.png\"",
+  std::string scene = replace_once(read_scene("granite"), "path = \"configs/granite_minerals.png\"",
                        "path = \"" + std::string(HYDROFRAC_SOURCE_DIR) + "/configs/granite_minerals.png\"");
   auto run = start(scene, dir);
   expect_completed(*run);
@@ -164,6 +163,23 @@ TEST(PaperScenes, GraniteFracturesStartAtBothFlawsRunAlongWeakGrainsAndJoin) {
   EXPECT_GT(weak_new / all_new, weak_facets / all_facets)
       << "crack on contacts and biotite: " << weak_new << " of " << all_new << " m; their facets: " << weak_facets
       << " of " << all_facets << " m";
+}
+
+TEST(PaperScenes, PaperKgdParametersStopAtTheMachGuardWithWhatToChange) {
+  // configs/kgd.toml has the paper's 5.1 parameters: Q = 7.6e-5 m^2/s through a notch under
+  // four 10-um cells wide is close to the lattice's sound speed; the fluid must stop the run
+  // early, name the number and what to change, and leave a readable, failed result file.
+  const std::string dir = scratch_dir("kgd_paper");
+  auto run = start(read_scene("kgd"), dir);
+  const auto code = run->wait_for(120);
+  ASSERT_TRUE(code.has_value()) << run->output();
+  EXPECT_NE(*code, 0);
+  const std::string out = run->output();
+  EXPECT_NE(out.find("Mach number"), std::string::npos) << out;
+  EXPECT_NE(out.find("lower run.dt_s"), std::string::npos) << out;
+  H5Reader h5(dir + "/run.h5");
+  EXPECT_EQ(h5.string_attribute("status"), "failed");
+  EXPECT_LT(h5.number_attribute("failed_at_step"), 1000.0) << "early, not after a long run";
 }
 
 }  // namespace
