@@ -7,6 +7,7 @@ add_library(hydrofrac_coupler
   src/session.cpp
   src/participant.cpp
   src/serial_explicit_scheme.cpp
+  src/load_relaxation.cpp
   src/convergence_monitor.cpp
   src/run_file.cpp
   src/wall_snapshots.cpp

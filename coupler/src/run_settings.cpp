@@ -62,9 +62,14 @@ RunSettings read_run_settings(const std::string& scene_text, const std::string& 
 
   if (auto c = scene.optional_section("coupling")) {
     s.coupling.scheme = c->string_or("scheme", s.coupling.scheme);
-    if (s.coupling.scheme != "serial-explicit")
+    if (s.coupling.scheme != "serial-explicit" && s.coupling.scheme != "serial-explicit-relaxed")
       throw SceneError("scene '" + source + "': key 'coupling.scheme' = \"" + s.coupling.scheme +
-                       "\" is not a known scheme (known: \"serial-explicit\")");
+                       "\" is not a known scheme (known: \"serial-explicit\", \"serial-explicit-relaxed\")");
+    if (s.coupling.scheme == "serial-explicit-relaxed")
+      s.coupling.load_relaxation = c->number("load_relaxation", {1e-6, 1.0});
+    else if (c->has("load_relaxation"))
+      throw SceneError("scene '" + source + "': key 'coupling.load_relaxation' needs coupling.scheme = "
+                       "\"serial-explicit-relaxed\"");
     s.coupling.substeps = static_cast<std::uint32_t>(c->integer_or("substeps", 1, {1, 1e9}));
     s.coupling.residual_tolerance = c->number_or("residual_tolerance", s.coupling.residual_tolerance, Bounds::positive());
     s.coupling.until_converged = c->boolean_or("until_converged", false);

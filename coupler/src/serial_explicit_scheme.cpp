@@ -6,7 +6,8 @@ namespace hydrofrac::coupler {
 
 std::unique_ptr<CouplingScheme> make_coupling_scheme(const CouplingSettings& settings, Participant* solid,
                                                      Participant* fluid) {
-  if (settings.scheme == "serial-explicit") return std::make_unique<SerialExplicitScheme>(settings, solid, fluid);
+  if (settings.scheme == "serial-explicit" || settings.scheme == "serial-explicit-relaxed")
+    return std::make_unique<SerialExplicitScheme>(settings, solid, fluid);
   throw std::invalid_argument("unknown coupling scheme '" + settings.scheme + "'");
 }
 
@@ -40,6 +41,8 @@ WindowResult SerialExplicitScheme::advance(const Window& window) {
     out.reports.push_back(run(*fluid_, request));
     loads_ = std::move(out.reports.back().result.output);
     out.reports.back().result.output = {};
+    if (relaxation_ && loads_.wall_loads && walls_.wall_mesh)
+      loads_.wall_loads = relaxation_->apply(*walls_.wall_mesh, *loads_.wall_loads);
   }
   // 2. n_sc DR sub-steps per fluid step with those loads held fixed -> walls.
   if (solid_) {

@@ -28,6 +28,7 @@ struct CouplingSettings {
   bool until_converged = false;         // iterate past n_sc until the tolerance ...
   std::uint32_t max_substeps = 0;       // ... or this cap per window
   OnUnconverged on_unconverged = OnUnconverged::Warn;
+  double load_relaxation = 1.0;         // "serial-explicit-relaxed": omega for the solid's loads
 };
 
 struct TransportSettings {
