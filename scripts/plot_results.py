@@ -9,8 +9,8 @@ The KGD curves (PHYSICS.md §4, toughness regime, zero viscosity) are drawn twic
   * against the volume actually in the crack, l = (E' V / (2 sqrt(pi) K_Ic))^(2/3), which
     tests the fracture mechanics whatever the LB stores by compression;
   * against Q0 t, which also needs the mass balance of an incompressible fluid.
-V is the notch's initial volume (elliptic, from the first wellbore opening) plus the
-fracture volume change the fluid reports.
+V is the fluid region's area as the fluid reports it (fluid/fracture_volume_m2; in older files
+the notch's elliptic volume from the first wellbore opening plus the reported change).
 """
 import math
 import os
@@ -109,8 +109,12 @@ def main() -> int:
         a2.plot(t, opening * 1e3, lw=1.2, label="simulation")
         if kgd:
             e_prime, k_ic, q0 = kgd
-            v0 = math.pi * opening[0] * (length[0] / 2) / 2  # elliptic notch: pi w0 a / 2
-            v = [v0 + d for d in dv]
+            if "fracture_volume_m2" in h["fluid"]:
+                v = h["fluid/fracture_volume_m2"][:]  # the fluid region's exact area
+                v0 = v[0]
+            else:  # older files: an elliptic notch, pi w0 a / 2
+                v0 = math.pi * opening[0] * (length[0] / 2) / 2
+                v = [v0 + d for d in dv]
             l_v = [(e_prime * vi / (2 * math.sqrt(math.pi) * k_ic)) ** (2 / 3) for vi in v]
             w_v = [4 * (k_ic / math.sqrt(math.pi * l)) * l / e_prime for l in l_v]
             vq = [v0 + q0 * ti for ti in t]  # the same, if all injected fluid went into the crack

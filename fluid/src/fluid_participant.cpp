@@ -255,6 +255,7 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
                            {"knudsen", state.knudsen},
                            {"cells_across", state.cells_across},
                            {"injected_m2", injected_m2_},
+                           {"fracture_volume_m2", geometry_.fluid_area_m2},
                            {"fracture_volume_change_m2", fracture},
                            {"stored_by_compression_m2", state.stored_by_compression_m2},
                            {"mass_balance_error_m2",
