@@ -76,7 +76,9 @@ def main() -> int:
             print("hydrofrac: plot_results needs a run with the FEM solid; use plot_history.py", file=sys.stderr)
             return 1
         coupled = "fluid" in h and "injection_pressure_pa" in h["fluid"]
-        length = h["solid/crack_length_m"][:]
+        # Tip-to-tip span when the solid reports it (crack_length_m also sums branches and
+        # closed elements); for a KGD along the notch that is twice the half-length.
+        length = h["solid/crack_span_m"][:] if "crack_span_m" in h["solid"] else h["solid/crack_length_m"][:]
         opening = h["solid/wellbore_opening_m"][:]
         p_wall = h["solid/crack_pressure_pa"][:]
         p_inj = h["fluid/injection_pressure_pa"][:] if coupled else None

@@ -246,9 +246,17 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
   const SolidModel& m = *built_.model;
   double length = 0, max_opening = 0, wellbore = 0, nearest = INFINITY;
   std::vector<double> length_by_law(scene_.fracture_names.size(), 0.0);
+  // Tip-to-tip span along the first notch: the crack's length for a KGD (crack_length_m sums
+  // every inserted element, branches and closed ones too).
+  const Vec2 axis = scene_.notches.empty() ? Vec2(1, 0) : (scene_.notches[0].b - scene_.notches[0].a).normalized();
+  double lo = INFINITY, hi = -INFINITY;
   for (int i : connected_interfaces()) {
     const InterfaceElement& ie = m.interfaces()[i];
     length_by_law[m.facet_properties(ie.facet)] += ie.geometry.length_m;
+    for (int end : m.topology().facets()[ie.facet].origin_nodes) {
+      const double s = m.mesh().nodes[end].dot(axis);
+      lo = std::min(lo, s), hi = std::max(hi, s);
+    }
     const InterfaceNodes n = m.interface_nodes(i);
     std::array<Vec2, 4> d;
     const int ids[4] = {n.face0[0], n.face0[1], n.face1[0], n.face1[1]};
@@ -264,6 +272,7 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
   d.residual = std::isfinite(residual) ? residual : kHugeResidual;
   d.substeps = substeps;
   d.scalars = {{"crack_length_m", length},
+               {"crack_span_m", hi > lo ? hi - lo : 0.0},
                {"max_opening_m", max_opening},
                {"wellbore_opening_m", wellbore},
                {"crack_pressure_pa", pressure},
