@@ -117,7 +117,16 @@ std::optional<Session::Received> Session::poll_once(const std::string& context) 
   return handle(*raw, context);
 }
 
+void Session::forget(Role role) {
+  auto it = peers_.find(role);
+  if (it == peers_.end()) return;
+  forgotten_.insert(it->second.main_id);
+  forgotten_.insert(it->second.heartbeat_id);
+  peers_.erase(it);
+}
+
 std::optional<Session::Received> Session::handle(const protocol::RawIncoming& raw, const std::string& context) {
+  if (forgotten_.count(raw.peer)) return std::nullopt;  // a finalized participant's last heartbeat
   PeerInfo* from = by_routing_id(raw.peer);
   protocol::Message message;
   try {

@@ -10,6 +10,7 @@
 #include <functional>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -56,7 +57,8 @@ class Session {
   }
 
   // The participant of `role` has been finalized: it is no longer watched or told anything.
-  void forget(protocol::Role role) { peers_.erase(role); }
+  // Its connections' late messages (a heartbeat sent while it was exiting) are dropped.
+  void forget(protocol::Role role);
 
   // Best effort, never throws: tells every peer that the run stops.
   void broadcast_error(const std::string& message, std::uint64_t step);
@@ -76,6 +78,7 @@ class Session {
   // How long to wait for a message still in flight from a peer that has exited.
   static constexpr int kDrainOnExitMs = 100;
   std::optional<Clock::time_point> exit_seen_;
+  std::set<std::string> forgotten_;  // routing ids of finalized participants
   protocol::Message exchange(protocol::Role role, std::span<const std::uint8_t> command, std::uint64_t seq,
                              std::string_view what, std::uint64_t step);
   void register_hello(const std::string& routing_id, const protocol::Hello& hello);
