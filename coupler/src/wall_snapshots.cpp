@@ -1,12 +1,12 @@
 #include "hydrofrac/coupler/wall_snapshots.hpp"
 
-#include "hydrofrac/output/h5_arrays.hpp"
-#include "hydrofrac/output/xdmf.hpp"
-
 #include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <unordered_map>
+
+#include "hydrofrac/output/h5_arrays.hpp"
+#include "hydrofrac/output/xdmf.hpp"
 
 namespace hydrofrac::coupler {
 
@@ -35,7 +35,8 @@ void WallSnapshots::write(double time_s, std::uint64_t step, const protocol::Wal
     xy.insert(xy.end(), {n.x, n.y});
     velocity.insert(velocity.end(), {n.vx, n.vy});
   }
-  // Loads that belong to another topology version than these walls are not matched up.
+  // The loads were computed on the walls before the solid's last advance; when that advance
+  // inserted elements the segment lists differ and the loads are not matched up (zeros).
   const bool matched = loads && loads->segments.size() == walls.segments.size();
   std::vector<std::int64_t> segments, element, side;
   std::vector<double> pressure, wetted;
