@@ -4,14 +4,54 @@
 
 namespace hydrofrac::solid {
 
-std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double threshold) {
+namespace {
+
+// Area-weighted mean stress (sxx, syy, sxy) of each node's fan.
+std::vector<Eigen::Vector3d> nodal_stress(const SolidModel& model) {
+  const Mesh& mesh = model.mesh();
+  std::vector<Eigen::Vector3d> sum(mesh.node_count(), Eigen::Vector3d::Zero());
+  std::vector<double> area(mesh.node_count(), 0.0);
+  for (int t = 0; t < mesh.triangle_count(); ++t) {
+    const double a = mesh.signed_area(t);
+    const Eigen::Vector3d s = a * model.stress(t);
+    for (int n : mesh.triangles[t]) sum[n] += s, area[n] += a;
+  }
+  for (int n = 0; n < mesh.node_count(); ++n)
+    if (area[n] > 0) sum[n] /= area[n];
+  return sum;
+}
+
+Eigen::Vector2d traction(const Eigen::Vector3d& s, const InterfaceGeometry& g) {
+  Eigen::Matrix2d sigma;
+  sigma << s[0], s[2], s[2], s[1];
+  const Vec2 t = sigma * g.normal;
+  return {g.normal.dot(t), g.tangent.dot(t)};
+}
+
+}  // namespace
+
+std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double threshold, TractionEstimate estimate) {
   std::vector<FacetCandidate> out;
   const auto& facets = model.topology().facets();
+  const std::vector<Eigen::Vector3d> at_node =
+      estimate == TractionEstimate::NodalAverage ? nodal_stress(model) : std::vector<Eigen::Vector3d>{};
   for (int f = 0; f < static_cast<int>(facets.size()); ++f) {
     if (facets[f].boundary() || facets[f].cracked()) continue;
     const FractureProperties& p = model.fracture_properties(model.facet_properties(f));
-    const Eigen::Vector2d t = model.facet_traction(f);  // (sigma_n, tau), PHYSICS §2
-    const double ratio = std::max(std::max(t[0], 0.0) / p.sigma_max_pa, std::abs(t[1]) / p.tau_max_pa);
+    auto ratio_of = [&](const Eigen::Vector2d& t) {
+      return std::max(std::max(t[0], 0.0) / p.sigma_max_pa, std::abs(t[1]) / p.tau_max_pa);
+    };
+    Eigen::Vector2d t = model.facet_traction(f);  // (sigma_n, tau), PHYSICS §2
+    if (estimate == TractionEstimate::NodalAverage) {
+      // The facet's current end nodes, from its first triangle (origin nodes may have copies).
+      const Triangle& tri = model.mesh().triangles[facets[f].triangle[0]];
+      const int k = facets[f].local_edge[0];
+      const int a = tri[k], b = tri[(k + 1) % 3];
+      const InterfaceGeometry g = InterfaceGeometry::from_nodes(model.mesh().nodes[a], model.mesh().nodes[b]);
+      const Eigen::Vector2d ta = traction(at_node[a], g), tb = traction(at_node[b], g);
+      t = ratio_of(ta) >= ratio_of(tb) ? ta : tb;
+    }
+    const double ratio = ratio_of(t);
     if (ratio >= threshold) out.push_back({f, ratio, t[0], t[1]});
   }
   std::sort(out.begin(), out.end(), [](const FacetCandidate& a, const FacetCandidate& b) { return a.ratio > b.ratio; });
@@ -23,7 +63,7 @@ InsertRelaxResult insert_and_relax(SolidModel& model, DynamicRelaxation& dr, con
   result.relaxation = dr.run_until_converged(settings.max_relax_steps);
   model.commit();
   for (; result.passes < settings.max_passes; ++result.passes) {
-    const std::vector<FacetCandidate> over = facets_at_strength(model);
+    const std::vector<FacetCandidate> over = facets_at_strength(model, 1.0, settings.traction);
     if (over.empty()) return result;
     const double cut = over.front().ratio * (1.0 - settings.simultaneous);
     for (const FacetCandidate& c : over) {
@@ -36,7 +76,7 @@ InsertRelaxResult insert_and_relax(SolidModel& model, DynamicRelaxation& dr, con
     result.relaxation = dr.run_until_converged(settings.max_relax_steps);
     model.commit();
   }
-  result.limit_reached = !facets_at_strength(model).empty();
+  result.limit_reached = !facets_at_strength(model, 1.0, settings.traction).empty();
   return result;
 }
 

@@ -174,7 +174,7 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
   if (scene_.insertion_enabled) {
     // One insertion pass per window: the facets at the largest ratio above strength; the next
     // window's sub-steps relax them (the schedule's form of the insert-relax loop).
-    std::vector<FacetCandidate> over = facets_at_strength(m);
+    std::vector<FacetCandidate> over = facets_at_strength(m, 1.0, scene_.insertion.traction);
     if (scene_.connected_insertion_only) {
       std::set<int> crack_nodes;  // input numbering, as facets name their ends
       for (int i : connected_interfaces())

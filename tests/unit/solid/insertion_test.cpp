@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "support/solid_fixtures.hpp"
 
 namespace hydrofrac::solid {
@@ -47,6 +49,38 @@ void stretch(SolidModel& m, double strain) {
 
 // Uniaxial stress in a plane-stress bar: sigma_xx = E strain.
 double strain_for(double stress_pa) { return stress_pa / testing::rock().youngs_modulus_pa; }
+
+TEST(Insertion, NodalAndFacetTractionsAgreeInAUniformField) {
+  // A linear displacement field (u_x = e x, u_y = 0) gives the same stress in every triangle,
+  // so both estimates give every interior facet the same traction; the largest is sigma_xx =
+  // E e / (1 - nu^2) (plane stress, no lateral contraction) on the vertical facets.
+  auto model = bar(1.0, false);
+  const double strain = strain_for(0.5 * testing::strong().sigma_max_pa);
+  for (int n = 0; n < model->mesh().node_count(); ++n) model->u[2 * n] = strain * model->mesh().nodes[n].x();
+  const auto facet = facets_at_strength(*model, 0.0, TractionEstimate::FacetAverage);
+  const auto nodal = facets_at_strength(*model, 0.0, TractionEstimate::NodalAverage);
+  ASSERT_EQ(facet.size(), nodal.size());
+  std::map<int, double> by_facet;
+  for (const FacetCandidate& c : facet) by_facet[c.facet] = c.normal_pa;
+  for (const FacetCandidate& c : nodal) EXPECT_NEAR(c.normal_pa, by_facet.at(c.facet), 1e-6 * testing::strong().sigma_max_pa);
+  const double nu = testing::rock().poisson_ratio;
+  EXPECT_NEAR(facet.front().ratio, 0.5 / (1 - nu * nu), 1e-9);
+}
+
+TEST(Insertion, NodalTractionSeesMoreOfAStressConcentration) {
+  // One end of the bar stretched only at a single node: the stress peaks there. The nodal
+  // estimate, evaluated at the facets' ends, gives the most-loaded facet a higher ratio than the
+  // mean of its two triangles.
+  auto model = bar(1.0, false);
+  for (int n = 0; n < model->mesh().node_count(); ++n) {
+    const Vec2& x = model->mesh().nodes[n];
+    if (x.x() > kL - 1e-12 && std::abs(x.y() - kH / 2) < 1e-12) model->u[2 * n] = 1e-5;
+  }
+  const double facet = facets_at_strength(*model, 0.0, TractionEstimate::FacetAverage).front().ratio;
+  const double nodal = facets_at_strength(*model, 0.0, TractionEstimate::NodalAverage).front().ratio;
+  EXPECT_GT(facet, 0.0);
+  EXPECT_GT(nodal, facet);
+}
 
 TEST(Insertion, BarCracksWhenTheFacetStressReachesTheStrength) {
   auto model = bar(1.0, false);

@@ -17,8 +17,16 @@ struct FacetCandidate {
   double normal_pa = 0, shear_pa = 0;
 };
 
+// How a facet's traction is estimated from the constant-strain triangles:
+//   FacetAverage  the mean stress of its two triangles (the paper's);
+//   NodalAverage  at each end node the area-weighted mean stress of the node's fan, the end
+//                 with the larger ratio counting: it sees more of a crack tip's singular field,
+//                 so insertion fires closer to K_Ic (option; measured in docs/results.md).
+enum class TractionEstimate { FacetAverage, NodalAverage };
+
 // Interior, uncracked facets whose ratio is at least `threshold`, largest ratio first.
-std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double threshold = 1.0);
+std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double threshold = 1.0,
+                                               TractionEstimate estimate = TractionEstimate::FacetAverage);
 
 struct InsertionSettings {
   // Facets within this fraction of the largest ratio are inserted together in one pass, so
@@ -26,6 +34,7 @@ struct InsertionSettings {
   double simultaneous = 0.01;
   int max_passes = 200;                 // insert-relax passes per call
   std::uint64_t max_relax_steps = 200000;  // DR iterations per re-convergence
+  TractionEstimate traction = TractionEstimate::FacetAverage;
 };
 
 struct InsertRelaxResult {
