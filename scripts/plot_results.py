@@ -9,8 +9,7 @@ The KGD curves (PHYSICS.md §4, toughness regime, zero viscosity) are drawn twic
   * against the volume actually in the crack, l = (E' V / (2 sqrt(pi) K_Ic))^(2/3), which
     tests the fracture mechanics whatever the LB stores by compression;
   * against Q0 t, which also needs the mass balance of an incompressible fluid.
-V is the fluid region's area as the fluid reports it (fluid/fracture_volume_m2; in older files
-the notch's elliptic volume from the first wellbore opening plus the reported change).
+V is the fluid region's area as the fluid reports it (fluid/fracture_volume_m2).
 """
 import math
 import os
@@ -36,6 +35,18 @@ def kgd_constants(scene):
     e_prime = e / (1 - nu * nu) if solid.get("plane", "strain") == "strain" else e
     k_ic = math.sqrt(e_prime * frac["phi_n_j_per_m2"])
     return e_prime, k_ic, fluid["injection_rate_m2_per_s"]
+
+
+def toughness_half_length(volume_m2, e_prime, k_ic):
+    """Toughness-regime KGD half-length for the fracture volume V (PHYSICS §4)."""
+    return (e_prime * volume_m2 / (2 * math.sqrt(math.pi) * k_ic)) ** (2 / 3)
+
+
+def save(fig, out_dir, name, dpi):
+    path = os.path.join(out_dir, name)
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+    return path
 
 
 def draw_mesh(ax, solid_path, materials):
@@ -82,8 +93,10 @@ def main() -> int:
         opening = h["solid/wellbore_opening_m"][:]
         p_wall = h["solid/crack_pressure_pa"][:]
         p_inj = h["fluid/injection_pressure_pa"][:] if coupled else None
-        dv = h["fluid/fracture_volume_change_m2"][:] if coupled else None
         kgd = kgd_constants(scene) if coupled else None
+        if kgd and "fracture_volume_m2" not in h["fluid"]:
+            print("hydrofrac: this file has no fluid/fracture_volume_m2 (an older run): no KGD curves", file=sys.stderr)
+            kgd = None
 
         # 1. Pressure against time.
         fig, ax = plt.subplots(figsize=(7, 3.5))
@@ -101,9 +114,7 @@ def main() -> int:
         ax.legend(fontsize=8)
         ax.set_title(f"{stem}: {'injection' if coupled else 'crack'} pressure (run {status})")
         fig.tight_layout()
-        written.append(os.path.join(out_dir, f"{stem}_pressure.png"))
-        fig.savefig(written[-1], dpi=110)
-        plt.close(fig)
+        written.append(save(fig, out_dir, f"{stem}_pressure.png", 110))
 
         # 2. Crack half-length and wellbore opening, with the toughness solution.
         fig, (a1, a2) = plt.subplots(2, 1, figsize=(7, 5.5), sharex=True)
@@ -111,16 +122,11 @@ def main() -> int:
         a2.plot(t, opening * 1e3, lw=1.2, label="simulation")
         if kgd:
             e_prime, k_ic, q0 = kgd
-            if "fracture_volume_m2" in h["fluid"]:
-                v = h["fluid/fracture_volume_m2"][:]  # the fluid region's exact area
-                v0 = v[0]
-            else:  # older files: an elliptic notch, pi w0 a / 2
-                v0 = math.pi * opening[0] * (length[0] / 2) / 2
-                v = [v0 + d for d in dv]
-            l_v = [(e_prime * vi / (2 * math.sqrt(math.pi) * k_ic)) ** (2 / 3) for vi in v]
-            w_v = [4 * (k_ic / math.sqrt(math.pi * l)) * l / e_prime for l in l_v]
-            vq = [v0 + q0 * ti for ti in t]  # the same, if all injected fluid went into the crack
-            l_q = [(e_prime * vi / (2 * math.sqrt(math.pi) * k_ic)) ** (2 / 3) for vi in vq]
+            v = h["fluid/fracture_volume_m2"][:]  # the fluid region's exact area
+            l_v = [toughness_half_length(vi, e_prime, k_ic) for vi in v]
+            w_v = [4 * (k_ic / math.sqrt(math.pi * l)) * l / e_prime for l in l_v]  # w0 = 4 p l / E'
+            # The same, if all injected fluid went into the crack.
+            l_q = [toughness_half_length(v[0] + q0 * ti, e_prime, k_ic) for ti in t]
             a1.plot(t, l_v, "k--", lw=1, label="toughness KGD at the crack's volume V(t)")
             a1.plot(t, l_q, "k:", lw=1, label=r"toughness KGD at $V_0 + Q_0 t$")
             a2.plot(t, [w * 1e3 for w in w_v], "k--", lw=1, label="toughness KGD at V(t)")
@@ -132,9 +138,7 @@ def main() -> int:
             ax.legend(fontsize=8)
         a1.set_title(f"{stem}: crack growth")
         fig.tight_layout()
-        written.append(os.path.join(out_dir, f"{stem}_growth.png"))
-        fig.savefig(written[-1], dpi=110)
-        plt.close(fig)
+        written.append(save(fig, out_dir, f"{stem}_growth.png", 110))
 
         # 3. The crack path over the mesh coloured by material (from the solid's field file when
         #    it wrote one), with the crack faces of the last wall snapshot.
@@ -164,9 +168,7 @@ def main() -> int:
             ax.legend(fontsize=8, loc="upper right")
             ax.set_title(f"{stem}: crack at t = {last_walls.attrs['time_s']:.3g} s (displaced) over the mesh")
             fig.tight_layout()
-            written.append(os.path.join(out_dir, f"{stem}_crack_path.png"))
-            fig.savefig(written[-1], dpi=130)
-            plt.close(fig)
+            written.append(save(fig, out_dir, f"{stem}_crack_path.png", 130))
     for png in written:
         print(f"hydrofrac: plot {png}")
     return 0

@@ -9,7 +9,8 @@ target_include_directories(hydrofrac_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_
 target_link_libraries(hydrofrac_test_support PUBLIC ${HDF5_C_LIBRARIES})
 target_compile_definitions(hydrofrac_test_support PUBLIC
   HYDROFRAC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
-  HYDROFRAC_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch")
+  HYDROFRAC_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch"
+  HYDROFRAC_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
 
 add_executable(hydrofrac_unit_tests
   unit/messages/codec_test.cpp

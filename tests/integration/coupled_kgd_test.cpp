@@ -9,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "support/h5_reader.hpp"
 #include "support/subprocess.hpp"
@@ -17,20 +16,10 @@
 namespace hydrofrac::testing {
 namespace {
 
-std::string replace_all(std::string text, const std::string& from, const std::string& to) {
-  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
-    text.replace(at, from.size(), to);
-  return text;
-}
-
 TEST(CoupledKgd, CrackGrowsSymmetricallyWithPressurePeaksAndClosedMassBalance) {
   const std::string dir = scratch_dir("coupled_kgd");
-  std::ifstream in(std::string(HYDROFRAC_SOURCE_DIR) + "/configs/kgd_small.toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string scene = replace_all(text.str(), "initial_pressure_pa = 3200.0", "initial_pressure_pa = 3500.0");
+  std::string scene = replace_all(read_config("kgd_small.toml"), "initial_pressure_pa = 3200.0", "initial_pressure_pa = 3500.0");
   scene = replace_all(scene, "end_time_s = 2.0", "end_time_s = 1.0");
-  ASSERT_NE(scene.find("end_time_s = 1.0"), std::string::npos);
   std::ofstream(dir + "/scene.toml") << scene;
   Subprocess coupler({bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5", "-q"},
                      dir + "/coupler.log");

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include "support/h5_reader.hpp"
 #include "support/subprocess.hpp"
@@ -16,11 +15,7 @@ namespace {
 
 TEST(CoupledSolvers, FluidFillsAndOpensTheCrackStably) {
   const std::string dir = scratch_dir("coupled_solvers");
-  std::ifstream in(std::string(HYDROFRAC_SOURCE_DIR) + "/configs/coupled_sneddon.toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string scene = text.str();
-  scene.replace(scene.find("end_time_s = 2.0"), std::string("end_time_s = 2.0").size(), "end_time_s = 0.5");
+  const std::string scene = replace_all(read_config("coupled_sneddon.toml"), "end_time_s = 2.0", "end_time_s = 0.5");
   std::ofstream(dir + "/scene.toml") << scene;
   Subprocess coupler({bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5"}, dir + "/coupler.log");
   const auto code = coupler.wait_for(120);

@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include "support/h5_reader.hpp"
 #include "support/subprocess.hpp"
@@ -34,11 +33,7 @@ TEST(FluidScenes, SlotInjectionStoresTheInjectedVolumeByCompression) {
 
 TEST(FluidScenes, AutoTimeStepIsChosenByTheFluidAndUsedByTheCoupler) {
   const std::string dir = scratch_dir("scene_auto_dt");
-  std::ifstream in(std::string(HYDROFRAC_SOURCE_DIR) + "/configs/slot_injection.toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string scene = text.str();
-  scene.replace(scene.find("dt_s = 4.0e-5"), std::string("dt_s = 4.0e-5").size(), "dt_s = \"auto\"");
+  std::string scene = replace_all(read_config("slot_injection.toml"), "dt_s = 4.0e-5", "dt_s = \"auto\"");
   scene += "\n[fluid.auto_dt]\nexpected_pressure_pa = 0.5\ntarget_compressibility = 0.01\n";
   std::ofstream(dir + "/scene.toml") << scene;
   Subprocess coupler({bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5"}, dir + "/coupler.log");

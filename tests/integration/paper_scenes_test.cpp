@@ -12,7 +12,6 @@
 #include <memory>
 #include <tuple>
 #include <algorithm>
-#include <sstream>
 
 #include "support/h5_reader.hpp"
 #include "support/subprocess.hpp"
@@ -20,20 +19,8 @@
 namespace hydrofrac::testing {
 namespace {
 
-std::string replace_once(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << "'" << from << "' is not in the scene any more";
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
-}
-
 // configs/<name>.toml without its fluid, under a rising pressure, for end_s seconds.
-std::string read_scene(const std::string& name) {
-  std::ifstream in(std::string(HYDROFRAC_SOURCE_DIR) + "/configs/" + name + ".toml");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_scene(const std::string& name) { return read_config(name + ".toml"); }
 
 std::unique_ptr<Subprocess> start(const std::string& scene, const std::string& dir) {
   std::ofstream(dir + "/scene.toml") << scene;
@@ -46,8 +33,8 @@ std::unique_ptr<Subprocess> start(const std::string& scene, const std::string& d
 std::unique_ptr<Subprocess> start_dry(const std::string& name, const std::string& dir, double end_s) {
   std::string scene = read_scene(name);
   scene = scene.substr(0, scene.find("\n[fluid]"));
-  scene = replace_once(scene, "start_in_equilibrium = true", "start_in_equilibrium = true\npressure_rate_pa_per_s = 4000.0");
-  scene = replace_once(scene, "end_time_s = 3.0", "end_time_s = " + std::to_string(end_s));
+  scene = replace_all(scene, "start_in_equilibrium = true", "start_in_equilibrium = true\npressure_rate_pa_per_s = 4000.0");
+  scene = replace_all(scene, "end_time_s = 3.0", "end_time_s = " + std::to_string(end_s));
   return start(scene, dir);
 }
 
@@ -127,7 +114,7 @@ TEST(PaperScenes, GraniteFracturesStartAtBothFlawsRunAlongWeakGrainsAndJoin) {
   // configs/granite.toml as it is (no fluid: the pressure rises steadily, to 24 MPa at 2.4 ms),
   // the image found from the source tree.
   const std::string dir = scratch_dir("granite");
-  std::string scene = replace_once(read_scene("granite"), "path = \"configs/granite_minerals.png\"",
+  std::string scene = replace_all(read_scene("granite"), "path = \"configs/granite_minerals.png\"",
                        "path = \"" + std::string(HYDROFRAC_SOURCE_DIR) + "/configs/granite_minerals.png\"");
   auto run = start(scene, dir);
   expect_completed(*run);

@@ -63,6 +63,21 @@ std::string Subprocess::output() const {
 
 std::string bin(const std::string& name) { return std::string(HYDROFRAC_BIN_DIR) + "/" + name; }
 
+std::string read_config(const std::string& file) {
+  std::ifstream in(std::filesystem::path(HYDROFRAC_CONFIGS_DIR) / file);
+  if (!in) throw std::runtime_error("cannot read configs/" + file);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  std::size_t at = text.find(from);
+  if (at == std::string::npos) throw std::runtime_error("'" + from + "' is not in the scene any more");
+  for (; at != std::string::npos; at = text.find(from, at + to.size())) text.replace(at, from.size(), to);
+  return text;
+}
+
 std::string scratch_dir(const std::string& test_name) {
   const auto dir = std::filesystem::path(HYDROFRAC_TEST_SCRATCH) / test_name;
   std::filesystem::remove_all(dir);

@@ -35,4 +35,12 @@ std::string bin(const std::string& name);
 // A fresh, empty folder for one test, removed by nobody: it stays for inspection.
 std::string scratch_dir(const std::string& test_name);
 
+// The text of configs/<file> in the source tree (tests derive reduced scenes from it); throws
+// if it cannot be read.
+std::string read_config(const std::string& file);
+
+// `text` with every `from` replaced by `to`; throws if `from` is not there (a scene edit that
+// no longer applies must fail the test, not run the unedited scene).
+std::string replace_all(std::string text, const std::string& from, const std::string& to);
+
 }  // namespace hydrofrac::testing
