@@ -182,17 +182,15 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
     // Crack snapshots at output intervals, the first from the initial walls.
     std::optional<WallSnapshots> snapshots;
     double next_snapshot_s = 0;
-    double last_snapshot_s = -1;
-    auto snapshot = [&](double t, bool force) {
+    auto snapshot = [&](double t) {
+      next_snapshot_s = t + settings.output_interval_s;
       const auto& walls = scheme->walls().wall_mesh;
-      if (!walls || t == last_snapshot_s || (!force && t < next_snapshot_s - 0.5 * settings.schedule.dt_s)) return;
+      if (!walls) return;  // no solid in this scene
       if (!snapshots) snapshots.emplace(file.handle(), file.path());
       const auto& loads = scheme->loads().wall_loads;
       snapshots->write(t, step, *walls, loads ? &*loads : nullptr);
-      next_snapshot_s = t + settings.output_interval_s;
-      last_snapshot_s = t;
     };
-    snapshot(0.0, false);
+    snapshot(0.0);
 
     ConvergenceMonitor monitor(settings.coupling);
     ProgressMeter progress(settings.schedule.n_steps, settings.progress_interval_s, options.log);
@@ -203,10 +201,11 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
       const auto n = static_cast<std::uint32_t>(
           std::min<std::uint64_t>(settings.schedule.coupling_window, settings.schedule.n_steps - step));
       Window window{step, static_cast<double>(step) * dt, dt, n};
-      // Participants write their fields at the windows the crack snapshots are taken.
-      window.write_fields = settings.write_fields &&
-                            (static_cast<double>(step + n) * dt >= next_snapshot_s - 0.5 * dt ||
-                             step + n == settings.schedule.n_steps);
+      // Output at the window that reaches the next output time (and at the last one): the
+      // crack snapshot here, the participants' fields on their side.
+      const bool output_due =
+          static_cast<double>(step + n) * dt >= next_snapshot_s - 0.5 * dt || step + n == settings.schedule.n_steps;
+      window.write_fields = settings.write_fields && output_due;
       const auto window_start = Clock::now();
       WindowResult result = scheme->advance(window);
       for (const ParticipantReport& r : result.reports) monitor.check(r, window);
@@ -219,7 +218,7 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                                    std::chrono::duration<double>(now - window_start).count(), &summary.comm_s,
                                    options.log));
       progress.update(step, static_cast<double>(step) * dt);
-      snapshot(static_cast<double>(step) * dt, step == settings.schedule.n_steps);
+      if (output_due) snapshot(static_cast<double>(step) * dt);
     }
     summary.steps = step;
     summary.unconverged = monitor.unconverged();

@@ -78,18 +78,8 @@ void SolidParticipant::find_connected() {
   std::map<int, std::vector<int>> by_node;
   for (int i = 0; i < static_cast<int>(m.interfaces().size()); ++i)
     for (int n : topo.facets()[m.interfaces()[i].facet].origin_nodes) by_node[n].push_back(i);
-  std::set<int> seen(built_.notch_interfaces.begin(), built_.notch_interfaces.end());
-  std::vector<int> queue(seen.begin(), seen.end());
-  while (!queue.empty()) {
-    const int i = queue.back();
-    queue.pop_back();
-    for (int n : topo.facets()[m.interfaces()[i].facet].origin_nodes)
-      for (int j : by_node[n])
-        if (seen.insert(j).second) queue.push_back(j);
-  }
-  connected_.assign(seen.begin(), seen.end());
-  // How many separate cracks the notches belong to (1 once cracks from all flaws have met):
-  // a breadth-first pass from each notch not yet reached.
+  // One breadth-first pass from each notch not yet reached: their union is the connected crack,
+  // their count the number of separate cracks (1 once cracks from all flaws have met).
   crack_groups_ = 0;
   std::set<int> reached;
   for (int start : built_.notch_interfaces) {
@@ -104,6 +94,7 @@ void SolidParticipant::find_connected() {
           if (reached.insert(j).second) todo.push_back(j);
     }
   }
+  connected_.assign(reached.begin(), reached.end());
 }
 
 void SolidParticipant::apply_pressures(const protocol::Advance& request) {
