@@ -4,9 +4,11 @@ include(GoogleTest)
 
 add_library(hydrofrac_test_support
   support/subprocess.cpp
-  support/h5_reader.cpp)
+  support/h5_reader.cpp
+  support/lattice_flows.cpp
+  support/sneddon_crack.cpp)
 target_include_directories(hydrofrac_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
-target_link_libraries(hydrofrac_test_support PUBLIC ${HDF5_C_LIBRARIES})
+target_link_libraries(hydrofrac_test_support PUBLIC hydrofrac_solid hydrofrac_fluid ${HDF5_C_LIBRARIES})
 target_compile_definitions(hydrofrac_test_support PUBLIC
   HYDROFRAC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   HYDROFRAC_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch"
@@ -65,3 +67,7 @@ add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-complia
 target_compile_definitions(hydrofrac_integration_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120
   DISCOVERY_TIMEOUT 30)
+
+# The error-against-run-time study (not a test: it measures; scripts/study.sh runs it).
+add_executable(hydrofrac-ladder-study study/ladder_study.cpp)
+target_link_libraries(hydrofrac-ladder-study PRIVATE hydrofrac_test_support)

@@ -3,6 +3,7 @@
 // fractional cell positions, mass conservation, injection into a closed box; and the dense
 // and active kernels give the same populations.
 #include "hydrofrac/fluid/lattice.hpp"
+#include "support/lattice_flows.hpp"
 
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -13,45 +14,8 @@
 namespace hydrofrac::fluid {
 namespace {
 
-// Runs until the largest velocity change over 1000 steps is below `tol` of the largest velocity.
-void run_to_steady(Lattice& lat, bool active = true, double tol = 1e-11, int max_steps = 400000) {
-  std::vector<double> last(lat.cells(), 0.0);
-  for (int s = 0; s < max_steps; s += 1000) {
-    for (int k = 0; k < 1000; ++k) active ? lat.step_active() : lat.step_dense();
-    double change = 0, largest = 1e-300;
-    for (int c : lat.active_cells()) {
-      double ux, uy;
-      lat.velocity(c, ux, uy);
-      change = std::max(change, std::abs(ux - last[c]));
-      largest = std::max(largest, std::abs(ux));
-      last[c] = ux;
-    }
-    if (change < tol * largest) return;
-  }
-  ADD_FAILURE() << "not steady after " << max_steps << " steps";
-}
-
-// Poiseuille between the window's bottom and top edges (half-way bounce-back at y = -1/2 and
-// y = ny - 1/2), periodic in x, driven by a body acceleration. Returns max |u - u_exact| / u_max.
-double poiseuille_error(int ny, double tau, Collision collision = Collision::BGK, double magic = 0.25) {
-  Lattice lat({4, ny, tau, true, false, collision, magic});
-  const double nu = (tau - 0.5) / 3;
-  // Diffusive scaling at fixed tau: the acceleration scales as 1/ny^3 for a fixed physical
-  // problem; the peak velocity is then ~1e-3 for every ny (low Mach).
-  const double H = ny, a = 8 * nu * 1e-3 / (H * H);
-  lat.set_body_acceleration(a, 0);
-  lat.initialise(0, 0, 0);
-  run_to_steady(lat);
-  const double umax = a * H * H / (8 * nu);
-  double worst = 0;
-  for (int y = 0; y < ny; ++y) {
-    double ux, uy;
-    lat.velocity(lat.index(1, y), ux, uy);
-    const double yc = y + 0.5;
-    worst = std::max(worst, std::abs(ux - a / (2 * nu) * yc * (H - yc)) / umax);
-  }
-  return worst;
-}
+using testing::poiseuille_error;
+using testing::run_to_steady;
 
 TEST(LatticeFlows, PoiseuilleConvergesAtSecondOrder) {
   // BGK with half-way bounce-back has a tau-dependent wall slip that falls like 1/H^2.
@@ -131,26 +95,8 @@ TEST(LatticeFlows, WallsAtFractionalPositionsCarryTheEffectiveWidthsFlowRate) {
   // Q = a H_eff^3 / (12 nu). Measured at tau = 0.8: Q / Q_exact = 0.993, 0.995, 1.003 for
   // eps = 0.25, 0.5, 0.75 (effective width within 0.05 cells). Tolerance 1.5 %: a wall-position
   // error of at most 0.09 cells on a 17-cell channel.
-  for (double eps : {0.25, 0.5, 0.75}) {
-    const int ny = 18;
-    const double tau = 0.8, nu = (tau - 0.5) / 3;
-    Lattice lat({4, ny, tau, true, false});
-    for (int x = 0; x < 4; ++x) lat.solid_fraction[lat.index(x, 0)] = lat.solid_fraction[lat.index(x, ny - 1)] = eps;
-    lat.refresh_geometry();
-    const double a = 1e-7;
-    lat.set_body_acceleration(a, 0);
-    lat.initialise(0, 0, 0);
-    run_to_steady(lat);
-    double q = 0;
-    for (int y = 0; y < ny; ++y) {
-      double ux, uy;
-      lat.velocity(lat.index(1, y), ux, uy);
-      q += ux * (1 - lat.solid_fraction[lat.index(1, y)]);
-    }
-    const double h = 16 + 2 * (1 - eps);
-    const double expected = a * h * h * h / (12 * nu);
-    EXPECT_NEAR(q, expected, 0.015 * expected) << "eps = " << eps;
-  }
+  for (double eps : {0.25, 0.5, 0.75})
+    EXPECT_LT(std::abs(testing::fractional_wall_flow_error(16, eps, 0.8)), 0.015) << "eps = " << eps;
 }
 
 TEST(LatticeConservation, ClosedBoxWithStaticWallsConservesMassToRoundOff) {

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "support/ppr_paths.hpp"
+
 #include <cmath>
 
 namespace hydrofrac::solid {
@@ -14,25 +16,8 @@ FractureProperties props(double phi_n, double phi_t, double alpha = 2, double be
   return {1.0e6, 0.8e6, phi_n, phi_t, alpha, beta};
 }
 
-// Penalty 1e4 x sigma / dn: the initial linear branch ends at dn / 1e4, which changes the work
-// to failure by about alpha / 2e4 of phi (0.01 %), far below the 0.5 % tolerance.
-double penalty(const FractureProperties& p) { return 1e4 * p.sigma_max_pa / p.normal_final_width_m(); }
-
-// Work of the tractions along a straight path from (0, 0) to (dn_end, dt_end), trapezoid rule
-// with the history carried along (accepted at every step).
-double work_along(const PprLaw& law, double dn_end, double dt_end, int steps = 200000) {
-  CohesiveHistory h;
-  double work = 0, tn_prev = 0, tt_prev = 0;
-  for (int i = 1; i <= steps; ++i) {
-    const double s = static_cast<double>(i) / steps;
-    const CohesiveState st = law.evaluate(s * dn_end, s * dt_end, h);
-    work += 0.5 * (st.normal_pa + tn_prev) * dn_end / steps + 0.5 * (st.tangential_pa + tt_prev) * dt_end / steps;
-    tn_prev = st.normal_pa;
-    tt_prev = st.tangential_pa;
-    h = st.history;
-  }
-  return work;
-}
+using testing::work_along;
+using testing::ppr_penalty;
 
 struct EnergyCase {
   double phi_n, phi_t, alpha, beta;
@@ -43,14 +28,14 @@ class PprEnergy : public ::testing::TestWithParam<EnergyCase> {};
 TEST_P(PprEnergy, ModeIWorkToFailureEqualsPhiN) {
   const auto c = GetParam();
   const auto p = props(c.phi_n, c.phi_t, c.alpha, c.beta);
-  const PprLaw law(p, penalty(p));
+  const PprLaw law(p, ppr_penalty(p));
   EXPECT_NEAR(work_along(law, 1.01 * law.normal_width_m(), 0.0), c.phi_n, 5e-3 * c.phi_n);
 }
 
 TEST_P(PprEnergy, ModeIIWorkToFailureEqualsPhiT) {
   const auto c = GetParam();
   const auto p = props(c.phi_n, c.phi_t, c.alpha, c.beta);
-  const PprLaw law(p, penalty(p));
+  const PprLaw law(p, ppr_penalty(p));
   EXPECT_NEAR(work_along(law, 0.0, 1.01 * law.tangential_width_m()), c.phi_t, 5e-3 * c.phi_t);
   EXPECT_NEAR(work_along(law, 0.0, -1.01 * law.tangential_width_m()), c.phi_t, 5e-3 * c.phi_t);
 }
@@ -58,7 +43,7 @@ TEST_P(PprEnergy, ModeIIWorkToFailureEqualsPhiT) {
 TEST_P(PprEnergy, PotentialIsZeroAtTheOriginAndTractionsAreItsGradient) {
   const auto c = GetParam();
   const auto p = props(c.phi_n, c.phi_t, c.alpha, c.beta);
-  const PprLaw law(p, penalty(p));
+  const PprLaw law(p, ppr_penalty(p));
   EXPECT_NEAR(law.potential(0, 0), 0.0, 1e-12 * c.phi_n);
   // Inside the softening region and away from the conjugate cut-offs, T = grad Psi (eqs. 4-6).
   const double dn = law.normal_width_m(), dt = law.tangential_width_m();
@@ -79,7 +64,7 @@ TEST_P(PprEnergy, PotentialIsZeroAtTheOriginAndTractionsAreItsGradient) {
 TEST_P(PprEnergy, NoTractionChangesSignAnywhere) {
   const auto c = GetParam();
   const auto p = props(c.phi_n, c.phi_t, c.alpha, c.beta);
-  const PprLaw law(p, penalty(p));
+  const PprLaw law(p, ppr_penalty(p));
   for (int i = 0; i <= 40; ++i) {
     for (int j = -40; j <= 40; ++j) {
       const double x = 1.05 * law.normal_width_m() * i / 40, y = 1.05 * law.tangential_width_m() * j / 40;
@@ -107,10 +92,10 @@ TEST(PprLaw, EnergyConstantsFollowTheThreeCases) {
 
 TEST(PprLaw, StrengthIsReachedAtInsertion) {
   const auto p = props(20, 20, 3, 3);
-  const PprLaw law(p, penalty(p));
-  const double onset = p.sigma_max_pa / penalty(p);  // end of the initial penalty branch
+  const PprLaw law(p, ppr_penalty(p));
+  const double onset = p.sigma_max_pa / ppr_penalty(p);  // end of the initial penalty branch
   EXPECT_NEAR(law.evaluate(onset, 0, {}).normal_pa, p.sigma_max_pa, 1e-3 * p.sigma_max_pa);
-  const double onset_t = p.tau_max_pa / penalty(p);
+  const double onset_t = p.tau_max_pa / ppr_penalty(p);
   EXPECT_NEAR(law.evaluate(0, onset_t, {}).tangential_pa, p.tau_max_pa, 1e-3 * p.tau_max_pa);
 }
 
@@ -118,7 +103,7 @@ TEST(PprLaw, MixedModeWorkEqualsPhiOnAProportionalPath) {
   // With phi_n = phi_t the softening branch derives from one potential, so the work to failure
   // along any monotonic path is Psi at failure = phi.
   const auto p = props(20, 20, 2, 3);
-  const PprLaw law(p, penalty(p));
+  const PprLaw law(p, ppr_penalty(p));
   for (double angle : {0.3, 0.8, 1.2}) {
     const double scale = 1.01 / std::max(std::cos(angle) / law.normal_width_m(), std::sin(angle) / law.tangential_width_m());
     EXPECT_NEAR(work_along(law, scale * std::cos(angle), scale * std::sin(angle)), 20.0, 0.1) << angle;
@@ -127,7 +112,7 @@ TEST(PprLaw, MixedModeWorkEqualsPhiOnAProportionalPath) {
 
 TEST(PprLaw, UnloadingAndReloadingFollowTheLineToTheOrigin) {
   const auto p = props(20, 20);
-  const PprLaw law(p, penalty(p));
+  const PprLaw law(p, ppr_penalty(p));
   const double dn = law.normal_width_m();
   const CohesiveState peak = law.evaluate(0.4 * dn, 0, {});
   const CohesiveHistory h = peak.history;
@@ -145,7 +130,7 @@ TEST(PprLaw, UnloadingAndReloadingFollowTheLineToTheOrigin) {
 
 TEST(PprLaw, ContactResistsPenetration) {
   const auto p = props(20, 20);
-  const double kp = penalty(p);
+  const double kp = ppr_penalty(p);
   const PprLaw law(p, kp);
   const CohesiveState s = law.evaluate(-1e-7, 0, {});
   EXPECT_DOUBLE_EQ(s.normal_pa, -kp * 1e-7);
@@ -156,7 +141,7 @@ TEST(PprLaw, ContactResistsPenetration) {
 
 TEST(PprLaw, CompleteFailureLeavesOnlyContact) {
   const auto p = props(20, 20);
-  const PprLaw law(p, penalty(p));
+  const PprLaw law(p, ppr_penalty(p));
   const CohesiveState broken = law.evaluate(1.001 * law.normal_width_m(), 0, {});
   EXPECT_TRUE(broken.history.failed);
   EXPECT_EQ(broken.normal_pa, 0.0);
@@ -169,7 +154,7 @@ TEST(PprLaw, CompleteFailureLeavesOnlyContact) {
 TEST(PprLaw, ConjugateWidthCutsTheWeakerMode) {
   // phi_n > phi_t: the shear traction vanishes once Dn reaches dn_bar < dn.
   const auto p = props(30, 10);
-  const PprLaw law(p, penalty(p));
+  const PprLaw law(p, ppr_penalty(p));
   EXPECT_LT(law.normal_conjugate_width_m(), law.normal_width_m());
   EXPECT_DOUBLE_EQ(law.tangential_conjugate_width_m(), law.tangential_width_m());
   const double dt = 0.1 * law.tangential_width_m();
