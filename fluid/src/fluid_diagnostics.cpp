@@ -60,8 +60,34 @@ std::vector<std::string> check(const FluidState& s, const FluidLimits& limits, s
        << ": LB is wrong at such speeds; lower run.dt_s (Mach scales with dt / dx) or the injection rate";
     throw std::runtime_error(os.str());
   }
+  const double balance =
+      s.fluid_volume_m2 > 0 ? std::abs(s.mass_balance_error_m2) / s.fluid_volume_m2 : 0.0;
+  if (balance > limits.max_mass_balance) {
+    // Found by the stability matrix: with about one cell across the opening the PSM cells'
+    // storage and the wall motion no longer add up, the pressure swings negative and the crack
+    // faces overlap while the run goes on (docs/stability.md, case one_cell_across).
+    std::ostringstream os;
+    os << "fluid: the mass balance error " << s.mass_balance_error_m2 << " m^2 is " << 100 * balance
+       << " % of the fluid volume " << s.fluid_volume_m2 << " m^2" << at.str() << " (limit "
+       << 100 * limits.max_mass_balance << " %, fluid.max_mass_balance_error): the lattice has lost track of the fluid;"
+       << " the opening spans " << s.cells_across << " cells: refine fluid.dx_m (at least " << limits.warn_cells_across
+       << " cells across) or lower run.dt_s";
+    throw std::runtime_error(os.str());
+  }
   std::vector<std::string> warnings;
   std::ostringstream os;
+  if (balance > limits.warn_mass_balance) {
+    os << "mass balance error " << 100 * balance << " % of the fluid volume" << at.str()
+       << " (injected = fracture volume change + stored by compression + error)";
+    warnings.push_back(os.str());
+    os.str("");
+  }
+  if (s.cells_across > 0 && s.cells_across < limits.warn_cells_across) {
+    os << "the largest opening spans " << s.cells_across << " cells of fluid.dx_m" << at.str()
+       << ": the flow across it is not resolved; refine fluid.dx_m";
+    warnings.push_back(os.str());
+    os.str("");
+  }
   if (s.max_mach > limits.warn_mach) {
     os << "Mach " << s.max_mach << " > " << limits.warn_mach << at.str() << " (compressibility errors grow as Ma^2)";
     warnings.push_back(os.str());

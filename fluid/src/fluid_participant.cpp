@@ -71,6 +71,7 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
     injection_pressure_rate_pa_per_s_ = s.number_or("injection_pressure_rate_pa_per_s", 0.0);
   }
   limits_.max_mach = s.number_or("max_mach", limits_.max_mach, Bounds::positive());
+  limits_.max_mass_balance = s.number_or("max_mass_balance_error", limits_.max_mass_balance, Bounds::positive());
   const std::string collision = s.string_or("collision", "bgk");
   if (collision != "bgk" && collision != "trt")
     throw protocol::SceneError("scene: key 'fluid.collision' = \"" + collision + "\" must be \"bgk\" or \"trt\"");
@@ -231,14 +232,16 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
     const double len = std::hypot(b.x - a.x, b.y - a.y);
     if (len > 0) opening = std::max(opening, e.area_m2 / len);
   }
-  const FluidState state = measure(*lattice_, units_, opening);
+  FluidState state = measure(*lattice_, units_, opening);
+  const double fracture = geometry_.fluid_area_m2 - initial_volume_m2_;
+  state.mass_balance_error_m2 = injected_m2_ - fracture - (state.stored_by_compression_m2 - initial_stored_m2_);
+  state.fluid_volume_m2 = have_initial_ ? geometry_.fluid_area_m2 : 0.0;
   for (const std::string& w : check(state, limits_, request.step + request.n_steps))
     warn_once(w);
 
   protocol::AdvanceResult r;
   r.t_end_s = request.t_start_s + request.dt_s * request.n_steps;
   r.output.wall_loads = loads(walls);
-  const double fracture = geometry_.fluid_area_m2 - initial_volume_m2_;
   double injection_lb = 0;
   for (int c : sources) injection_lb += lattice_->pressure(c);
   const double injection_pressure =
@@ -258,8 +261,7 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
                            {"fracture_volume_m2", geometry_.fluid_area_m2},
                            {"fracture_volume_change_m2", fracture},
                            {"stored_by_compression_m2", state.stored_by_compression_m2},
-                           {"mass_balance_error_m2",
-                            injected_m2_ - fracture - (state.stored_by_compression_m2 - initial_stored_m2_)},
+                           {"mass_balance_error_m2", state.mass_balance_error_m2},
                            {"wetted_cells", static_cast<double>(lattice_->active_cells().size())},
                            {"capped_wall_cells", static_cast<double>(capped_wall_cells_)}};
   if (request.write_fields && fields_) fields_->write(r.t_end_s, *lattice_);

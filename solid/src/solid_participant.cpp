@@ -49,6 +49,9 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
     os << "the DR step dt / n_sc = " << dt_s_ << " s / " << substeps_ << " = " << rs.dt_s
        << " s is above the stable step " << stable << " s of this mesh; raise coupling.substeps to at least "
        << static_cast<long long>(std::ceil(dt_s_ / stable)) << " or lower run.dt_s";
+    if (scene_.settings.contact_stiffness_pa_per_m > 0)
+      os << " (the contact penalty solid.contact_stiffness_pa_per_m = " << scene_.settings.contact_stiffness_pa_per_m
+         << " Pa/m enters the stable step: a smaller one allows a larger step)";
     throw std::invalid_argument(os.str());
   }
   if (scene_.start_in_equilibrium) {
@@ -183,7 +186,20 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
         inserted_.push_back(c.facet);
         ++inserted;
       }
-      dr_->model_changed();
+      try {
+        dr_->model_changed();
+      } catch (const std::invalid_argument&) {
+        // The new cohesive elements' penalty stiffness lowers the stable step (the stability
+        // matrix's stiff inclusions met it): the user needs the sub-step count, not the step.
+        const double stable = m.stable_time_step();
+        std::ostringstream os;
+        os << "after inserting " << inserted << " interface elements at step " << request.step
+           << " the stable DR step of the mesh fell to " << stable << " s, below dt / n_sc = " << dt_s_ << " s / "
+           << substeps_ << " = " << dr_step(dt_s_, substeps_) << " s (the cohesive elements' initial stiffness enters"
+           << " it); raise coupling.substeps to at least " << static_cast<long long>(std::ceil(dt_s_ / stable))
+           << " or lower run.dt_s";
+        throw std::runtime_error(os.str());
+      }
       find_connected();
     }
   }
@@ -259,6 +275,9 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
     const double dist = (mid - scene_.injection_point).norm();
     if (dist < nearest) nearest = dist, wellbore = opening;
   }
+  // Kinetic energy of the DR pseudo-dynamics (per unit thickness): the stability matrix checks
+  // it stays bounded (docs/stability.md).
+  const double kinetic_j = 0.5 * m.v.dot(m.mass().cwiseProduct(m.v));
   protocol::Diagnostics d;
   d.residual = std::isfinite(residual) ? residual : kHugeResidual;
   d.substeps = substeps;
@@ -270,7 +289,8 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
                {"interfaces", static_cast<double>(m.interfaces().size())},
                {"crack_groups", static_cast<double>(crack_groups_)},
                {"inserted", static_cast<double>(inserted)},
-               {"dr_step_s", dr_ ? dr_->time_step() : 0.0}};
+               {"dr_step_s", dr_ ? dr_->time_step() : 0.0},
+               {"kinetic_energy_j_per_m", kinetic_j}};
   // Where the crack runs: its length on each fracture law (matrix, contacts, discontinuities,
   // minerals) next to that law's share of all interior facets.
   for (std::size_t k = 0; k < length_by_law.size(); ++k) {

@@ -1,0 +1,261 @@
+#!/usr/bin/env python3
+"""The error-against-run-time study (issue 6): runs each rung of the verification ladder
+(DESIGN §8) at four or more resolutions, records its error against the analytic solution and
+its wall-clock time per process, and writes docs/error-vs-runtime.md with a table per rung,
+the observed orders beside the expected ones, and docs/figures/error_vs_runtime.png.
+
+The in-process rungs (PPR, Sneddon, Poiseuille, PSM walls) come from build/bin/hydrofrac-ladder-study;
+the coupled rungs run real scenes (coupler + solid + fluid processes) varied from configs/.
+Usage: scripts/study.py [--rungs a,b,...] (normally through scripts/study.sh, which builds)."""
+
+import argparse
+import csv
+import io
+import math
+import os
+import re
+import subprocess
+import sys
+import tomllib
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_results import toughness_half_length  # noqa: E402
+from scene_edit import edit, read_result, run_scene  # noqa: E402
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+WORK = os.path.join(ROOT, "build", "study")
+
+
+def log(msg):
+    print("[study] " + msg, flush=True)
+
+
+def in_process_rungs(names):
+    """Rows from hydrofrac-ladder-study: one per (rung, resolution)."""
+    exe = os.path.join(ROOT, "build", "bin", "hydrofrac-ladder-study")
+    log("in-process rungs: " + (", ".join(names) if names else "all"))
+    p = subprocess.run([exe] + names, capture_output=True, text=True, env=dict(os.environ, OMP_NUM_THREADS="1"))
+    if p.returncode != 0:
+        raise SystemExit("hydrofrac-ladder-study failed: " + p.stderr.strip())
+    rows = []
+    for r in csv.DictReader(io.StringIO(p.stdout)):
+        rows.append({
+            "rung": r["rung"], "resolution_name": r["resolution_name"], "resolution": float(r["resolution"]),
+            "error_name": r["error_name"], "error": float(r["error"]), "expected_order": float(r["expected_order"]),
+            "wall_s": float(r["wall_s"]), "processes": "1 (in-process)", "extra": {},
+        })
+    return rows
+
+
+def run_with_enough_substeps(text, name, timeout_s):
+    """Runs a scene; where the solid refuses the DR step and names the sub-step count it needs,
+    runs it again with that count (a finer mesh needs more DR steps per LB step)."""
+    for _ in range(3):
+        code, wall, out, result = run_scene(ROOT, text, name, WORK, timeout_s)
+        m = re.search(r"raise coupling.substeps to at least (\d+)", out)
+        if code == 0 or not m:
+            return code, wall, out, result
+        n = int(m.group(1))
+        log("  %s: the solid asks for %d DR sub-steps per LB step; running again" % (name, n))
+        text = edit(text, {"coupling.substeps": n})
+    return code, wall, out, result
+
+
+def process_times(history, attrs):
+    return {
+        "solid_s": float(history["solid/compute_s"].sum()) if "solid/compute_s" in history else 0.0,
+        "fluid_s": float(history["fluid/compute_s"].sum()) if "fluid/compute_s" in history else 0.0,
+        "comm_s": float(attrs.get("comm_s", 0.0)),
+    }
+
+
+def coupled_pressurised_crack():
+    """Coupled rung 1: a pre-inserted crack full of fluid at rest at p (the LB holds the pressure
+    at the injection cell) must open as Sneddon's, w(0) = 4 p a / E'. The solid starts at the
+    equilibrium under p and the run checks that the fluid's loads keep it there; the error is
+    then the FEM's (first order in h, tests/verification/solid/sneddon_test.cpp)."""
+    base = open(os.path.join(ROOT, "configs", "coupled_sneddon.toml")).read()
+    scene = tomllib.loads(base)
+    mat = scene["solid"]["material"][0]
+    e_prime = mat["youngs_modulus_pa"] / (1 - mat["poisson_ratio"] ** 2)
+    a = 0.1
+    p = scene["fluid"]["injection_pressure_pa"]
+    w_exact = 4 * p * a / e_prime
+    rows = []
+    for per_half_length in (5, 10, 20, 40):
+        name = "pressurised_crack_%d" % per_half_length
+        text = edit(base, {"run.end_time_s": 0.25, "run.output_interval_s": 0.25, "run.fields": False,
+                           "solid.mesh.fine_size_m": a / per_half_length, "solid.loading.start_in_equilibrium": True})
+        log("coupled pressurised crack, %d elements per half-length" % per_half_length)
+        code, wall, out, result = run_with_enough_substeps(text, name, 600)
+        history, attrs = read_result(result)
+        if code != 0 or history is None:
+            raise SystemExit("%s failed (exit %s):\n%s" % (name, code, out[-2000:]))
+        w = history["solid/wellbore_opening_m"][-1]
+        rows.append({
+            "rung": "coupled_pressurised_crack", "resolution_name": "elements per half-length",
+            "resolution": per_half_length, "error_name": "|w(0) - 4 p a / E'| / w(0) exact", "expected_order": 1,
+            "error": abs(w - w_exact) / w_exact, "wall_s": attrs["wall_s"], "processes": "3",
+            "extra": dict(process_times(history, attrs), max_mach=float(history["fluid/max_mach"].max())),
+        })
+    return rows
+
+
+def kgd_toughness():
+    """Coupled rung 2: the KGD toughness solution at the crack's own volume (PHYSICS §4):
+    half-length l = (E' V / (2 sqrt(pi) K_Ic))^(2/3), net pressure K_Ic / sqrt(pi l), wellbore
+    opening 4 p l / E', compared at the end of configs/kgd_small.toml run at four element sizes
+    along the crack path (the LB is the same in all). kgd_verification.toml, whose cohesive
+    length is smaller against the crack, takes 10-13 min a run (docs/results.md): too long for
+    four resolutions here."""
+    base = open(os.path.join(ROOT, "configs", "kgd_small.toml")).read()
+    scene = tomllib.loads(base)
+    mat, frac = scene["solid"]["material"][0], scene["solid"]["fracture"][0]
+    e_prime = mat["youngs_modulus_pa"] / (1 - mat["poisson_ratio"] ** 2)
+    k_ic = math.sqrt(e_prime * frac["phi_n_j_per_m2"])
+    rows = []
+    for per_cm in (2, 3, 4, 5):  # elements per cm: the notch and the axis stay on grid lines
+        h_mm = 10.0 / per_cm
+        name = "kgd_toughness_%d" % per_cm
+        text = edit(base, {"run.output_interval_s": scene["run"]["end_time_s"], "run.fields": False,
+                           "solid.mesh.fine_size_m": h_mm * 1e-3})
+        log("KGD toughness, h = %g mm" % h_mm)
+        code, wall, out, result = run_with_enough_substeps(text, name, 900)
+        history, attrs = read_result(result)
+        if code != 0 or history is None:
+            raise SystemExit("%s failed (exit %s):\n%s" % (name, code, out[-2000:]))
+        volume = history["fluid/fracture_volume_m2"][-1]
+        l_exact = toughness_half_length(volume, e_prime, k_ic)
+        p_net_exact = k_ic / math.sqrt(math.pi * l_exact)
+        w_exact = 4 * p_net_exact * l_exact / e_prime
+        l = 0.5 * history["solid/crack_span_m"][-1]
+        w = history["solid/wellbore_opening_m"][-1]
+        p_inj = history["fluid/injection_pressure_pa"][-1]
+        rows.append({
+            "rung": "kgd_toughness", "resolution_name": "element size h [mm]", "resolution": 1 / h_mm,
+            "resolution_label": "%.3g" % h_mm, "error_name": "|l / l_K(V) - 1| (half-length at the crack's volume)",
+            "expected_order": 1, "error": abs(l / l_exact - 1), "wall_s": attrs["wall_s"], "processes": "3",
+            "extra": dict(process_times(history, attrs), opening_error=w / w_exact - 1,
+                          pressure_error=p_inj / p_net_exact - 1, half_length_m=l),
+        })
+    return rows
+
+
+RUNGS = {
+    "in_process": None,
+    "coupled_pressurised_crack": coupled_pressurised_crack,
+    "kgd_toughness": kgd_toughness,
+}
+
+
+def observed_orders(rows):
+    """Order between successive resolutions, log(e_{i-1} / e_i) / log(n_i / n_{i-1}), and the
+    slope of error against run time, -log(e_{i-1} / e_i) / log(t_i / t_{i-1})."""
+    out = [("", "")]
+    for a, b in zip(rows, rows[1:]):
+        if a["error"] > 0 and b["error"] > 0:
+            order = math.log(a["error"] / b["error"]) / math.log(b["resolution"] / a["resolution"])
+            slope = math.log(a["error"] / b["error"]) / math.log(b["wall_s"] / a["wall_s"]) if b["wall_s"] > a["wall_s"] else float("nan")
+            out.append(("%.2f" % order, "%.2f" % slope))
+        else:
+            out.append(("-", "-"))
+    return out
+
+
+NOTES = {
+    "ppr_mode_I": "One PPR point driven to failure in N increments (trapezoid rule for the work). "
+                  "First order: the kinks at the end of the penalty branch and at the final width cost "
+                  "(increment x traction jump).",
+    "ppr_mode_II": "As mode I, tangential.",
+    "ppr_mixed": "Proportional path at 0.8 rad with phi_n = phi_t (closed form: the work is phi).",
+    "sneddon": "Direct solve on graded T3 meshes; error of the opening over |x| <= a/2. About first order: "
+               "T3 near the sqrt tip singularity (tests/verification/solid/sneddon_test.cpp).",
+    "poiseuille": "BGK, tau* = 0.8, half-way bounce-back; second order.",
+    "psm_fractional_walls": "Partially saturated rows (eps = 0.25, 0.5, 0.75) as walls; flow rate against the "
+                            "effective width. A fixed wall-position error of a fraction of a cell gives first order.",
+    "coupled_pressurised_crack": "Three processes; fluid at rest at p holds a pre-inserted crack at Sneddon's "
+                                 "opening (solid started at that equilibrium, the LB's loads then carry it). The error "
+                                 "is the FEM's; the fluid's Mach number stays near zero (column max_mach).",
+    "kgd_toughness": "Three processes, configs/kgd_small.toml at four element sizes along the path (LB dx 0.4 mm "
+                     "in all), compared with the toughness solution at the crack's own volume. Its cohesive length "
+                     "E' phi / sigma^2 = 16 mm is a third of the notch half-length: the error is the cohesive "
+                     "zone's (a model bias), not the mesh's, so it need not fall with h.",
+}
+
+
+def write_report(rows, doc, figure):
+    by_rung = {}
+    for r in rows:
+        by_rung.setdefault(r["rung"], []).append(r)
+    lines = [
+        "# Error against run time",
+        "",
+        "Generated by `scripts/study.sh` (build, then `scripts/study.py`) from runs on this machine; do not",
+        "edit by hand. Each rung of the verification ladder (DESIGN §8) at four or more resolutions: the",
+        "error against the analytic solution, the wall-clock time (in-process rungs: the solve; coupled",
+        "rungs: the coupler's whole run, with the solid's and fluid's compute time and the coupler's",
+        "communication time from the result file), and the observed order in the resolution and",
+        "against run time beside the expected order.",
+        "",
+        "![error against run time](figures/error_vs_runtime.png)",
+        "",
+    ]
+    for rung, rs in by_rung.items():
+        lines += ["## " + rung, "", NOTES.get(rung, ""), "", "Error: " + rs[0]["error_name"] +
+                  ". Expected order in the resolution: %g." % rs[0]["expected_order"], ""]
+        extra_keys = sorted({k for r in rs for k in r["extra"]})
+        head = [rs[0]["resolution_name"], "error", "wall [s]", "observed order", "error vs run-time slope"] + extra_keys
+        lines.append("| " + " | ".join(head) + " |")
+        lines.append("|" + "---:|" * len(head))
+        for r, (order, slope) in zip(rs, observed_orders(rs)):
+            res = r.get("resolution_label", "%g" % r["resolution"])
+            cells = [res, "%.3e" % r["error"], "%.4g" % r["wall_s"], order, slope]
+            cells += ["%.4g" % r["extra"][k] if k in r["extra"] else "" for k in extra_keys]
+            lines.append("| " + " | ".join(cells) + " |")
+        lines.append("")
+    with open(doc, "w") as f:
+        f.write("\n".join(lines))
+
+    fig, ax = plt.subplots(figsize=(7.5, 5.5))
+    for rung, rs in by_rung.items():
+        ts = [max(r["wall_s"], 1e-6) for r in rs]
+        es = [r["error"] for r in rs]
+        ax.loglog(ts, es, "o-", label=rung)
+    ax.set_xlabel("wall-clock time [s]")
+    ax.set_ylabel("relative error")
+    ax.set_title("hydrofrac verification ladder: error against run time")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(figure, dpi=110)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--rungs", default="", help="comma-separated subset: in_process, coupled_pressurised_crack, kgd_toughness")
+    ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "error-vs-runtime.md"))
+    ap.add_argument("--figure", default=os.path.join(ROOT, "docs", "figures", "error_vs_runtime.png"))
+    args = ap.parse_args()
+    chosen = [r for r in args.rungs.split(",") if r] or list(RUNGS)
+    unknown = [r for r in chosen if r not in RUNGS]
+    if unknown:
+        raise SystemExit("unknown rung(s) %s; choose from %s" % (", ".join(unknown), ", ".join(RUNGS)))
+    rows = []
+    for rung in chosen:
+        rows += in_process_rungs([]) if RUNGS[rung] is None else RUNGS[rung]()
+    for r in rows:
+        log("%-26s %-8s error %.3e  %.3g s" % (r["rung"], r.get("resolution_label", "%g" % r["resolution"]),
+                                              r["error"], r["wall_s"]))
+    os.makedirs(os.path.dirname(args.figure), exist_ok=True)
+    write_report(rows, args.doc, args.figure)
+    log("wrote %s and %s" % (args.doc, args.figure))
+
+
+if __name__ == "__main__":
+    main()
