@@ -59,7 +59,8 @@ add_executable(hydrofrac_integration_tests
   integration/coupled_solvers_test.cpp
   integration/coupled_kgd_test.cpp
   integration/separate_hosts_test.cpp
-  integration/paper_scenes_test.cpp)
+  integration/paper_scenes_test.cpp
+  integration/stability_guards_test.cpp)
 target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support cppzmq GTest::gtest_main)
 # The processes under test must be built before the tests run.
 add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir

@@ -73,6 +73,8 @@ RunSettings read_run_settings(const std::string& scene_text, const std::string& 
     s.coupling.substeps = static_cast<std::uint32_t>(c->integer_or("substeps", 1, {1, 1e9}));
     s.coupling.residual_tolerance = c->number_or("residual_tolerance", s.coupling.residual_tolerance, Bounds::positive());
     s.coupling.until_converged = c->boolean_or("until_converged", false);
+    s.coupling.max_unconverged_share =
+        c->number_or("max_unconverged_share", s.coupling.max_unconverged_share, Bounds::positive());
     s.coupling.max_substeps = static_cast<std::uint32_t>(
         c->integer_or("max_substeps", 100 * static_cast<std::int64_t>(s.coupling.substeps), {1, 4e9}));
     const std::string policy = c->string_or("on_unconverged", "warn");

@@ -71,7 +71,6 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
     injection_pressure_rate_pa_per_s_ = s.number_or("injection_pressure_rate_pa_per_s", 0.0);
   }
   limits_.max_mach = s.number_or("max_mach", limits_.max_mach, Bounds::positive());
-  limits_.max_mass_balance = s.number_or("max_mass_balance_error", limits_.max_mass_balance, Bounds::positive());
   const std::string collision = s.string_or("collision", "bgk");
   if (collision != "bgk" && collision != "trt")
     throw protocol::SceneError("scene: key 'fluid.collision' = \"" + collision + "\" must be \"bgk\" or \"trt\"");

@@ -245,6 +245,22 @@ TEST(FluidGuards, NonFiniteStateStops) {
   }
 }
 
+TEST(FluidGuards, LargeMassBalanceErrorAndFewCellsAcrossWarnWithTheirNumbers) {
+  FluidState s;
+  s.tau = 0.8;
+  s.cells_across = 1.5;
+  s.fluid_volume_m2 = 4e-4;
+  s.mass_balance_error_m2 = 8e-5;  // 20 %
+  const auto warnings = check(s, FluidLimits{}, 9);
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("mass balance error 20 % of the fluid volume at fluid step 9"), std::string::npos)
+      << warnings[0];
+  EXPECT_NE(warnings[1].find("the largest opening spans 1.5 cells"), std::string::npos) << warnings[1];
+  s.mass_balance_error_m2 = 4e-6;  // 1 %
+  s.cells_across = 12;
+  EXPECT_TRUE(check(s, FluidLimits{}, 9).empty());
+}
+
 TEST(FluidGuards, MachAboveTheLimitStopsTheRunWithTheNumber) {
   FluidParticipant fluid;
   const double dt = 4e-5;

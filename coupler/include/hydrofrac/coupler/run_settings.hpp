@@ -28,6 +28,10 @@ struct CouplingSettings {
   bool until_converged = false;         // iterate past n_sc until the tolerance ...
   std::uint32_t max_substeps = 0;       // ... or this cap per window
   OnUnconverged on_unconverged = OnUnconverged::Warn;
+  // Under "warn", a participant unconverged in this share of the last
+  // kPersistenceWindows windows stops the run: it is no longer converging at all (an unstable
+  // coupling or an under-resolved solver; docs/stability.md). Above 1 never stops.
+  double max_unconverged_share = 0.75;
   double load_relaxation = 1.0;         // "serial-explicit-relaxed": omega for the solid's loads
 };
 

@@ -17,7 +17,6 @@ struct FluidLimits {
   double warn_tau_margin = 0.01;        // tau* - 1/2 below it: BGK close to instability
   double warn_cells_across = 2;         // fewer cells across the opening: the flow across it is not resolved
   double warn_mass_balance = 0.1;       // |mass balance error| / fluid volume above it: doubtful
-  double max_mass_balance = 0.5;        // hard: the lattice has lost track of the fluid (docs/stability.md)
 };
 
 struct FluidState {
@@ -37,9 +36,8 @@ struct FluidState {
 // Measures the lattice; `largest_opening_m` gives the cells across the opening.
 FluidState measure(const Lattice& lattice, const LatticeUnits& units, double largest_opening_m);
 
-// Throws std::runtime_error for tau <= 1/2, a non-finite value, Mach above the limit or a mass
-// balance error above its limit, with the step and what to change; returns warnings for
-// doubtful values.
+// Throws std::runtime_error for tau <= 1/2, a non-finite value or Mach above the limit, with the
+// step and what to change; returns warnings for doubtful values.
 std::vector<std::string> check(const FluidState& state, const FluidLimits& limits, std::uint64_t step);
 
 // Validates the settings before the first step (tau, Mach of the injection), same messages.

@@ -1,0 +1,77 @@
+// The stop conditions of the stability matrix (docs/stability.md, scripts/stability_matrix.py),
+// each triggered by the matrix's case with the real processes: the run ends early, and the
+// message names the quantity out of range and what to change.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "support/subprocess.hpp"
+
+namespace hydrofrac::testing {
+namespace {
+
+struct Stopped {
+  std::optional<int> exit_code;
+  std::string output;
+};
+
+Stopped run(const std::string& scene, const std::string& name) {
+  const std::string dir = scratch_dir(name);
+  std::ofstream(dir + "/scene.toml") << scene;
+  Subprocess coupler({bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5", "-q"},
+                     dir + "/coupler.log");
+  Stopped s;
+  s.exit_code = coupler.wait_for(120);
+  s.output = coupler.output();
+  return s;
+}
+
+void expect_stop_naming(const Stopped& s, const std::vector<std::string>& fragments) {
+  ASSERT_TRUE(s.exit_code.has_value()) << "no answer within 120 s:\n" << s.output;
+  EXPECT_NE(*s.exit_code, 0) << s.output;
+  for (const std::string& f : fragments) EXPECT_NE(s.output.find(f), std::string::npos) << f << "\n" << s.output;
+}
+
+TEST(StabilityGuards, StiffGraniteOnAFineMeshStopsAtConfigureWithTheSubstepCount) {
+  std::string scene = replace_all(read_config("granite.toml"), "element_size_m = 0.0005", "element_size_m = 0.00025");
+  scene = replace_all(scene, "end_time_s = 2.4e-3", "end_time_s = 2.0e-4");
+  scene = replace_all(scene, "path = \"configs/granite_minerals.png\"",
+                      "path = \"" + std::string(HYDROFRAC_CONFIGS_DIR) + "/granite_minerals.png\"");
+  expect_stop_naming(run(scene, "StiffGraniteFineMesh"),
+                     {"is above the stable step", "raise coupling.substeps to at least 1611"});
+}
+
+TEST(StabilityGuards, StiffContactPenaltyStopsAtConfigureNamingThePenalty) {
+  const std::string scene =
+      replace_all(read_config("notch_growth.toml"), "\n[solid]\n", "\n[solid]\ncontact_stiffness_pa_per_m = 1.0e16\n");
+  expect_stop_naming(run(scene, "StiffContactPenalty"),
+                     {"raise coupling.substeps to at least", "solid.contact_stiffness_pa_per_m = 1e+16"});
+}
+
+TEST(StabilityGuards, InsertionNextToAHundredTimesStifferInclusionStopsWithTheSubstepCount) {
+  std::string scene = read_config("inclusions.toml");
+  scene = scene.substr(0, scene.find("\n[fluid]"));  // dry: a rising pressure in the notch
+  scene = replace_all(scene, "start_in_equilibrium = true", "start_in_equilibrium = true\npressure_rate_pa_per_s = 4000.0");
+  scene = replace_all(scene, "youngs_modulus_pa = 9.6e5", "youngs_modulus_pa = 9.6e6");
+  scene = replace_all(scene, "end_time_s = 3.0", "end_time_s = 0.2");
+  expect_stop_naming(run(scene, "StiffInclusionInsertion"),
+                     {"after inserting", "the stable DR step of the mesh fell to", "raise coupling.substeps to at least"});
+}
+
+TEST(StabilityGuards, InjectionFarAboveTheLatticeSoundSpeedStopsAtTheMachLimit) {
+  const std::string scene =
+      replace_all(read_config("slot_injection.toml"), "injection_rate_m2_per_s = 1.0e-9", "injection_rate_m2_per_s = 1.0e-5");
+  expect_stop_naming(run(scene, "MachLimit"), {"Mach number", "is above the limit 0.3", "lower run.dt_s"});
+}
+
+TEST(StabilityGuards, OneLatticeCellAcrossTheOpeningStopsWhenTheSolidStaysUnconverged) {
+  std::string scene = replace_all(read_config("kgd_small.toml"), "dx_m = 4.0e-4", "dx_m = 4.0e-3");
+  scene = replace_all(scene, "injection_radius_m = 1.2e-3", "injection_radius_m = 4.0e-3");
+  scene = replace_all(scene, "end_time_s = 2.0", "end_time_s = 0.5");
+  expect_stop_naming(run(scene, "OneCellAcross"),
+                     {"residual stayed above coupling.residual_tolerance 1 in", "of the last 40 windows",
+                      "the coupled run is not converging", "refine fluid.dx_m"});
+}
+
+}  // namespace
+}  // namespace hydrofrac::testing
