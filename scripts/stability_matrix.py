@@ -52,6 +52,11 @@ def cases():
     yield ("tau_near_one_half", "extreme", "fluid only: BGK at tau* = 0.5003 (nu = 1e-9 m^2/s), "
            "injection 2e-7 m^2/s (200x the scene)",
            edit(slot, {"fluid.viscosity_m2_per_s": 1.0e-9, "fluid.injection_rate_m2_per_s": 2.0e-7}), 120)
+    yield ("tau_near_one_half_with_flow", "extreme", "fluid only: tau* = 0.5003 with injection 2e-6 m^2/s "
+           "(Mach 0.06 at tau* = 0.8)",
+           edit(slot, {"fluid.viscosity_m2_per_s": 1.0e-9, "fluid.injection_rate_m2_per_s": 2.0e-6}), 120)
+    yield ("mach_below_limit", "extreme", "fluid only: injection 7e-6 m^2/s into the slot (7000x the scene)",
+           edit(slot, {"fluid.injection_rate_m2_per_s": 7.0e-6}), 120)
     yield ("mach_near_limit", "extreme", "fluid only: injection 1e-5 m^2/s into the slot (1e4 x the scene)",
            edit(slot, {"fluid.injection_rate_m2_per_s": 1.0e-5}), 120)
     yield ("compressibility_far_above_1", "extreme", "fluid only: dt 10x the scene (K 100x lower), injection "
@@ -149,6 +154,29 @@ def main():
     return 1 if any(r[3].startswith("FAILURE") for r in rows) else 0
 
 
+# Prose only: the numbers are in the table above, from the runs.
+FINDINGS = [
+    "* `one_cell_across` ran on without a diagnostic before this matrix existed (measured on the same",
+    "  case, 0.5 s): with about one LB cell across the opening the fluid pressure swung between about",
+    "  -30 and +40 kPa, the crack faces overlapped, the solid's kinetic energy grew a thousandfold and",
+    "  the solid was unconverged in 390 of 500 windows, while the coupler only counted them. Now the coupler stops a run in which a solver is unconverged",
+    "  in more than `coupling.max_unconverged_share` (0.75) of the last 40 windows, and the fluid warns",
+    "  below 2 cells across the opening and above 10 % mass-balance error. A hard stop on the mass",
+    "  balance was tried and dropped: `configs/coupled_sneddon.toml`, filled from a closed notch,",
+    "  carries a 40 % error for most of its run and is otherwise stable.",
+    "* `inclusion_contrast_100`: the intact mesh passed the DR step check at configure, and the first",
+    "  cohesive element next to the stiff inclusion lowered the stable step below dt / n_sc. The solid",
+    "  used to name the step only; it now names the sub-step count to use.",
+    "* `stiff_contact_penalty`: the stable step is set by the penalty; the message now says so.",
+    "* `tau_near_one_half_with_flow`: at tau* = 0.5003 a flow that is steady at Mach 0.06 with",
+    "  tau* = 0.8 grows to the Mach limit within 500 steps, with BGK and with TRT alike; the Mach",
+    "  guard stops it and now names tau* as the cause. The same tau* with a slow flow stays stable.",
+    "* The plain explicit coupling stayed stable with a stiff LB fluid (`explicit_coupling_stiff_fluid`,",
+    "  K / p is 1 / (max p/K) in its row): the heavy DR solid is slower than the quasi-static bound of",
+    "  docs/reference-problem.md assumes.",
+]
+
+
 def write_doc(rows, path):
     def cell(s):
         return s.replace("|", "\\|").replace("\n", " ")
@@ -167,7 +195,7 @@ def write_doc(rows, path):
     ]
     for cid, group, what, outcome, detail, wall, steps in rows:
         lines.append("| %s | %s | %s | %s | %s | %.1f | %d |" % (cid, group, cell(what), outcome, cell(detail), wall, steps))
-    lines.append("")
+    lines += ["", "## What the matrix found, and what changed", ""] + FINDINGS + [""]
     with open(path, "w") as f:
         f.write("\n".join(lines))
 

@@ -67,10 +67,11 @@ def run_with_enough_substeps(text, name, timeout_s):
 
 
 def process_times(history, attrs):
+    """Compute time of each solver process and the coupler's communication time [s]."""
     return {
-        "solid_s": float(history["solid/compute_s"].sum()) if "solid/compute_s" in history else 0.0,
-        "fluid_s": float(history["fluid/compute_s"].sum()) if "fluid/compute_s" in history else 0.0,
-        "comm_s": float(attrs.get("comm_s", 0.0)),
+        "solid compute [s]": float(history["solid/compute_s"].sum()) if "solid/compute_s" in history else 0.0,
+        "fluid compute [s]": float(history["fluid/compute_s"].sum()) if "fluid/compute_s" in history else 0.0,
+        "coupler comm [s]": float(attrs.get("comm_s", 0.0)),
     }
 
 
@@ -101,7 +102,7 @@ def coupled_pressurised_crack():
             "rung": "coupled_pressurised_crack", "resolution_name": "elements per half-length",
             "resolution": per_half_length, "error_name": "|w(0) - 4 p a / E'| / w(0) exact", "expected_order": 1,
             "error": abs(w - w_exact) / w_exact, "wall_s": attrs["wall_s"], "processes": "3",
-            "extra": dict(process_times(history, attrs), max_mach=float(history["fluid/max_mach"].max())),
+            "extra": dict(process_times(history, attrs), **{"max Mach": float(history["fluid/max_mach"].max())}),
         })
     return rows
 
@@ -140,8 +141,9 @@ def kgd_toughness():
             "rung": "kgd_toughness", "resolution_name": "element size h [mm]", "resolution": 1 / h_mm,
             "resolution_label": "%.3g" % h_mm, "error_name": "|l / l_K(V) - 1| (half-length at the crack's volume)",
             "expected_order": 1, "error": abs(l / l_exact - 1), "wall_s": attrs["wall_s"], "processes": "3",
-            "extra": dict(process_times(history, attrs), opening_error=w / w_exact - 1,
-                          pressure_error=p_inj / p_net_exact - 1, half_length_m=l),
+            "extra": dict(process_times(history, attrs), **{
+                "w(0) / w_K(V) - 1": w / w_exact - 1, "p / p_K(V) - 1": p_inj / p_net_exact - 1,
+                "half-length [m]": l, "l_K(V) [m]": l_exact}),
         })
     return rows
 
@@ -180,7 +182,7 @@ NOTES = {
                             "effective width. A fixed wall-position error of a fraction of a cell gives first order.",
     "coupled_pressurised_crack": "Three processes; fluid at rest at p holds a pre-inserted crack at Sneddon's "
                                  "opening (solid started at that equilibrium, the LB's loads then carry it). The error "
-                                 "is the FEM's; the fluid's Mach number stays near zero (column max_mach).",
+                                 "is the FEM's; the fluid's Mach number stays near zero (column max Mach).",
     "kgd_toughness": "Three processes, configs/kgd_small.toml at four element sizes along the path (LB dx 0.4 mm "
                      "in all), compared with the toughness solution at the crack's own volume. Its cohesive length "
                      "E' phi / sigma^2 = 16 mm is a third of the notch half-length: the error is the cohesive "
@@ -208,7 +210,7 @@ def write_report(rows, doc, figure):
     for rung, rs in by_rung.items():
         lines += ["## " + rung, "", NOTES.get(rung, ""), "", "Error: " + rs[0]["error_name"] +
                   ". Expected order in the resolution: %g." % rs[0]["expected_order"], ""]
-        extra_keys = sorted({k for r in rs for k in r["extra"]})
+        extra_keys = list(dict.fromkeys(k for r in rs for k in r["extra"]))
         head = [rs[0]["resolution_name"], "error", "wall [s]", "observed order", "error vs run-time slope"] + extra_keys
         lines.append("| " + " | ".join(head) + " |")
         lines.append("|" + "---:|" * len(head))

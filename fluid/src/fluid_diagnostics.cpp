@@ -58,6 +58,12 @@ std::vector<std::string> check(const FluidState& s, const FluidLimits& limits, s
     std::ostringstream os;
     os << "fluid: Mach number " << s.max_mach << " is above the limit " << limits.max_mach << at.str()
        << ": LB is wrong at such speeds; lower run.dt_s (Mach scales with dt / dx) or the injection rate";
+    if (s.tau - 0.5 < limits.warn_tau_margin)
+      // The stability matrix's tau_near_one_half_with_flow: at tau* = 0.5003 a flow at Mach 0.06
+      // grows to the limit within a few hundred steps (BGK and TRT), where tau* = 0.8 holds it.
+      os << "; tau* - 1/2 = " << s.tau - 0.5 << " is below " << limits.warn_tau_margin
+         << ": near 1/2 the collision amplifies velocity oscillations, raise tau* (fluid.viscosity_m2_per_s or"
+            " run.dt_s; tau* - 1/2 = 3 nu dt / dx^2)";
     throw std::runtime_error(os.str());
   }
   const double balance =

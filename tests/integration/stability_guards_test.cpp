@@ -64,6 +64,13 @@ TEST(StabilityGuards, InjectionFarAboveTheLatticeSoundSpeedStopsAtTheMachLimit) 
   expect_stop_naming(run(scene, "MachLimit"), {"Mach number", "is above the limit 0.3", "lower run.dt_s"});
 }
 
+TEST(StabilityGuards, FlowAtTauNearOneHalfStopsAtTheMachLimitNamingTau) {
+  std::string scene =
+      replace_all(read_config("slot_injection.toml"), "injection_rate_m2_per_s = 1.0e-9", "injection_rate_m2_per_s = 2.0e-6");
+  scene = replace_all(scene, "viscosity_m2_per_s = 1.0e-6", "viscosity_m2_per_s = 1.0e-9");
+  expect_stop_naming(run(scene, "TauNearOneHalf"), {"Mach number", "tau* - 1/2 = 0.0003 is below 0.01", "raise tau*"});
+}
+
 TEST(StabilityGuards, OneLatticeCellAcrossTheOpeningStopsWhenTheSolidStaysUnconverged) {
   std::string scene = replace_all(read_config("kgd_small.toml"), "dx_m = 4.0e-4", "dx_m = 4.0e-3");
   scene = replace_all(scene, "injection_radius_m = 1.2e-3", "injection_radius_m = 4.0e-3");

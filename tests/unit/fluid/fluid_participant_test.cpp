@@ -275,6 +275,27 @@ TEST(FluidGuards, MachAboveTheLimitStopsTheRunWithTheNumber) {
   }
 }
 
+TEST(FluidGuards, MachAboveTheLimitNearTauOneHalfNamesTau) {
+  FluidState s;
+  s.max_mach = 0.32;
+  s.tau = 0.8;
+  try {
+    check(s, FluidLimits{}, 500);
+    FAIL() << "no guard fired";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()).find("tau*"), std::string::npos) << "tau* = 0.8 is not the cause: " << e.what();
+  }
+  s.tau = 0.5003;
+  try {
+    check(s, FluidLimits{}, 500);
+    FAIL() << "no guard fired";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("Mach number 0.32 is above the limit 0.3 at fluid step 500"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("tau* - 1/2 = 0.0003 is below 0.01"), std::string::npos) << msg;
+  }
+}
+
 TEST(FluidGuards, NoWallsAndNoSlotIsNamed) {
   FluidParticipant fluid;
   std::string s = scene();
