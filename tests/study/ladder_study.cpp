@@ -87,9 +87,16 @@ int main(int argc, char** argv) {
     for (const Rung& r : rungs()) {
       if (!wanted.empty() && std::find(wanted.begin(), wanted.end(), r.name) == wanted.end()) continue;
       for (int n : r.resolutions) {
+        // Runs shorter than 50 ms are repeated and averaged: one microsecond-scale run is noise.
         const auto t0 = Clock::now();
-        const double e = r.error_at(n);
-        const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+        double e = 0, elapsed = 0;
+        int repeats = 0;
+        do {
+          e = r.error_at(n);
+          ++repeats;
+          elapsed = std::chrono::duration<double>(Clock::now() - t0).count();
+        } while (elapsed < 0.05);
+        const double s = elapsed / repeats;
         std::printf("%s,%s,%d,%s,%.6e,%g,%.6e\n", r.name.c_str(), r.resolution_name.c_str(), n, r.error_name.c_str(), e,
                     r.expected_order, s);
         std::fflush(stdout);
