@@ -14,8 +14,22 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(HYDROFRAC_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(HYDROFRAC_BUILD_BENCH "Build the benchmarks" ON)
 option(HYDROFRAC_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+# As waLBerla's WALBERLA_OPTIMIZE_FOR_LOCALHOST: the lattice kernels need the CPU's vector
+# units (AVX2/FMA: 26 -> 44 MLUPS on 1024^2, docs/performance.md). Turn off for binaries that
+# must run on other CPUs than the one that built them.
+option(HYDROFRAC_NATIVE "Optimise for the CPU of the build machine (-march=native)" ON)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(HYDROFRAC_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native HYDROFRAC_HAS_MARCH_NATIVE)
+  if(HYDROFRAC_HAS_MARCH_NATIVE)
+    # No fused multiply-add contraction: the vectorised row kernel and the per-cell routine
+    # must give the same bits (tests/verification/fluid/lattice_test.cpp), whichever the
+    # compiler fuses where.
+    add_compile_options(-march=native -mno-avx512f -ffp-contract=off)
+  endif()
+endif()
 if(HYDROFRAC_SANITIZE)
   # UB aborts (instead of printing and going on) so that a test run under the preset fails on it.
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)

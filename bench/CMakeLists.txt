@@ -6,4 +6,4 @@ add_executable(hydrofrac-bench-solid solid_relaxation.cpp)
 target_link_libraries(hydrofrac-bench-solid PRIVATE hydrofrac_solid)
 
 add_executable(hydrofrac-bench-lattice lattice_mlups.cpp)
-target_link_libraries(hydrofrac-bench-lattice PRIVATE hydrofrac_fluid)
+target_link_libraries(hydrofrac-bench-lattice PRIVATE hydrofrac_fluid OpenMP::OpenMP_CXX)

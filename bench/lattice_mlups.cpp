@@ -10,6 +10,8 @@
 #include <cstdlib>
 #include <vector>
 
+#include <omp.h>
+
 #include "hydrofrac/fluid/lattice.hpp"
 
 namespace {
@@ -19,15 +21,19 @@ using namespace hydrofrac::fluid;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
-// Triad a = b + s c over arrays far larger than the caches: bytes moved per second
-// (3 x 8 bytes per element, plus the write-allocate of a: 4 x 8 counted).
+// Triad a = b + s c over arrays far larger than the caches, on as many threads as the lattice
+// kernels use (OMP_NUM_THREADS): bytes moved per second (3 x 8 bytes per element, plus the
+// write-allocate of a: 4 x 8 counted). Arrays are first touched by the threads that use them.
 double triad_bandwidth() {
-  const std::size_t n = 1 << 25;  // 3 x 256 MB
-  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  const long n = 1L << 25;  // 3 x 256 MB
+  std::vector<double> a(n), b(n), c(n);
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < n; ++i) a[i] = 0.0, b[i] = 1.0, c[i] = 2.0;
   double best = 0;
   for (int rep = 0; rep < 5; ++rep) {
     const auto t = Clock::now();
-    for (std::size_t i = 0; i < n; ++i) a[i] = b[i] + 0.5 * c[i];
+#pragma omp parallel for schedule(static)
+    for (long i = 0; i < n; ++i) a[i] = b[i] + 0.5 * c[i];
     best = std::max(best, 4.0 * 8 * n / seconds_since(t));
   }
   volatile double sink = a[n / 2];
@@ -84,7 +90,9 @@ int main(int argc, char** argv) {
   const double bw = triad_bandwidth();
   // Two-lattice update: 9 doubles read, 9 written (+ 9 write-allocate) = 216 bytes.
   const double limit = bw / 216 / 1e6;
-  std::printf("Measured triad bandwidth (1 thread): %.1f GB/s -> two-lattice D2Q9 limit %.0f MLUPS\n\n", bw / 1e9, limit);
+  std::printf("Measured triad bandwidth (%d thread(s)): %.1f GB/s -> two-lattice D2Q9 limit %.0f MLUPS\n"
+              "(the plain reference kernel runs on one thread)\n\n",
+              omp_get_max_threads(), bw / 1e9, limit);
   std::printf("| kernel | window | updated cells | MLUPS | share of the bandwidth limit |\n|---|---|---:|---:|---:|\n");
   for (int n : {256, 1024, 2048}) {
     const double ref = reference_mlups(n, budget);

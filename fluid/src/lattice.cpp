@@ -150,7 +150,6 @@ void Lattice::classify_plain() {
       plain_[c] = ok;
     }
   segments_.clear();
-  longest_run_ = 1;
   const int n = static_cast<int>(active_.size());
   for (int k = 0; k < n;) {
     Segment seg{k, 1, plain_[active_[k]] != 0};
@@ -158,44 +157,46 @@ void Lattice::classify_plain() {
       while (k + seg.length < n && plain_[active_[k + seg.length]] && active_[k + seg.length] == active_[k] + seg.length &&
              (active_[k] % nx_) + seg.length < nx_)  // runs stay within a row
         ++seg.length;
-    longest_run_ = std::max(longest_run_, seg.length);
     segments_.push_back(seg);
     k += seg.length;
   }
 }
 
-void Lattice::update_plain_run(int first, int last, const double* src, double* dst, double* scratch) const {
+void Lattice::update_plain_run(int first, int last, const double* src, double* dst) const {
   // Same operations, in the same order, as update_cell for a fluid cell with fluid neighbours:
   // p = sum f, j = sum c f, u = j / p0 + a / 2, post = f - omega (f - feq) + (1 - omega/2) w c.a.
-  const int n = last - first;
-  double* p = scratch;
-  double* jx = scratch + n;
-  double* jy = scratch + 2 * n;
-  for (int i = 0; i < n; ++i) p[i] = jx[i] = jy[i] = 0.0;
-  for (int q = 0; q < Q; ++q) {
-    const double* in = src + q * stride_ + first - (cx[q] + cy[q] * nx_);
-    const double ex = cx[q], ey = cy[q];
-    for (int i = 0; i < n; ++i) {
-      p[i] += in[i];
-      jx[i] += ex * in[i];
-      jy[i] += ey * in[i];
-    }
-  }
+  // In blocks of kBlock cells, so that the second pass over the nine inputs finds them in L1,
+  // and with 1.5 |u|^2 formed once per cell instead of once per direction.
+  constexpr int kBlock = 128;
+  double p[kBlock], ux[kBlock], uy[kBlock], usq[kBlock];
   const double omega = 1.0 / tau_;
-  for (int i = 0; i < n; ++i) {
-    jx[i] = jx[i] / p0 + 0.5 * ax_;
-    jy[i] = jy[i] / p0 + 0.5 * ay_;
-  }
-  for (int q = 0; q < Q; ++q) {
-    const double* in = src + q * stride_ + first - (cx[q] + cy[q] * nx_);
-    double* out = dst + q * stride_ + first;
-    const double ex = cx[q], ey = cy[q], wq = w[q];
-    const double force = (1 - 0.5 * omega) * wq * (ex * ax_ + ey * ay_);
+  for (int b = first; b < last; b += kBlock) {
+    const int n = std::min(kBlock, last - b);
+    for (int i = 0; i < n; ++i) p[i] = ux[i] = uy[i] = 0.0;
+    for (int q = 0; q < Q; ++q) {
+      const double* in = src + q * stride_ + b - (cx[q] + cy[q] * nx_);
+      const double ex = cx[q], ey = cy[q];
+      for (int i = 0; i < n; ++i) {
+        p[i] += in[i];
+        ux[i] += ex * in[i];
+        uy[i] += ey * in[i];
+      }
+    }
     for (int i = 0; i < n; ++i) {
-      const double ux = jx[i], uy = jy[i];
-      const double eu = ex * ux + ey * uy;
-      const double feq = wq * (p[i] + p0 * (3.0 * eu + 4.5 * eu * eu - 1.5 * (ux * ux + uy * uy)));
-      out[i] = in[i] - omega * (in[i] - feq) + force;
+      ux[i] = ux[i] / p0 + 0.5 * ax_;
+      uy[i] = uy[i] / p0 + 0.5 * ay_;
+      usq[i] = 1.5 * (ux[i] * ux[i] + uy[i] * uy[i]);
+    }
+    for (int q = 0; q < Q; ++q) {
+      const double* in = src + q * stride_ + b - (cx[q] + cy[q] * nx_);
+      double* out = dst + q * stride_ + b;
+      const double ex = cx[q], ey = cy[q], wq = w[q];
+      const double force = (1 - 0.5 * omega) * wq * (ex * ax_ + ey * ay_);
+      for (int i = 0; i < n; ++i) {
+        const double eu = ex * ux[i] + ey * uy[i];
+        const double feq = wq * (p[i] + p0 * (3.0 * eu + 4.5 * eu * eu - usq[i]));
+        out[i] = in[i] - omega * (in[i] - feq) + force;
+      }
     }
   }
 }
@@ -275,7 +276,6 @@ void Lattice::step_dense() {
   // threads with bit-identical results.
 #pragma omp parallel
   {
-    std::vector<double> scratch(3 * static_cast<std::size_t>(nx_));  // one per thread, not per row
     int nb[Q];
 #pragma omp for schedule(static)
     for (int y = 0; y < ny_; ++y) {
@@ -285,7 +285,7 @@ void Lattice::step_dense() {
         if (plain_[c]) {  // a run of plain cells, row-wise
           int end = x;
           while (end < nx_ && plain_[index(end, y)]) ++end;
-          update_plain_run(c, index(end - 1, y) + 1, src, dst, scratch.data());
+          update_plain_run(c, index(end - 1, y) + 1, src, dst);
           x = end - 1;
           continue;
         }
@@ -312,12 +312,11 @@ void Lattice::step_active() {
   const int n = static_cast<int>(segments_.size());
 #pragma omp parallel
   {
-    std::vector<double> scratch(3 * static_cast<std::size_t>(longest_run_));
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
       const Segment& seg = segments_[i];
       const int c = active_[seg.k];
-      if (seg.plain) update_plain_run(c, c + seg.length, src, dst, scratch.data());
+      if (seg.plain) update_plain_run(c, c + seg.length, src, dst);
       else update_cell(c, &neighbours_[static_cast<std::size_t>(seg.k) * Q], src, dst);
     }
   }

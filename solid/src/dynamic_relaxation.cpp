@@ -28,9 +28,14 @@ void DynamicRelaxation::model_changed() {
 double DynamicRelaxation::estimate_damping(const Forces& f) const {
   // Rayleigh quotient of the current shape: omega_min^2 ~ u.K u / u.M u = u.f_int / u.M u
   // (exact for the lowest mode, an upper bound otherwise); critical damping c = 2 omega.
+  // Plain loops: one pass, no temporary (and GCC 12 warns falsely inside Eigen's AVX-512 dot).
   const Eigen::VectorXd& u = model_.u;
-  const double num = u.dot(f.internal);
-  const double den = u.dot(model_.mass().cwiseProduct(u));
+  const Eigen::VectorXd& m = model_.mass();
+  double num = 0, den = 0;
+  for (Eigen::Index d = 0; d < u.size(); ++d) {
+    num += u[d] * f.internal[d];
+    den += u[d] * m[d] * u[d];
+  }
   if (!(num > 0) || !(den > 0)) return damping_;
   // c h < 2 keeps the update a contraction of the velocity.
   return std::min(2.0 * std::sqrt(num / den), 1.9 / dt_);

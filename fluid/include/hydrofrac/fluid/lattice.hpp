@@ -114,9 +114,8 @@ class Lattice {
     bool plain = false;
   };
   std::vector<Segment> segments_;
-  int longest_run_ = 1;
   void classify_plain();
-  void update_plain_run(int first, int last, const double* src, double* dst, double* scratch) const;
+  void update_plain_run(int first, int last, const double* src, double* dst) const;
   std::uint64_t steps_ = 0;
 };
 
