@@ -24,7 +24,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_results import toughness_half_length  # noqa: E402
+from plot_results import kgd_constants, toughness_half_length  # noqa: E402
 from scene_edit import edit, read_result, run_scene  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -66,6 +66,15 @@ def run_with_enough_substeps(text, name, timeout_s):
     return code, wall, out, result
 
 
+def run_rung(text, name, timeout_s):
+    """Runs one resolution of a coupled rung; its history and attributes, or stops the study."""
+    code, _, out, result = run_with_enough_substeps(text, name, timeout_s)
+    history, attrs = read_result(result)
+    if code != 0 or history is None:
+        raise SystemExit("%s failed (exit %s):\n%s" % (name, code, out[-2000:]))
+    return history, attrs
+
+
 def process_times(history, attrs):
     """Compute time of each solver process and the coupler's communication time [s]."""
     return {
@@ -93,10 +102,7 @@ def coupled_pressurised_crack():
         text = edit(base, {"run.end_time_s": 0.25, "run.output_interval_s": 0.25, "run.fields": False,
                            "solid.mesh.fine_size_m": a / per_half_length, "solid.loading.start_in_equilibrium": True})
         log("coupled pressurised crack, %d elements per half-length" % per_half_length)
-        code, wall, out, result = run_with_enough_substeps(text, name, 600)
-        history, attrs = read_result(result)
-        if code != 0 or history is None:
-            raise SystemExit("%s failed (exit %s):\n%s" % (name, code, out[-2000:]))
+        history, attrs = run_rung(text, name, 600)
         w = history["solid/wellbore_opening_m"][-1]
         rows.append({
             "rung": "coupled_pressurised_crack", "resolution_name": "elements per half-length",
@@ -116,9 +122,7 @@ def kgd_toughness():
     four resolutions here."""
     base = open(os.path.join(ROOT, "configs", "kgd_small.toml")).read()
     scene = tomllib.loads(base)
-    mat, frac = scene["solid"]["material"][0], scene["solid"]["fracture"][0]
-    e_prime = mat["youngs_modulus_pa"] / (1 - mat["poisson_ratio"] ** 2)
-    k_ic = math.sqrt(e_prime * frac["phi_n_j_per_m2"])
+    e_prime, k_ic, _ = kgd_constants(scene)
     rows = []
     for per_cm in (2, 3, 4, 5):  # elements per cm: the notch and the axis stay on grid lines
         h_mm = 10.0 / per_cm
@@ -126,10 +130,7 @@ def kgd_toughness():
         text = edit(base, {"run.output_interval_s": scene["run"]["end_time_s"], "run.fields": False,
                            "solid.mesh.fine_size_m": h_mm * 1e-3})
         log("KGD toughness, h = %g mm" % h_mm)
-        code, wall, out, result = run_with_enough_substeps(text, name, 900)
-        history, attrs = read_result(result)
-        if code != 0 or history is None:
-            raise SystemExit("%s failed (exit %s):\n%s" % (name, code, out[-2000:]))
+        history, attrs = run_rung(text, name, 900)
         volume = history["fluid/fracture_volume_m2"][-1]
         l_exact = toughness_half_length(volume, e_prime, k_ic)
         p_net_exact = k_ic / math.sqrt(math.pi * l_exact)
