@@ -69,8 +69,8 @@ def cases():
            edit(kgd, {"solid.fracture#0.phi_n_j_per_m2": 0.01}), 300)
     yield ("one_cell_across", "extreme", "kgd_small with LB dx = 4 mm (about one cell across the opening)",
            edit(kgd, {"fluid.dx_m": 4.0e-3, "fluid.injection_radius_m": 4.0e-3}), 300)
-    yield ("explicit_coupling_stiff_fluid", "coupling", "kgd_small with dt = 2.5e-5 s: K/p ~ 30 under the "
-           "plain serial-explicit scheme", edit(kgd, {"run.dt_s": 2.5e-5, "run.end_time_s": 0.2,
+    yield ("explicit_coupling_stiff_fluid", "coupling", "kgd_small with dt = 2.5e-5 s (K = 85 kPa, "
+           "10x the scene) under the plain serial-explicit scheme", edit(kgd, {"run.dt_s": 2.5e-5, "run.end_time_s": 0.2,
                                                       "coupling.substeps": 1}), 300)
 
 
@@ -159,9 +159,10 @@ FINDINGS = [
     "* `one_cell_across` ran on without a diagnostic before this matrix existed (measured on the same",
     "  case, 0.5 s): with about one LB cell across the opening the fluid pressure swung between about",
     "  -30 and +40 kPa, the crack faces overlapped, the solid's kinetic energy grew a thousandfold and",
-    "  the solid was unconverged in 390 of 500 windows, while the coupler only counted them. Now the coupler stops a run in which a solver is unconverged",
-    "  in more than `coupling.max_unconverged_share` (0.75) of the last 40 windows, and the fluid warns",
-    "  below 2 cells across the opening and above 10 % mass-balance error. A hard stop on the mass",
+    "  the solid was unconverged in 390 of 500 windows, while the coupler only counted them. Now",
+    "  the coupler stops a run in which a solver is unconverged in more than",
+    "  `coupling.max_unconverged_share` (0.75) of the last 40 windows, and the fluid warns below 2",
+    "  cells across the opening and above 10 % mass-balance error. A hard stop on the mass",
     "  balance was tried and dropped: `configs/coupled_sneddon.toml`, filled from a closed notch,",
     "  carries a 40 % error for most of its run and is otherwise stable.",
     "* `inclusion_contrast_100`: the intact mesh passed the DR step check at configure, and the first",

@@ -163,8 +163,11 @@ def observed_orders(rows):
     for a, b in zip(rows, rows[1:]):
         if a["error"] > 0 and b["error"] > 0:
             order = math.log(a["error"] / b["error"]) / math.log(b["resolution"] / a["resolution"])
-            slope = math.log(a["error"] / b["error"]) / math.log(b["wall_s"] / a["wall_s"]) if b["wall_s"] > a["wall_s"] else float("nan")
-            out.append(("%.2f" % order, "%.2f" % slope))
+            # The slope needs run times that differ: coupled runs at the coarsest resolutions cost
+            # about the processes' start-up, whatever the resolution.
+            slope = ("%.2f" % (math.log(a["error"] / b["error"]) / math.log(b["wall_s"] / a["wall_s"]))
+                     if b["wall_s"] > 1.2 * a["wall_s"] else "- (same run time)")
+            out.append(("%.2f" % order, slope))
         else:
             out.append(("-", "-"))
     return out
