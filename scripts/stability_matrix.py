@@ -69,8 +69,8 @@ def cases():
            edit(kgd, {"solid.fracture#0.phi_n_j_per_m2": 0.01}), 300)
     yield ("one_cell_across", "extreme", "kgd_small with LB dx = 4 mm (about one cell across the opening)",
            edit(kgd, {"fluid.dx_m": 4.0e-3, "fluid.injection_radius_m": 4.0e-3}), 300)
-    yield ("explicit_coupling_stiff_fluid", "coupling", "kgd_small with dt = 2.5e-5 s (K = 85 kPa, "
-           "10x the scene) under the plain serial-explicit scheme", edit(kgd, {"run.dt_s": 2.5e-5, "run.end_time_s": 0.2,
+    yield ("explicit_coupling_stiff_fluid", "coupling", "kgd_small with dt / 10 = 2.5e-5 s (K = 85 kPa, "
+           "100x the scene's) under the plain serial-explicit scheme", edit(kgd, {"run.dt_s": 2.5e-5, "run.end_time_s": 0.2,
                                                       "coupling.substeps": 1}), 300)
 
 

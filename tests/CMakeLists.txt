@@ -25,6 +25,7 @@ add_executable(hydrofrac_unit_tests
   unit/coupler/wall_snapshots_test.cpp
   unit/coupler/load_relaxation_test.cpp
   unit/coupler/session_test.cpp
+  unit/coupler/process_launcher_test.cpp
   unit/solid/t3_element_test.cpp
   unit/solid/topology_test.cpp
   unit/solid/insertion_test.cpp

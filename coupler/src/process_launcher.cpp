@@ -34,6 +34,21 @@ std::string resolve(const std::string& program) {
 
 }  // namespace
 
+std::vector<std::string> participant_environment(char** environment) {
+  std::vector<std::string> env;
+  bool has_wait_policy = false;
+  for (char** e = environment; e && *e; ++e) {
+    env.emplace_back(*e);
+    has_wait_policy = has_wait_policy || env.back().rfind("OMP_WAIT_POLICY=", 0) == 0;
+  }
+  // The solvers take turns (serial coupling): a solver's idle OpenMP threads spinning in
+  // libgomp took a quarter of the CPU samples of a kgd_small run on 2 cores, from the solid
+  // that was computing meanwhile. Passive waiting made that run 22 % faster (10.3 -> 8.0 s).
+  // A user's own setting is kept.
+  if (!has_wait_policy) env.emplace_back("OMP_WAIT_POLICY=PASSIVE");
+  return env;
+}
+
 void ProcessLauncher::start(const std::string& label, const std::string& program,
                             const std::vector<std::string>& args) {
   const std::string path = resolve(program);
@@ -42,6 +57,12 @@ void ProcessLauncher::start(const std::string& label, const std::string& program
   std::vector<char*> argv;
   for (auto& a : argv_storage) argv.push_back(a.data());
   argv.push_back(nullptr);
+  // Built before fork: the child of a threaded process (ZeroMQ's I/O threads) may only call
+  // async-signal-safe functions, so it gets a ready environment for execvpe.
+  std::vector<std::string> env_storage = participant_environment(environ);
+  std::vector<char*> envp;
+  for (auto& e : env_storage) envp.push_back(e.data());
+  envp.push_back(nullptr);
 
   // A pipe with close-on-exec tells the parent whether exec succeeded.
   int fds[2];
@@ -53,7 +74,7 @@ void ProcessLauncher::start(const std::string& label, const std::string& program
     ::close(fds[0]);
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);  // the coupler died before prctl
-    ::execvp(argv[0], argv.data());
+    ::execvpe(argv[0], argv.data(), envp.data());
     const int err = errno;
     (void)!::write(fds[1], &err, sizeof err);
     ::_exit(127);

@@ -10,6 +10,11 @@
 
 namespace hydrofrac::coupler {
 
+// The environment a started participant gets: the coupler's own, plus
+// OMP_WAIT_POLICY=PASSIVE unless it is set (idle OpenMP threads must not spin while the other
+// solver computes).
+std::vector<std::string> participant_environment(char** environment);
+
 class ProcessLauncher {
  public:
   ProcessLauncher() = default;
@@ -17,8 +22,9 @@ class ProcessLauncher {
   ProcessLauncher& operator=(const ProcessLauncher&) = delete;
   ~ProcessLauncher();  // terminates what is still running
 
-  // Starts `program` with `args`. A program without '/' is looked up beside the coupler's own
-  // executable first, then on PATH. Throws std::runtime_error if it cannot be started.
+  // Starts `program` with `args` in participant_environment(environ). A program without '/' is
+  // looked up beside the coupler's own executable first, then on PATH. Throws
+  // std::runtime_error if it cannot be started.
   void start(const std::string& label, const std::string& program, const std::vector<std::string>& args);
 
   // The child `label` has been finalized: its exit is expected from now on.
