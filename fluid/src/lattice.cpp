@@ -258,11 +258,16 @@ void Lattice::update_cell(int cell, const int* nb, const double* src, double* ds
   const double t = tau_ - 0.5;
   const double B = eps * t / ((1.0 - eps) + t);
   const double wx = wall_ux_lb[cell], wy = wall_uy_lb[cell];
+  // Each equilibrium once (they were formed three times per direction; same values).
+  double feq[Q], feq_wall[Q];
+  for (int q = 0; q < Q; ++q) {
+    feq[q] = equilibrium(q, p, ux, uy);
+    feq_wall[q] = equilibrium(q, p, wx, wy);
+  }
   for (int q = 0; q < Q; ++q) {
     const int o = opposite[q];
-    const double feq = equilibrium(q, p, ux, uy);
-    const double omega_s = f[o] - f[q] + equilibrium(q, p, wx, wy) - equilibrium(o, p, ux, uy);
-    dst[q * stride_ + cell] = f[q] - omega * (1.0 - B) * (f[q] - feq) + B * omega_s +
+    const double omega_s = f[o] - f[q] + feq_wall[q] - feq[o];
+    dst[q * stride_ + cell] = f[q] - omega * (1.0 - B) * (f[q] - feq[q]) + B * omega_s +
                               (1.0 - B) * (1 - 0.5 * omega) * w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
   }
 }
