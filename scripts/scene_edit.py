@@ -92,6 +92,8 @@ def run_scene(root, scene_text, name, work_dir, timeout_s):
     scene_text = edit(scene_text, {"run.output": result, "run.name": name})
     with open(scene, "w") as f:
         f.write(scene_text)
+    if os.path.exists(result):
+        os.remove(result)  # a run that stops before writing must not be read from an older one
     coupler = os.path.join(root, "build", "bin", "hydrofrac-coupler")
     t0 = time.monotonic()
     try:

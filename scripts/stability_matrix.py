@@ -110,6 +110,7 @@ def assess(history, attrs):
         notes.append("mass balance error %.1f %% of injected" % (100 * rel))
         if rel > MASS_BOUND:
             ok = False
+            notes.append("above the %d %% bound" % (100 * MASS_BOUND))
     if "fluid/max_mach" in history:
         notes.append("max Mach %.3g" % float(np.max(history["fluid/max_mach"])))
     if "fluid/compressibility_ratio" in history:
