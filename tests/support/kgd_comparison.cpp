@@ -1,0 +1,60 @@
+#include "support/kgd_comparison.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <toml++/toml.h>
+
+#include <fstream>
+
+#include "support/h5_reader.hpp"
+#include "support/subprocess.hpp"
+
+namespace hydrofrac::testing {
+
+KgdComparison compare_with_toughness_solution(const std::string& result_file, const std::string& scene_text) {
+  const toml::table scene = toml::parse(scene_text);
+  const auto* material = scene["solid"]["material"][0].as_table();
+  const auto* fracture = scene["solid"]["fracture"][0].as_table();
+  const auto* notch = scene["solid"]["notch"][0].as_table();
+  if (!material || !fracture || !notch) throw std::invalid_argument("the scene has no material, fracture law or notch");
+  const double e = (*material)["youngs_modulus_pa"].value_or(0.0), nu = (*material)["poisson_ratio"].value_or(0.0);
+  const double phi = (*fracture)["phi_n_j_per_m2"].value_or(0.0), sigma = (*fracture)["sigma_max_pa"].value_or(0.0);
+  const double from = (*notch)["from"][0].value_or(0.0), to = (*notch)["to"][0].value_or(0.0);
+  const double e_prime = e / (1 - nu * nu);  // plane strain
+  const double k_ic = std::sqrt(e_prime * phi);
+
+  KgdComparison c;
+  c.process_zone_m = M_PI / 8 * e_prime * phi / (sigma * sigma);
+  c.notch_half_length_m = 0.5 * std::abs(to - from);
+  c.transient_end_m = c.notch_half_length_m + 2 * c.process_zone_m;
+
+  const H5Reader h5(result_file);
+  const auto t = h5.column("history/time_s");
+  const auto volume = h5.column("history/fluid/fracture_volume_m2");
+  const auto span = h5.column("history/solid/crack_span_m");
+  const auto opening = h5.column("history/solid/wellbore_opening_m");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    const double l = std::pow(e_prime * volume[i] / (2 * std::sqrt(M_PI) * k_ic), 2.0 / 3.0);
+    if (l < c.transient_end_m) continue;
+    const double w = 4 * l * k_ic / (e_prime * std::sqrt(M_PI * l));
+    if (c.time_s.empty()) c.first_compared_m = l;
+    c.last_compared_m = l;
+    c.time_s.push_back(t[i]);
+    c.length_error.push_back(0.5 * span[i] / l - 1);
+    c.opening_error.push_back(opening[i] / w - 1);
+  }
+  return c;
+}
+
+std::string run_to_result(const std::string& scene_text, const std::string& name, double timeout_s) {
+  const std::string dir = scratch_dir(name);
+  std::ofstream(dir + "/scene.toml") << scene_text;
+  Subprocess coupler({bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5", "-q"},
+                     dir + "/coupler.log");
+  const auto code = coupler.wait_for(timeout_s);
+  if (!code || *code != 0)
+    throw std::runtime_error(name + ": the run " + (code ? "failed" : "did not finish in time") + ":\n" + coupler.output());
+  return dir + "/run.h5";
+}
+
+}  // namespace hydrofrac::testing

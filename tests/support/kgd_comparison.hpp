@@ -1,0 +1,29 @@
+#pragma once
+// A KGD run against the toughness-regime solution at the crack's own volume (PHYSICS §4):
+// l = (E' V / (2 sqrt(pi) K_Ic))^(2/3), w0 = 4 l K_Ic / (E' sqrt(pi l)); shared by the reduced
+// test in the default suite and the full verification study. The tolerances are computed from
+// the scene's own lengths, as the test files argue.
+#include <string>
+#include <vector>
+
+namespace hydrofrac::testing {
+
+struct KgdComparison {
+  double process_zone_m = 0;        // l_cz = (pi / 8) E' phi / sigma^2 (Rice)
+  double notch_half_length_m = 0;   // a0
+  double transient_end_m = 0;       // compared once l_K(V) >= a0 + 2 l_cz
+  double first_compared_m = 0;      // the smallest l_K(V) compared
+  double last_compared_m = 0;       // the largest
+  std::vector<double> time_s, length_error, opening_error;  // l / l_K - 1, w0 / w0_K - 1
+};
+
+// Reads `result_file` (history: time, fluid/fracture_volume_m2, solid/crack_span_m,
+// solid/wellbore_opening_m) and takes E', phi, sigma and a0 from `scene_text` (first
+// material, fracture law and notch).
+KgdComparison compare_with_toughness_solution(const std::string& result_file, const std::string& scene_text);
+
+// Runs `scene_text` through hydrofrac-coupler in scratch_dir(name) and returns the result
+// file; throws with the coupler's output if the run does not finish with status 0.
+std::string run_to_result(const std::string& scene_text, const std::string& name, double timeout_s);
+
+}  // namespace hydrofrac::testing
