@@ -116,20 +116,18 @@ def coupled_pressurised_crack():
 def kgd_toughness():
     """Coupled rung 2: the KGD toughness solution at the crack's own volume (PHYSICS §4):
     half-length l = (E' V / (2 sqrt(pi) K_Ic))^(2/3), net pressure K_Ic / sqrt(pi l), wellbore
-    opening 4 p l / E', compared at the end of configs/kgd_small.toml run at four element sizes
-    along the crack path (the LB is the same in all). kgd_verification.toml, whose cohesive
-    length is smaller against the crack, takes 10-13 min a run (docs/results.md): too long for
-    four resolutions here."""
-    base = open(os.path.join(ROOT, "configs", "kgd_small.toml")).read()
+    opening 4 p l / E', compared at 0.6 s of configs/kgd_verification.toml at four element
+    sizes along the crack path (the LB is the same in all)."""
+    base = open(os.path.join(ROOT, "configs", "kgd_verification.toml")).read()
     scene = tomllib.loads(base)
     e_prime, k_ic, _ = kgd_constants(scene)
     rows = []
-    for per_cm in (2, 3, 4, 5):  # elements per cm: the notch and the axis stay on grid lines
-        h_mm = 10.0 / per_cm
-        name = "kgd_toughness_%d" % per_cm
-        text = edit(base, {"run.output_interval_s": scene["run"]["end_time_s"], "run.fields": False,
+    # Element sizes that keep the notch (0.05 m) and the fine box (+-4 mm) on grid lines.
+    for h_mm in (2.0, 1.0, 2.0 / 3.0, 0.5):
+        name = "kgd_toughness_%.0fum" % (1e3 * h_mm)
+        text = edit(base, {"run.end_time_s": KGD_END_S, "run.output_interval_s": KGD_END_S, "run.fields": False,
                            "solid.mesh.fine_size_m": h_mm * 1e-3})
-        log("KGD toughness, h = %g mm" % h_mm)
+        log("KGD toughness, h = %.3g mm, %.1f s" % (h_mm, KGD_END_S))
         history, attrs = run_rung(text, name, 900)
         volume = history["fluid/fracture_volume_m2"][-1]
         l_exact = toughness_half_length(volume, e_prime, k_ic)
@@ -149,6 +147,7 @@ def kgd_toughness():
     return rows
 
 
+KGD_END_S = 0.6
 RUNGS = {
     "in_process": None,
     "coupled_pressurised_crack": coupled_pressurised_crack,
@@ -187,10 +186,11 @@ NOTES = {
     "coupled_pressurised_crack": "Three processes; fluid at rest at p holds a pre-inserted crack at Sneddon's "
                                  "opening (solid started at that equilibrium, the LB's loads then carry it). The error "
                                  "is the FEM's; the fluid's Mach number stays near zero (column max Mach).",
-    "kgd_toughness": "Three processes, configs/kgd_small.toml at four element sizes along the path (LB dx 0.4 mm "
-                     "in all), compared with the toughness solution at the crack's own volume. Its cohesive length "
-                     "E' phi / sigma^2 = 16 mm is a third of the notch half-length: the error is the cohesive "
-                     "zone's (a model bias), not the mesh's, so it need not fall with h.",
+    "kgd_toughness": "Three processes, configs/kgd_verification.toml for 0.6 s at four element sizes along the "
+                     "path (LB dx 0.4 mm in all), compared at the end with the toughness solution at the crack's "
+                     "own volume. The half-length counts the process zone (l_cz = 3.9 mm, 5-6 % of l here): that "
+                     "part of the error is the cohesive model's, not the mesh's, and does not fall with h "
+                     "(tests/integration/kgd_verification_test.cpp argues the tolerances).",
 }
 
 
