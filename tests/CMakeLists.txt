@@ -69,7 +69,8 @@ target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support
 add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir
   hydrofrac-solid hydrofrac-fluid)
 target_compile_definitions(hydrofrac_integration_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120
+# TIMEOUT: the reduced kgd_verification takes 90 s alone and about twice that beside other tests.
+gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 400
   DISCOVERY_TIMEOUT 30)
 
 # The error-against-run-time study (not a test: it measures; scripts/study.sh runs it).

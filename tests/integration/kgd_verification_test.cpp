@@ -4,9 +4,6 @@
 // scene (0.5 mm, 1.5 s) is the verification study tests/study/kgd_verification_study.cpp.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
-
 #include "support/kgd_comparison.hpp"
 #include "support/subprocess.hpp"
 
@@ -29,12 +26,7 @@ TEST(KgdVerification, ReducedSceneMatchesTheToughnessSolutionAfterTheCohesiveTra
   //   by O(l_cz / l) = 6.8 %, plus the T3 opening error next to a crack tip (Sneddon, 20
   //   elements per half-length: 2.4 %, docs/error-vs-runtime.md; here >= 58): 9.2 %.
   // Measured: half-length -1.6..+0.7 %, opening +4.6..+6.5 %.
-  const double tol_length = (c.process_zone_m + h) / c.first_compared_m;
-  const double tol_opening = c.process_zone_m / c.first_compared_m + 0.024;
-  for (std::size_t i = 0; i < c.time_s.size(); ++i) {
-    EXPECT_LT(std::abs(c.length_error[i]), tol_length) << "t = " << c.time_s[i];
-    EXPECT_LT(std::abs(c.opening_error[i]), tol_opening) << "t = " << c.time_s[i];
-  }
+  EXPECT_EQ(c.first_violation(h), "") << "tolerances " << c.length_tolerance(h) << " / " << c.opening_tolerance();
 }
 
 }  // namespace

@@ -4,8 +4,6 @@
 // crack's own volume (PHYSICS §4), after the crack has grown past the notch by 2 l_cz.
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include "support/kgd_comparison.hpp"
 #include "support/subprocess.hpp"
 
@@ -21,12 +19,7 @@ TEST(KgdVerificationStudy, FullSceneMatchesTheToughnessSolutionAfterTheCohesiveT
   // The same argument as tests/integration/kgd_verification_test.cpp, with h = 0.5 mm:
   // half-length (l_cz + h) / l = 7.6 %, opening l_cz / l + 2.4 % = 9.2 % at l ~ 58 mm.
   // Measured: half-length +2..+4 %, opening +1..+2.3 %.
-  const double tol_length = (c.process_zone_m + h) / c.first_compared_m;
-  const double tol_opening = c.process_zone_m / c.first_compared_m + 0.024;
-  for (std::size_t i = 0; i < c.time_s.size(); ++i) {
-    EXPECT_LT(std::abs(c.length_error[i]), tol_length) << "t = " << c.time_s[i];
-    EXPECT_LT(std::abs(c.opening_error[i]), tol_opening) << "t = " << c.time_s[i];
-  }
+  EXPECT_EQ(c.first_violation(h), "") << "tolerances " << c.length_tolerance(h) << " / " << c.opening_tolerance();
 }
 
 }  // namespace

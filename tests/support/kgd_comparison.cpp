@@ -46,6 +46,17 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
   return c;
 }
 
+std::string KgdComparison::first_violation(double element_size_m) const {
+  for (std::size_t i = 0; i < time_s.size(); ++i) {
+    if (std::abs(length_error[i]) < length_tolerance(element_size_m) && std::abs(opening_error[i]) < opening_tolerance())
+      continue;
+    return "t = " + std::to_string(time_s[i]) + " s: half-length error " + std::to_string(length_error[i]) +
+           " (tolerance " + std::to_string(length_tolerance(element_size_m)) + "), opening error " +
+           std::to_string(opening_error[i]) + " (tolerance " + std::to_string(opening_tolerance()) + ")";
+  }
+  return "";
+}
+
 std::string run_to_result(const std::string& scene_text, const std::string& name, double timeout_s) {
   const std::string dir = scratch_dir(name);
   std::ofstream(dir + "/scene.toml") << scene_text;

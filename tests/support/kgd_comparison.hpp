@@ -15,6 +15,16 @@ struct KgdComparison {
   double first_compared_m = 0;      // the smallest l_K(V) compared
   double last_compared_m = 0;       // the largest
   std::vector<double> time_s, length_error, opening_error;  // l / l_K - 1, w0 / w0_K - 1
+
+  // The tolerances argued in tests/integration/kgd_verification_test.cpp, at the smallest crack
+  // compared: half-length (l_cz + h) / l; opening l_cz / l + the T3 opening error next to a
+  // crack tip (2.4 %: the Sneddon rung at 20 elements per half-length, docs/error-vs-runtime.md).
+  static constexpr double kT3OpeningError = 0.024;
+  double length_tolerance(double element_size_m) const { return (process_zone_m + element_size_m) / first_compared_m; }
+  double opening_tolerance() const { return process_zone_m / first_compared_m + kT3OpeningError; }
+
+  // "" when every compared window is within both tolerances; else the first one that is not.
+  std::string first_violation(double element_size_m) const;
 };
 
 // Reads `result_file` (history: time, fluid/fracture_volume_m2, solid/crack_span_m,
