@@ -23,14 +23,14 @@ void ConvergenceMonitor::check(const ParticipantReport& report, const Window& wi
   std::deque<bool>& recent = recent_[report.participant->name()];
   recent.push_back(over);
   if (recent.size() > kPersistenceWindows) recent.pop_front();
-  const auto share = static_cast<double>(std::count(recent.begin(), recent.end(), true)) / kPersistenceWindows;
-  if (share > settings_.max_unconverged_share) {
+  const auto recent_unconverged = std::count(recent.begin(), recent.end(), true);
+  if (static_cast<double>(recent_unconverged) / kPersistenceWindows > settings_.max_unconverged_share) {
     // Found by the stability matrix (case one_cell_across): isolated unconverged windows are
     // growth steps; most of the recent ones unconverged is a run that has stopped converging,
     // whose solid oscillates with growing kinetic energy while the fluid pressure swings sign.
     std::ostringstream msg;
     msg << who << " residual stayed above coupling.residual_tolerance " << settings_.residual_tolerance << " in "
-        << std::count(recent.begin(), recent.end(), true) << " of the last " << kPersistenceWindows << " windows" << at
+        << recent_unconverged << " of the last " << kPersistenceWindows << " windows" << at
         << " (now " << d.residual << "; limit coupling.max_unconverged_share = " << settings_.max_unconverged_share
         << "): the coupled run is not converging. Its coupling may be unstable or a solver under-resolved: refine "
            "fluid.dx_m (cells across the opening), lower run.dt_s, use coupling.scheme = \"serial-explicit-relaxed\" "
