@@ -62,7 +62,7 @@ void Lattice::refresh_geometry() {
     if (solid_fraction[c] < 1.0) active_.push_back(c);
     else wall_[c] = 1;
   }
-  classify_plain();
+  classify_cells();
   neighbours_.assign(active_.size() * Q, kOutside);
   for (std::size_t k = 0; k < active_.size(); ++k) {
     const int c = active_[k];
@@ -135,31 +135,39 @@ void Lattice::set_source(std::vector<int> cells_in, double volume_per_step_lb) {
   source_cells_ = std::move(cells_in);
   for (int c : source_cells_) is_source_.at(c) = 1;
   source_per_cell_ = source_cells_.empty() ? 0.0 : volume_per_step_lb / static_cast<double>(source_cells_.size());
-  classify_plain();
+  classify_cells();
 }
 
-void Lattice::classify_plain() {
-  plain_.assign(cells(), 0);
-  const bool bgk = collision_ == Collision::BGK && row_kernel_;  // the row path is written for BGK only
-  for (int y = 1; bgk && y < ny_ - 1; ++y)
+void Lattice::classify_cells() {
+  kind_.assign(cells(), Kind::Single);
+  const bool rows = collision_ == Collision::BGK && row_kernel_;  // the row kernels are written for BGK only
+  for (int c = 0; c < cells(); ++c)
+    if (!wall_.empty() && wall_[c]) kind_[c] = Kind::Wall;
+  for (int y = 1; rows && y < ny_ - 1; ++y)
     for (int x = 1; x < nx_ - 1; ++x) {
       const int c = index(x, y);
-      if (wall_.empty() || wall_[c] || solid_fraction[c] > 0 || is_source_[c]) continue;
-      bool ok = true;
-      for (int q = 1; q < Q && ok; ++q) ok = !wall_[c - (cx[q] + cy[q] * nx_)];
-      plain_[c] = ok;
+      if (wall_.empty() || wall_[c]) continue;
+      bool plain = solid_fraction[c] <= 0 && !is_source_[c];
+      for (int q = 1; q < Q && plain; ++q) plain = !wall_[c - (cx[q] + cy[q] * nx_)];
+      kind_[c] = plain ? Kind::Plain : Kind::Mixed;
     }
   segments_.clear();
   const int n = static_cast<int>(active_.size());
   for (int k = 0; k < n;) {
-    Segment seg{k, 1, plain_[active_[k]] != 0};
-    if (seg.plain)
-      while (k + seg.length < n && plain_[active_[k + seg.length]] && active_[k + seg.length] == active_[k] + seg.length &&
+    Segment seg{k, 1, kind_[active_[k]]};
+    if (seg.kind != Kind::Single)
+      while (k + seg.length < n && kind_[active_[k + seg.length]] == seg.kind &&
+             active_[k + seg.length] == active_[k] + seg.length &&
              (active_[k] % nx_) + seg.length < nx_)  // runs stay within a row
         ++seg.length;
     segments_.push_back(seg);
     k += seg.length;
   }
+}
+
+void Lattice::update_run(Kind kind, int first, int last, const double* src, double* dst) const {
+  if (kind == Kind::Plain) update_plain_run(first, last, src, dst);
+  else update_mixed_run(first, last, src, dst);
 }
 
 void Lattice::update_plain_run(int first, int last, const double* src, double* dst) const {
@@ -196,6 +204,72 @@ void Lattice::update_plain_run(int first, int last, const double* src, double* d
         const double eu = ex * ux[i] + ey * uy[i];
         const double feq = wq * (p[i] + p0 * (3.0 * eu + 4.5 * eu * eu - usq[i]));
         out[i] = in[i] - omega * (in[i] - feq) + force;
+      }
+    }
+  }
+}
+
+void Lattice::update_mixed_run(int first, int last, const double* src, double* dst) const {
+  // update_cell for cells inside the window under BGK, written out per direction so that the
+  // compiler vectorises it: the gather selects the half-way bounce-back (with the moving-wall
+  // term) where the source cell is a wall, and the collision is the partially saturated one with
+  // B = 0 for fluid cells (exactly the plain BGK update: omega (1 - 0) = omega, 0 Omega_s = 0).
+  constexpr int kBlock = 64;
+  double f[Q][kBlock];
+  double p[kBlock], ux[kBlock], uy[kBlock], usq[kBlock], B[kBlock], wx[kBlock], wy[kBlock], wsq[kBlock], source[kBlock];
+  const double omega = 1.0 / tau_, t = tau_ - 0.5, relax_force = 1 - 0.5 * omega;
+  const char* wall = wall_.data();
+  const double* wall_ux = wall_ux_lb.data();
+  const double* wall_uy = wall_uy_lb.data();
+  for (int b = first; b < last; b += kBlock) {
+    const int n = std::min(kBlock, last - b);
+    for (int q = 0; q < Q; ++q) {
+      const int off = cx[q] + cy[q] * nx_;
+      const double* in = src + q * stride_ + b - off;
+      const double* back = src + opposite[q] * stride_ + b;
+      const char* from_wall = wall + b - off;
+      const double* sux = wall_ux + b - off;
+      const double* suy = wall_uy + b - off;
+      const double ex = cx[q], ey = cy[q], k = 6.0 * w[q] * p0;
+      for (int i = 0; i < n; ++i) f[q][i] = from_wall[i] ? back[i] + k * (ex * sux[i] + ey * suy[i]) : in[i];
+    }
+    for (int i = 0; i < n; ++i) p[i] = ux[i] = uy[i] = 0.0;
+    for (int q = 0; q < Q; ++q) {
+      const double ex = cx[q], ey = cy[q];
+      for (int i = 0; i < n; ++i) {
+        p[i] += f[q][i];
+        ux[i] += ex * f[q][i];
+        uy[i] += ey * f[q][i];
+      }
+    }
+    const double* eps = solid_fraction.data() + b;
+    const char* is_source = is_source_.data() + b;
+    const double per_source = source_per_cell_ * cs2;
+    for (int i = 0; i < n; ++i) {
+      ux[i] = ux[i] / p0 + 0.5 * ax_;
+      uy[i] = uy[i] / p0 + 0.5 * ay_;
+      usq[i] = 1.5 * (ux[i] * ux[i] + uy[i] * uy[i]);
+      B[i] = eps[i] > 0 ? eps[i] * t / ((1.0 - eps[i]) + t) : 0.0;
+      wx[i] = wall_ux[b + i];
+      wy[i] = wall_uy[b + i];
+      wsq[i] = 1.5 * (wx[i] * wx[i] + wy[i] * wy[i]);
+      source[i] = is_source[i] ? per_source : 0.0;
+    }
+    for (int q = 0; q < Q; ++q) {
+      const int o = opposite[q];
+      const double ex = cx[q], ey = cy[q], wq = w[q], wo = w[o], ox = cx[o], oy = cy[o];
+      const double dot_a = ex * ax_ + ey * ay_;
+      double* out = dst + q * stride_ + b;
+      for (int i = 0; i < n; ++i) {
+        const double eu = ex * ux[i] + ey * uy[i];
+        const double feq = wq * (p[i] + p0 * (3.0 * eu + 4.5 * eu * eu - usq[i]));
+        const double ou = ox * ux[i] + oy * uy[i];
+        const double feq_o = wo * (p[i] + p0 * (3.0 * ou + 4.5 * ou * ou - usq[i]));
+        const double ew = ex * wx[i] + ey * wy[i];
+        const double feq_wall = wq * (p[i] + p0 * (3.0 * ew + 4.5 * ew * ew - wsq[i]));
+        const double omega_s = f[o][i] - f[q][i] + feq_wall - feq_o;
+        out[i] = f[q][i] - omega * (1.0 - B[i]) * (f[q][i] - feq) + B[i] * omega_s +
+                 (1.0 - B[i]) * relax_force * wq * dot_a + wq * source[i];
       }
     }
   }
@@ -287,14 +361,15 @@ void Lattice::step_dense() {
       const bool edge_row = y == 0 || y == ny_ - 1;
       for (int x = 0; x < nx_; ++x) {
         const int c = index(x, y);
-        if (plain_[c]) {  // a run of plain cells, row-wise
+        const Kind kind = kind_[c];
+        if (kind == Kind::Plain || kind == Kind::Mixed) {  // a run of one kind, row-wise
           int end = x;
-          while (end < nx_ && plain_[index(end, y)]) ++end;
-          update_plain_run(c, index(end - 1, y) + 1, src, dst);
+          while (end < nx_ && kind_[index(end, y)] == kind) ++end;
+          update_run(kind, c, index(end - 1, y) + 1, src, dst);
           x = end - 1;
           continue;
         }
-        if (wall_[c]) continue;
+        if (kind == Kind::Wall) continue;
         if (edge_row || x == 0 || x == nx_ - 1) {
           for (int q = 0; q < Q; ++q) nb[q] = neighbour(x, y, q);  // edges: periodic or walls
         } else {
@@ -321,7 +396,7 @@ void Lattice::step_active() {
     for (int i = 0; i < n; ++i) {
       const Segment& seg = segments_[i];
       const int c = active_[seg.k];
-      if (seg.plain) update_plain_run(c, c + seg.length, src, dst);
+      if (seg.kind != Kind::Single) update_run(seg.kind, c, c + seg.length, src, dst);
       else update_cell(c, &neighbours_[static_cast<std::size_t>(seg.k) * Q], src, dst);
     }
   }

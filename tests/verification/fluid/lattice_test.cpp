@@ -177,19 +177,24 @@ TEST(LatticeKernels, DenseAndActiveKernelsGiveTheSamePopulations) {
 }
 
 TEST(LatticeKernels, RowKernelEqualsThePerCellRoutineBitForBit) {
-  // A window with a large plain-fluid region (row kernel) around walls, PSM cells and a source.
+  // A window with a large plain-fluid region (plain row kernel) around moving walls, PSM cells
+  // of several fractions and sources in the fluid and inside a PSM row (mixed row kernel), and
+  // static window edges above and below (per-cell routine).
   auto run = [](bool rows) {
     LatticeSettings s{40, 30, 0.7, true, false};
     s.row_kernel = rows;
     Lattice lat(s);
     for (int x = 12; x < 20; ++x) {
       lat.solid_fraction[lat.index(x, 15)] = 1.0;
-      lat.solid_fraction[lat.index(x, 16)] = 0.35;
+      lat.wall_ux_lb[lat.index(x, 15)] = -2e-3;
+      lat.wall_uy_lb[lat.index(x, 15)] = 1e-3;
+      lat.solid_fraction[lat.index(x, 16)] = 0.35 + 0.05 * (x % 3);
       lat.wall_ux_lb[lat.index(x, 16)] = 1e-3;
+      lat.wall_uy_lb[lat.index(x, 16)] = -5e-4 * (x % 2);
     }
     lat.refresh_geometry();
     lat.set_body_acceleration(3e-6, -1e-6);
-    lat.set_source({lat.index(30, 5)}, 2e-3);
+    lat.set_source({lat.index(30, 5), lat.index(14, 16)}, 2e-3);
     lat.initialise(1e-3, 0, 0);
     for (int step = 0; step < 400; ++step) step % 3 ? lat.step_dense() : lat.step_active();
     std::vector<double> out;

@@ -31,8 +31,8 @@ struct LatticeSettings {
   // bounce-back walls exactly for Poiseuille, 1/4 is the most stable near tau -> 1/2.
   Collision collision = Collision::BGK;
   double magic = 0.25;
-  // Update runs of plain fluid cells with the row kernel (vectorised); false sends every cell
-  // through the per-cell routine — the reference the row kernel is tested against.
+  // Update runs of cells row-wise with the vectorised row kernels; false sends every cell
+  // through the per-cell routine — the reference the row kernels are tested against.
   bool row_kernel = true;
 };
 
@@ -103,19 +103,25 @@ class Lattice {
   std::vector<int> active_;
   std::vector<int> neighbours_;  // active_.size() x Q, source cell or wall code
   std::vector<char> wall_;       // solid_fraction >= 1, per cell (for the dense kernel)
-  // Plain cells: fluid (eps = 0), no source, inside the window, no wall neighbour. The dense
-  // kernel updates runs of them row-wise in loops the compiler vectorises, with the same
-  // arithmetic as update_cell (so both kernels stay bit-identical).
-  std::vector<char> plain_;
-  // The active list cut into runs: consecutive plain cells (updated row-wise) or one other cell.
+  // How a non-wall cell is updated. Both row kernels do the same operations, in the same order,
+  // as update_cell (so every path stays bit-identical to it) in loops the compiler vectorises:
+  //   Plain: fluid (eps = 0), no source, no wall neighbour, inside the window: streaming only;
+  //   Mixed: any other cell inside the window under BGK — partially saturated, next to a
+  //          (moving) wall, or a source: gathers with a per-direction bounce-back select;
+  //   Single: window edges (periodic wrap or outside) and TRT, through update_cell.
+  enum class Kind : char { Wall, Plain, Mixed, Single };
+  std::vector<Kind> kind_;
+  // The active list cut into runs of one kind within a row (Single runs have one cell).
   struct Segment {
     int k = 0;       // position in active_
     int length = 1;  // cells
-    bool plain = false;
+    Kind kind = Kind::Single;
   };
   std::vector<Segment> segments_;
-  void classify_plain();
+  void classify_cells();
+  void update_run(Kind kind, int first, int last, const double* src, double* dst) const;
   void update_plain_run(int first, int last, const double* src, double* dst) const;
+  void update_mixed_run(int first, int last, const double* src, double* dst) const;
   std::uint64_t steps_ = 0;
 };
 
