@@ -1,7 +1,8 @@
 // Lattice Boltzmann throughput: million lattice updates per second (MLUPS) of the dense kernel
 // on 256^2, 1024^2, 2048^2 windows and of the active-cell kernel on a thin band (1 % and 10 % of
 // a 1024^2 window wetted), against a plain two-lattice reference kernel (periodic, no walls) in
-// the same run and the memory-bandwidth limit measured here (STREAM-like triad). One thread.
+// the same run, a streaming-only copy with the same access pattern, and the memory-bandwidth
+// limit measured here (STREAM-like triad), on OMP_NUM_THREADS threads.
 //
 // Usage: hydrofrac-bench-lattice [seconds per case]
 #include <algorithm>
@@ -71,6 +72,33 @@ double reference_mlups(int n, double budget_s) {
   return updates / seconds_since(start) / 1e6;
 }
 
+// Streaming only: the dense kernel's memory traffic without its arithmetic — the nine
+// populations of each cell pulled from their neighbours into the second lattice, in the same
+// row blocks of 128 cells (nine read and nine write streams at once). What this reaches is the
+// bandwidth a pull two-lattice kernel can get on this machine with this many streams (on the
+// kernels' threads); the triad (three streams) is the machine's limit.
+double streaming_only_mlups(int n, double budget_s) {
+  const std::size_t stride = static_cast<std::size_t>(n) * n + 8;
+  std::vector<double> f(9 * stride, 1e-3), g(f.size(), 0.0);
+  std::uint64_t updates = 0;
+  const auto start = Clock::now();
+  while (seconds_since(start) < budget_s) {
+#pragma omp parallel for schedule(static)
+    for (int y = 1; y < n - 1; ++y)
+      for (int b = 1; b < n - 1; b += 128) {
+        const int len = std::min(128, n - 1 - b);
+        for (int q = 0; q < 9; ++q) {
+          const double* in = f.data() + q * stride + y * n + b - (d2q9::cx[q] + d2q9::cy[q] * n);
+          double* out = g.data() + q * stride + y * n + b;
+          for (int i = 0; i < len; ++i) out[i] = in[i];
+        }
+      }
+    std::swap(f, g);
+    updates += static_cast<std::uint64_t>(n - 2) * (n - 2);
+  }
+  return updates / seconds_since(start) / 1e6;
+}
+
 double lattice_mlups(Lattice& lat, bool dense, double budget_s) {
   lat.initialise(1e-3, 1e-3, 0);
   std::uint64_t updates = 0;
@@ -97,9 +125,13 @@ int main(int argc, char** argv) {
   for (int n : {256, 1024, 2048}) {
     const double ref = reference_mlups(n, budget);
     std::printf("| plain reference (periodic) | %d^2 | %d | %.1f | %.0f %% |\n", n, n * n, ref, 100 * ref / limit);
+    const double copy = streaming_only_mlups(n, budget);
+    std::printf("| streaming only (no collision) | %d^2 | %d | %.1f | %.0f %% |\n", n, (n - 2) * (n - 2), copy,
+                100 * copy / limit);
     Lattice lat({n, n, 0.8, true, true});
     const double m = lattice_mlups(lat, true, budget);
-    std::printf("| hydrofrac dense | %d^2 | %d | %.1f | %.0f %% |\n", n, n * n, m, 100 * m / limit);
+    std::printf("| hydrofrac dense | %d^2 | %d | %.1f | %.0f %% (%.0f %% of streaming only) |\n", n, n * n, m,
+                100 * m / limit, 100 * m / copy);
     std::fflush(stdout);
   }
   for (double share : {0.01, 0.10}) {

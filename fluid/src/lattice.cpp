@@ -171,41 +171,56 @@ void Lattice::update_run(Kind kind, int first, int last, const double* src, doub
 }
 
 void Lattice::update_plain_run(int first, int last, const double* src, double* dst) const {
-  // Same operations, in the same order, as update_cell for a fluid cell with fluid neighbours:
-  // p = sum f, j = sum c f, u = j / p0 + a / 2, post = f - omega (f - feq) + (1 - omega/2) w c.a.
-  // In blocks of kBlock cells, so that the second pass over the nine inputs finds them in L1,
-  // and with 1.5 |u|^2 formed once per cell instead of once per direction.
-  constexpr int kBlock = 128;
-  double p[kBlock], ux[kBlock], uy[kBlock], usq[kBlock];
+  // update_cell for a fluid cell with fluid neighbours, in one pass over the run with the nine
+  // directions written out (d2q9.hpp's numbering): p = sum f, j = sum c f, u = j / p0 + a / 2,
+  // post = f - omega (f - feq) + (1 - omega/2) w c.a. The same operations in the same order,
+  // except the products with a zero velocity component, which add exactly nothing (the values
+  // are equal to update_cell's; tested), and 1.5 |u|^2 formed once per cell.
   const double omega = 1.0 / tau_;
-  for (int b = first; b < last; b += kBlock) {
-    const int n = std::min(kBlock, last - b);
-    for (int i = 0; i < n; ++i) p[i] = ux[i] = uy[i] = 0.0;
-    for (int q = 0; q < Q; ++q) {
-      const double* in = src + q * stride_ + b - (cx[q] + cy[q] * nx_);
-      const double ex = cx[q], ey = cy[q];
-      for (int i = 0; i < n; ++i) {
-        p[i] += in[i];
-        ux[i] += ex * in[i];
-        uy[i] += ey * in[i];
-      }
-    }
-    for (int i = 0; i < n; ++i) {
-      ux[i] = ux[i] / p0 + 0.5 * ax_;
-      uy[i] = uy[i] / p0 + 0.5 * ay_;
-      usq[i] = 1.5 * (ux[i] * ux[i] + uy[i] * uy[i]);
-    }
-    for (int q = 0; q < Q; ++q) {
-      const double* in = src + q * stride_ + b - (cx[q] + cy[q] * nx_);
-      double* out = dst + q * stride_ + b;
-      const double ex = cx[q], ey = cy[q], wq = w[q];
-      const double force = (1 - 0.5 * omega) * wq * (ex * ax_ + ey * ay_);
-      for (int i = 0; i < n; ++i) {
-        const double eu = ex * ux[i] + ey * uy[i];
-        const double feq = wq * (p[i] + p0 * (3.0 * eu + 4.5 * eu * eu - usq[i]));
-        out[i] = in[i] - omega * (in[i] - feq) + force;
-      }
-    }
+  const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_), row = nx_;
+  const double* __restrict f0 = src + first;
+  const double* __restrict f1 = src + 1 * s + first - 1;
+  const double* __restrict f2 = src + 2 * s + first - row;
+  const double* __restrict f3 = src + 3 * s + first + 1;
+  const double* __restrict f4 = src + 4 * s + first + row;
+  const double* __restrict f5 = src + 5 * s + first - 1 - row;
+  const double* __restrict f6 = src + 6 * s + first + 1 - row;
+  const double* __restrict f7 = src + 7 * s + first + 1 + row;
+  const double* __restrict f8 = src + 8 * s + first - 1 + row;
+  double* __restrict g0 = dst + first;
+  double* __restrict g1 = dst + 1 * s + first;
+  double* __restrict g2 = dst + 2 * s + first;
+  double* __restrict g3 = dst + 3 * s + first;
+  double* __restrict g4 = dst + 4 * s + first;
+  double* __restrict g5 = dst + 5 * s + first;
+  double* __restrict g6 = dst + 6 * s + first;
+  double* __restrict g7 = dst + 7 * s + first;
+  double* __restrict g8 = dst + 8 * s + first;
+  double force[Q];
+  for (int q = 0; q < Q; ++q) force[q] = (1 - 0.5 * omega) * w[q] * (cx[q] * ax_ + cy[q] * ay_);
+  const double ax = ax_, ay = ay_, w0 = w[0], w1 = w[1], w5 = w[5];
+  const int n = last - first;
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const double a0 = f0[i], a1 = f1[i], a2 = f2[i], a3 = f3[i], a4 = f4[i], a5 = f5[i], a6 = f6[i], a7 = f7[i],
+                 a8 = f8[i];
+    const double p = a0 + a1 + a2 + a3 + a4 + a5 + a6 + a7 + a8;
+    const double ux = (a1 - a3 + a5 - a6 - a7 + a8) / p0 + 0.5 * ax;
+    const double uy = (a2 - a4 + a5 + a6 - a7 - a8) / p0 + 0.5 * ay;
+    const double usq = 1.5 * (ux * ux + uy * uy);
+    auto post = [&](double f, double eu, double wq, double fq) {
+      const double feq = wq * (p + p0 * (3.0 * eu + 4.5 * eu * eu - usq));
+      return f - omega * (f - feq) + fq;
+    };
+    g0[i] = post(a0, 0.0, w0, force[0]);
+    g1[i] = post(a1, ux, w1, force[1]);
+    g2[i] = post(a2, uy, w1, force[2]);
+    g3[i] = post(a3, -ux, w1, force[3]);
+    g4[i] = post(a4, -uy, w1, force[4]);
+    g5[i] = post(a5, ux + uy, w5, force[5]);
+    g6[i] = post(a6, -ux + uy, w5, force[6]);
+    g7[i] = post(a7, -ux - uy, w5, force[7]);
+    g8[i] = post(a8, ux - uy, w5, force[8]);
   }
 }
 
@@ -233,14 +248,10 @@ void Lattice::update_mixed_run(int first, int last, const double* src, double* d
       const double ex = cx[q], ey = cy[q], k = 6.0 * w[q] * p0;
       for (int i = 0; i < n; ++i) f[q][i] = from_wall[i] ? back[i] + k * (ex * sux[i] + ey * suy[i]) : in[i];
     }
-    for (int i = 0; i < n; ++i) p[i] = ux[i] = uy[i] = 0.0;
-    for (int q = 0; q < Q; ++q) {
-      const double ex = cx[q], ey = cy[q];
-      for (int i = 0; i < n; ++i) {
-        p[i] += f[q][i];
-        ux[i] += ex * f[q][i];
-        uy[i] += ey * f[q][i];
-      }
+    for (int i = 0; i < n; ++i) {  // the moments as in update_plain_run
+      p[i] = f[0][i] + f[1][i] + f[2][i] + f[3][i] + f[4][i] + f[5][i] + f[6][i] + f[7][i] + f[8][i];
+      ux[i] = f[1][i] - f[3][i] + f[5][i] - f[6][i] - f[7][i] + f[8][i];
+      uy[i] = f[2][i] - f[4][i] + f[5][i] + f[6][i] - f[7][i] - f[8][i];
     }
     const double* eps = solid_fraction.data() + b;
     const char* is_source = is_source_.data() + b;
