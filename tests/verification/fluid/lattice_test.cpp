@@ -8,7 +8,9 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <random>
 
 namespace hydrofrac::fluid {
@@ -204,7 +206,9 @@ TEST(LatticeKernels, RowKernelEqualsThePerCellRoutineBitForBit) {
   };
   const auto rows = run(true), cells = run(false);
   ASSERT_EQ(rows.size(), cells.size());
-  for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(rows[i], cells[i]) << i;
+  // The row kernels leave out products with a zero velocity component, which add exactly
+  // nothing: the populations (none of them zero here) are equal to the last bit.
+  for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(std::bit_cast<std::uint64_t>(rows[i]), std::bit_cast<std::uint64_t>(cells[i])) << i;
 }
 
 TEST(LatticeKernels, ResultsDoNotDependOnTheThreadCount) {
