@@ -170,6 +170,10 @@ void Lattice::update_run(Kind kind, int first, int last, const double* src, doub
   else update_mixed_run(first, last, src, dst);
 }
 
+// The row kernels write the directions out in d2q9.hpp's numbering: it must not change under them.
+static_assert(cx == std::array<int, Q>{0, 1, 0, -1, 0, 1, -1, -1, 1} && cy == std::array<int, Q>{0, 0, 1, 0, -1, 1, 1, -1, -1},
+              "update_plain_run and update_mixed_run assume the D2Q9 numbering of d2q9.hpp");
+
 void Lattice::update_plain_run(int first, int last, const double* src, double* dst) const {
   // update_cell for a fluid cell with fluid neighbours, in one pass over the run with the nine
   // directions written out (d2q9.hpp's numbering): p = sum f, j = sum c f, u = j / p0 + a / 2,
