@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,6 +37,9 @@ Lattice::Lattice(const LatticeSettings& s)
   wall_ux_lb.assign(cells(), 0.0);
   wall_uy_lb.assign(cells(), 0.0);
   is_source_.assign(cells(), 0);
+  pending_.assign(cells(), 0);
+  wall_.assign(cells(), 1);  // no fluid yet: the first refresh finds every cell fresh, and fills none
+  kind_.assign(cells(), Kind::Wall);
   refresh_geometry();
 }
 
@@ -53,22 +58,47 @@ int Lattice::neighbour(int x, int y, int q) const {
 }
 
 void Lattice::refresh_geometry() {
-  std::vector<char> was_active(cells(), 0);
-  for (int c : active_) was_active[c] = 1;
+  std::vector<int> all(cells());
+  std::iota(all.begin(), all.end(), 0);
+  update_geometry(all, true);
+}
+
+void Lattice::refresh_geometry(const std::vector<int>& changed) {
+  for (std::size_t k = 0; k < changed.size(); ++k)
+    if (changed[k] < 0 || changed[k] >= cells() || (k > 0 && changed[k] <= changed[k - 1]))
+      throw std::invalid_argument("lattice: the changed cells must be ascending, unique cell indices; got " +
+                                  std::to_string(changed[k]) + " at position " + std::to_string(k));
+  update_geometry(changed, true);
+}
+
+void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
+  // Everything here costs O(changed + active cells), never O(window): it runs every window.
   const bool first = steps_ == 0 && active_.empty();
-  active_.clear();
-  wall_.assign(cells(), 0);
-  for (int c = 0; c < cells(); ++c) {
-    if (solid_fraction[c] < 1.0) active_.push_back(c);
-    else wall_[c] = 1;
+  double moved = 0;  // mass (pressure units) handed to the old fluid cells
+  std::vector<int> fresh, gone;
+  for (int c : changed) {
+    const bool was = !wall_[c], now = solid_fraction[c] < 1.0;
+    if (now && !was) fresh.push_back(c);
+    else if (was && !now) gone.push_back(c), moved += p0 + pressure(c);
+    wall_[c] = !now;
   }
-  classify_cells();
-  neighbours_.assign(active_.size() * Q, kOutside);
-  for (std::size_t k = 0; k < active_.size(); ++k) {
-    const int c = active_[k];
-    for (int q = 0; q < Q; ++q) neighbours_[k * Q + q] = neighbour(c % nx_, c / nx_, q);
+  if (!fresh.empty() || !gone.empty()) {
+    std::vector<int> kept;
+    kept.reserve(active_.size());
+    std::set_difference(active_.begin(), active_.end(), gone.begin(), gone.end(), std::back_inserter(kept));
+    active_.clear();
+    std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), std::back_inserter(active_));
+    neighbours_.assign(active_.size() * Q, kOutside);
+    for (std::size_t k = 0; k < active_.size(); ++k) {
+      const int c = active_[k];
+      for (int q = 0; q < Q; ++q) neighbours_[k * Q + q] = neighbour(c % nx_, c / nx_, q);
+    }
   }
-  if (first) return;
+  std::vector<int> walls_changed;
+  walls_changed.reserve(fresh.size() + gone.size());
+  std::merge(fresh.begin(), fresh.end(), gone.begin(), gone.end(), std::back_inserter(walls_changed));
+  classify(changed, walls_changed);
+  if (first || !hand_over) return;
   // Cells that change state keep the total mass (DESIGN §6 mass balance). In pressure units a
   // cell holds p0 + p (rho0 + delta rho, times cs^2). A cell that turns from wall to fluid
   // starts at equilibrium with the mean pressure of its fluid neighbours and its wall velocity,
@@ -76,17 +106,11 @@ void Lattice::refresh_geometry() {
   // gives its mass back. Both are spread evenly over the fluid cells (the pressure evens out
   // at the speed of sound anyway): filling new fracture volume lowers the pressure by K dV/V.
   // With no old fluid at all (the first fill) nothing is taken: that fluid is the start state.
-  std::vector<char> now_active(cells(), 0);
-  for (int c : active_) now_active[c] = 1;
-  double moved = 0;  // mass (pressure units) handed to the old fluid cells
+  for (int c : fresh) pending_[c] = 1;
   int old_fluid = 0;
   double old_sum = 0;
-  std::vector<int> fresh;
-  for (int c = 0; c < cells(); ++c) {
-    if (was_active[c] && now_active[c]) ++old_fluid, old_sum += pressure(c);
-    if (now_active[c] && !was_active[c]) fresh.push_back(c);
-    else if (!now_active[c] && was_active[c]) moved += p0 + pressure(c);
-  }
+  for (int c : active_)
+    if (!pending_[c]) ++old_fluid, old_sum += pressure(c);
   auto fill = [&](int c, double p) {
     for (int q = 0; q < Q; ++q)
       for (auto& f : f_) f[q * stride_ + c] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
@@ -95,7 +119,6 @@ void Lattice::refresh_geometry() {
   // New cells are filled in waves outwards from the old fluid, each with the mean pressure of
   // its already-filled neighbours: a whole new interface element floods at the pressure next to
   // it, not at zero (a zero-pressure pocket at a new crack tip sucks the fluid in at Mach ~0.5).
-  std::vector<char> filled(was_active.begin(), was_active.end());
   while (!fresh.empty()) {
     std::vector<std::pair<int, double>> wave;
     std::vector<int> later;
@@ -104,18 +127,18 @@ void Lattice::refresh_geometry() {
       int n = 0;
       for (int q = 1; q < Q; ++q) {
         const int s = neighbour(c % nx_, c / nx_, q);
-        if (s >= 0 && filled[s]) sum += pressure(s), ++n;
+        if (s >= 0 && !pending_[s]) sum += pressure(s), ++n;
       }
       if (n) wave.emplace_back(c, sum / n);
       else later.push_back(c);
     }
     if (wave.empty()) break;
-    for (const auto& [c, p] : wave) fill(c, p), filled[c] = 1;
+    for (const auto& [c, p] : wave) fill(c, p), pending_[c] = 0;
     fresh = std::move(later);
   }
   // Cells no wave reaches (a region with no old fluid next to it): the old fluid's mean, or,
   // when there is no old fluid at all, the pressure the cell was initialised with.
-  for (int c : fresh) fill(c, old_fluid ? old_sum / old_fluid : pressure(c));
+  for (int c : fresh) fill(c, old_fluid ? old_sum / old_fluid : pressure(c)), pending_[c] = 0;
   // The mass moved is spread over all fluid cells, the new ones too, so that the pressure stays
   // even: spread over the old cells only, a large flood would leave them far below the new
   // cells and the fluid would rush back at Mach ~0.3 (seen when a closed notch first opens).
@@ -131,26 +154,35 @@ void Lattice::set_source(std::vector<int> cells_in, double volume_per_step_lb) {
     source_per_cell_ = source_cells_.empty() ? 0.0 : volume_per_step_lb / static_cast<double>(source_cells_.size());
     return;
   }
-  std::fill(is_source_.begin(), is_source_.end(), 0);
+  for (int c : cells_in)
+    if (c < 0 || c >= cells()) throw std::out_of_range("lattice: source cell " + std::to_string(c) + " outside the window");
+  std::vector<int> touched = source_cells_;
+  for (int c : source_cells_) is_source_[c] = 0;
   source_cells_ = std::move(cells_in);
-  for (int c : source_cells_) is_source_.at(c) = 1;
+  for (int c : source_cells_) is_source_[c] = 1;
   source_per_cell_ = source_cells_.empty() ? 0.0 : volume_per_step_lb / static_cast<double>(source_cells_.size());
-  classify_cells();
+  touched.insert(touched.end(), source_cells_.begin(), source_cells_.end());
+  classify(touched, {});
 }
 
-void Lattice::classify_cells() {
-  kind_.assign(cells(), Kind::Single);
-  const bool rows = collision_ == Collision::BGK && row_kernel_;  // the row kernels are written for BGK only
-  for (int c = 0; c < cells(); ++c)
-    if (!wall_.empty() && wall_[c]) kind_[c] = Kind::Wall;
-  for (int y = 1; rows && y < ny_ - 1; ++y)
-    for (int x = 1; x < nx_ - 1; ++x) {
-      const int c = index(x, y);
-      if (wall_.empty() || wall_[c]) continue;
-      bool plain = solid_fraction[c] <= 0 && !is_source_[c];
-      for (int q = 1; q < Q && plain; ++q) plain = !wall_[c - (cx[q] + cy[q] * nx_)];
-      kind_[c] = plain ? Kind::Plain : Kind::Mixed;
-    }
+Lattice::Kind Lattice::kind_of(int c) const {
+  if (wall_[c]) return Kind::Wall;
+  const int x = c % nx_, y = c / nx_;
+  if (!row_kernel_ || x == 0 || y == 0 || x == nx_ - 1 || y == ny_ - 1) return Kind::Single;
+  bool plain = solid_fraction[c] <= 0 && !is_source_[c];
+  for (int q = 1; q < Q && plain; ++q) plain = !wall_[c - (cx[q] + cy[q] * nx_)];
+  return plain ? Kind::Plain : Kind::Mixed;
+}
+
+void Lattice::classify(const std::vector<int>& changed, const std::vector<int>& walls_changed) {
+  // A cell's kind depends on itself and on its neighbours' walls.
+  for (int c : changed) kind_[c] = kind_of(c);
+  for (int c : walls_changed) {
+    const int x = c % nx_, y = c / nx_;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx)
+        if (x + dx >= 0 && x + dx < nx_ && y + dy >= 0 && y + dy < ny_) kind_[c + dx + dy * nx_] = kind_of(c + dx + dy * nx_);
+  }
   segments_.clear();
   const int n = static_cast<int>(active_.size());
   for (int k = 0; k < n;) {
@@ -175,12 +207,19 @@ static_assert(cx == std::array<int, Q>{0, 1, 0, -1, 0, 1, -1, -1, 1} && cy == st
               "update_plain_run and update_mixed_run assume the D2Q9 numbering of d2q9.hpp");
 
 void Lattice::update_plain_run(int first, int last, const double* src, double* dst) const {
+  if (collision_ == Collision::TRT) update_plain_run<true>(first, last, src, dst);
+  else update_plain_run<false>(first, last, src, dst);
+}
+
+template <bool kTrt>
+void Lattice::update_plain_run(int first, int last, const double* src, double* dst) const {
   // update_cell for a fluid cell with fluid neighbours, in one pass over the run with the nine
   // directions written out (d2q9.hpp's numbering): p = sum f, j = sum c f, u = j / p0 + a / 2,
-  // post = f - omega (f - feq) + (1 - omega/2) w c.a. The same operations in the same order,
-  // except the products with a zero velocity component, which add exactly nothing (the values
-  // are equal to update_cell's; tested), and 1.5 |u|^2 formed once per cell.
-  const double omega = 1.0 / tau_;
+  // then BGK, post = f - omega (f - feq) + (1 - omega/2) w c.a, or TRT. The same operations in
+  // the same order, except the products with a zero velocity component and the zero source,
+  // which add exactly nothing (the populations are equal to update_cell's to the last bit;
+  // tested), and 1.5 |u|^2 formed once per cell.
+  const double omega = 1.0 / tau_, omega_minus = omega_minus_;
   const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_), row = nx_;
   const double* __restrict f0 = src + first;
   const double* __restrict f1 = src + 1 * s + first - 1;
@@ -200,8 +239,9 @@ void Lattice::update_plain_run(int first, int last, const double* src, double* d
   double* __restrict g6 = dst + 6 * s + first;
   double* __restrict g7 = dst + 7 * s + first;
   double* __restrict g8 = dst + 8 * s + first;
-  double force[Q];
-  for (int q = 0; q < Q; ++q) force[q] = (1 - 0.5 * omega) * w[q] * (cx[q] * ax_ + cy[q] * ay_);
+  double force[Q];  // the body force, relaxed as the antisymmetric part is (omega for BGK)
+  for (int q = 0; q < Q; ++q)
+    force[q] = (1 - 0.5 * (kTrt ? omega_minus : omega)) * w[q] * (cx[q] * ax_ + cy[q] * ay_);
   const double ax = ax_, ay = ay_, w0 = w[0], w1 = w[1], w5 = w[5];
   const int n = last - first;
 #pragma omp simd
@@ -212,31 +252,43 @@ void Lattice::update_plain_run(int first, int last, const double* src, double* d
     const double ux = (a1 - a3 + a5 - a6 - a7 + a8) / p0 + 0.5 * ax;
     const double uy = (a2 - a4 + a5 + a6 - a7 - a8) / p0 + 0.5 * ay;
     const double usq = 1.5 * (ux * ux + uy * uy);
-    auto post = [&](double f, double eu, double wq, double fq) {
-      const double feq = wq * (p + p0 * (3.0 * eu + 4.5 * eu * eu - usq));
-      return f - omega * (f - feq) + fq;
+    auto feq = [&](double eu, double wq) { return wq * (p + p0 * (3.0 * eu + 4.5 * eu * eu - usq)); };
+    const double e0 = feq(0.0, w0), e1 = feq(ux, w1), e2 = feq(uy, w1), e3 = feq(-ux, w1), e4 = feq(-uy, w1),
+                 e5 = feq(ux + uy, w5), e6 = feq(-ux + uy, w5), e7 = feq(-ux - uy, w5), e8 = feq(ux - uy, w5);
+    // Direction q with population f and equilibrium e; its opposite has fo, eo (TRT only).
+    auto post = [&](double f, double e, double fo, double eo, double fq) {
+      if constexpr (kTrt) {
+        const double sym = 0.5 * (f + fo) - 0.5 * (e + eo);
+        const double anti = 0.5 * (f - fo) - 0.5 * (e - eo);
+        return f - omega * sym - omega_minus * anti + fq;
+      } else {
+        return f - omega * (f - e) + fq;
+      }
     };
-    g0[i] = post(a0, 0.0, w0, force[0]);
-    g1[i] = post(a1, ux, w1, force[1]);
-    g2[i] = post(a2, uy, w1, force[2]);
-    g3[i] = post(a3, -ux, w1, force[3]);
-    g4[i] = post(a4, -uy, w1, force[4]);
-    g5[i] = post(a5, ux + uy, w5, force[5]);
-    g6[i] = post(a6, -ux + uy, w5, force[6]);
-    g7[i] = post(a7, -ux - uy, w5, force[7]);
-    g8[i] = post(a8, ux - uy, w5, force[8]);
+    g0[i] = post(a0, e0, a0, e0, force[0]);
+    g1[i] = post(a1, e1, a3, e3, force[1]);
+    g2[i] = post(a2, e2, a4, e4, force[2]);
+    g3[i] = post(a3, e3, a1, e1, force[3]);
+    g4[i] = post(a4, e4, a2, e2, force[4]);
+    g5[i] = post(a5, e5, a7, e7, force[5]);
+    g6[i] = post(a6, e6, a8, e8, force[6]);
+    g7[i] = post(a7, e7, a5, e5, force[7]);
+    g8[i] = post(a8, e8, a6, e6, force[8]);
   }
 }
 
 void Lattice::update_mixed_run(int first, int last, const double* src, double* dst) const {
-  // update_cell for cells inside the window under BGK, written out per direction so that the
+  // update_cell for cells inside the window, written out per direction so that the
   // compiler vectorises it: the gather selects the half-way bounce-back (with the moving-wall
   // term) where the source cell is a wall, and the collision is the partially saturated one with
-  // B = 0 for fluid cells (exactly the plain BGK update: omega (1 - 0) = omega, 0 Omega_s = 0).
+  // B = 0 for fluid cells (exactly the plain BGK update: omega (1 - 0) = omega, 0 Omega_s = 0;
+  // under TRT the fluid cells take the TRT update instead).
   constexpr int kBlock = 64;
   double f[Q][kBlock];
   double p[kBlock], ux[kBlock], uy[kBlock], usq[kBlock], B[kBlock], wx[kBlock], wy[kBlock], wsq[kBlock], source[kBlock];
   const double omega = 1.0 / tau_, t = tau_ - 0.5, relax_force = 1 - 0.5 * omega;
+  const bool trt = collision_ == Collision::TRT;
+  const double relax_force_minus = 1 - 0.5 * omega_minus_;
   const char* wall = wall_.data();
   const double* wall_ux = wall_ux_lb.data();
   const double* wall_uy = wall_uy_lb.data();
@@ -283,8 +335,16 @@ void Lattice::update_mixed_run(int first, int last, const double* src, double* d
         const double ew = ex * wx[i] + ey * wy[i];
         const double feq_wall = wq * (p[i] + p0 * (3.0 * ew + 4.5 * ew * ew - wsq[i]));
         const double omega_s = f[o][i] - f[q][i] + feq_wall - feq_o;
-        out[i] = f[q][i] - omega * (1.0 - B[i]) * (f[q][i] - feq) + B[i] * omega_s +
-                 (1.0 - B[i]) * relax_force * wq * dot_a + wq * source[i];
+        const double psm = f[q][i] - omega * (1.0 - B[i]) * (f[q][i] - feq) + B[i] * omega_s +
+                           (1.0 - B[i]) * relax_force * wq * dot_a + wq * source[i];
+        if (trt) {  // TRT for fluid cells; partially saturated ones relax as under BGK (update_cell)
+          const double sym = 0.5 * (f[q][i] + f[o][i]) - 0.5 * (feq + feq_o);
+          const double anti = 0.5 * (f[q][i] - f[o][i]) - 0.5 * (feq - feq_o);
+          const double fluid = f[q][i] - omega * sym - omega_minus_ * anti + relax_force_minus * wq * dot_a + wq * source[i];
+          out[i] = eps[i] > 0 ? psm : fluid;
+        } else {
+          out[i] = psm;
+        }
       }
     }
   }
@@ -452,8 +512,9 @@ void Lattice::load(const State& s) {
   solid_fraction = s.solid_fraction;
   wall_ux_lb = s.wall_ux;
   wall_uy_lb = s.wall_uy;
-  active_.clear();
-  refresh_geometry();  // rebuilt from scratch: no fill or hand-over
+  std::vector<int> all(cells());
+  std::iota(all.begin(), all.end(), 0);
+  update_geometry(all, false);  // the populations come with the state: no fill or hand-over
   f_[cur_] = s.populations;
   f_[1 - cur_] = s.populations;
   steps_ = s.steps;

@@ -14,52 +14,66 @@ using protocol::Point;
 
 namespace {
 
-// Keeps the part of `in` on the side where keep(p) >= 0 of a line; `cut` gives the crossing.
+// Keeps the part of in[0, n) on the side where keep(p) >= 0 of a line, written to out (room for
+// n + 1 points); `cut` gives the crossing. Returns the number of points kept.
 template <class Keep, class Cut>
-std::vector<Point> clip(const std::vector<Point>& in, Keep keep, Cut cut) {
-  std::vector<Point> out;
-  const std::size_t n = in.size();
-  for (std::size_t k = 0; k < n; ++k) {
+int clip(const Point* in, int n, Point* out, Keep keep, Cut cut) {
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
     const Point& p = in[k];
     const Point& q = in[(k + 1) % n];
     const double kp = keep(p), kq = keep(q);
-    if (kp >= 0) out.push_back(p);
-    if ((kp >= 0) != (kq >= 0)) out.push_back(cut(p, q, kp / (kp - kq)));
+    if (kp >= 0) out[m++] = p;
+    if ((kp >= 0) != (kq >= 0)) out[m++] = cut(p, q, kp / (kp - kq));
   }
-  return out;
+  return m;
 }
 
-double shoelace(const std::vector<Point>& poly) {
+double shoelace(const Point* poly, int n) {
   double a = 0;
-  for (std::size_t k = 0; k < poly.size(); ++k) {
+  for (int k = 0; k < n; ++k) {
     const Point& p = poly[k];
-    const Point& q = poly[(k + 1) % poly.size()];
+    const Point& q = poly[(k + 1) % n];
     a += p.x * q.y - q.x * p.y;
   }
   return 0.5 * a;
 }
 
+double shoelace(const std::vector<Point>& poly) { return shoelace(poly.data(), static_cast<int>(poly.size())); }
+
 }  // namespace
 
 double clipped_area(const std::vector<Point>& polygon, double x0, double y0, double x1, double y1) {
   auto lerp = [](const Point& p, const Point& q, double t) { return Point{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}; };
-  std::vector<Point> poly = polygon;
-  poly = clip(poly, [&](const Point& p) { return p.x - x0; }, lerp);
-  poly = clip(poly, [&](const Point& p) { return x1 - p.x; }, lerp);
-  poly = clip(poly, [&](const Point& p) { return p.y - y0; }, lerp);
-  poly = clip(poly, [&](const Point& p) { return y1 - p.y; }, lerp);
-  return poly.size() < 3 ? 0.0 : std::abs(shoelace(poly));
+  // Each clip adds at most one point. Quadrilaterals (every call of the rasteriser) stay on the
+  // stack: this runs for every covered cell of every window.
+  const int n = static_cast<int>(polygon.size()), room = n + 4;
+  Point small[2][16];
+  std::vector<Point> large;
+  Point* a = small[0];
+  Point* b = small[1];
+  if (room > 16) {
+    large.resize(2 * static_cast<std::size_t>(room));
+    a = large.data();
+    b = a + room;
+  }
+  int m = clip(polygon.data(), n, a, [&](const Point& p) { return p.x - x0; }, lerp);
+  m = clip(a, m, b, [&](const Point& p) { return x1 - p.x; }, lerp);
+  m = clip(b, m, a, [&](const Point& p) { return p.y - y0; }, lerp);
+  m = clip(a, m, b, [&](const Point& p) { return y1 - p.y; }, lerp);
+  return m < 3 ? 0.0 : std::abs(shoelace(b, m));
 }
 
 Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, const LatticeUnits& units) {
   const auto index = protocol::index_nodes(walls);
   const double dx = units.dx_m, cell_area = dx * dx;
-  const int cells = window.nx * window.ny;
   Rasterized r;
-  r.solid_fraction.assign(cells, 1.0);
-  r.wall_ux_lb.assign(cells, 0.0);
-  r.wall_uy_lb.assign(cells, 0.0);
-  std::vector<double> fluid(cells, 0.0), nearest(cells, INFINITY);
+  // What each covered cell gets from each element covering it, reduced per cell at the end.
+  struct Cover {
+    int cell;
+    double area_m2, distance2, ux_lb, uy_lb;  // the nearest wall point of this element's faces
+  };
+  std::vector<Cover> covers;
 
   std::map<std::uint32_t, ElementRegion> by_element;
   for (int s = 0; s < static_cast<int>(walls.segments.size()); ++s) {
@@ -95,35 +109,50 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
         const double a = e.area_m2 > 0 ? clipped_area(quad, x0, y0, x0 + dx, y0 + dx) : 0.0;
         if (a <= 0) continue;
         const int c = j * window.nx + i;
-        fluid[c] += a;
         e.overlaps.push_back({c, a});
         // Wall velocity of the nearest point on either face, linear along the segment.
         const Point centre{x0 + 0.5 * dx, y0 + 0.5 * dx};
+        Cover cover{c, a, INFINITY, 0.0, 0.0};
         for (int side = 0; side < 2; ++side) {
           const protocol::WallNode &a_n = *n[2 * side], &b_n = *n[2 * side + 1];
           const double ex = b_n.x - a_n.x, ey = b_n.y - a_n.y, len2 = ex * ex + ey * ey;
           const double t = len2 > 0 ? std::clamp(((centre.x - a_n.x) * ex + (centre.y - a_n.y) * ey) / len2, 0.0, 1.0) : 0.0;
           const double px = a_n.x + t * ex - centre.x, py = a_n.y + t * ey - centre.y, d2 = px * px + py * py;
-          if (d2 < nearest[c]) {
-            nearest[c] = d2;
-            r.wall_ux_lb[c] = units.velocity_to_lb((1 - t) * a_n.vx + t * b_n.vx);
-            r.wall_uy_lb[c] = units.velocity_to_lb((1 - t) * a_n.vy + t * b_n.vy);
+          if (d2 < cover.distance2) {
+            cover.distance2 = d2;
+            cover.ux_lb = units.velocity_to_lb((1 - t) * a_n.vx + t * b_n.vx);
+            cover.uy_lb = units.velocity_to_lb((1 - t) * a_n.vy + t * b_n.vy);
           }
         }
+        covers.push_back(cover);
       }
     }
     r.fluid_area_m2 += e.area_m2;
     r.elements.push_back(std::move(e));
   }
+  // Per cell, in element order (as the covers were made): the areas add up, and the nearest
+  // wall point of all elements gives the velocity (the first of equally near ones).
+  std::stable_sort(covers.begin(), covers.end(), [](const Cover& a, const Cover& b) { return a.cell < b.cell; });
   // Slivers of round-off (a wall on a cell boundary up to the last bit) are no partial cells.
   constexpr double kSliver = 1e-9;
-  for (int c = 0; c < cells; ++c) {
-    const double share = fluid[c] / cell_area;
-    r.solid_fraction[c] = share < kSliver ? 1.0 : (share > 1 - kSliver ? 0.0 : 1.0 - share);
+  for (std::size_t k = 0; k < covers.size();) {
+    double fluid = 0, nearest = INFINITY;
+    CellGeometry g{covers[k].cell, 1.0, 0.0, 0.0};
+    for (; k < covers.size() && covers[k].cell == g.cell; ++k) {
+      fluid += covers[k].area_m2;
+      if (covers[k].distance2 < nearest) {
+        nearest = covers[k].distance2;
+        g.wall_ux_lb = covers[k].ux_lb;
+        g.wall_uy_lb = covers[k].uy_lb;
+      }
+    }
+    const double share = fluid / cell_area;
     // A full wall cell keeps no wall velocity: its bounce-back would then pump mass in or out
     // for a wall moving normal to itself, on top of the hand-over when cells change state.
     // Moving walls act through their partially saturated cells.
-    if (r.solid_fraction[c] >= 1.0) r.wall_ux_lb[c] = r.wall_uy_lb[c] = 0.0;
+    if (share < kSliver) continue;
+    g.solid_fraction = share > 1 - kSliver ? 0.0 : 1.0 - share;
+    r.cells.push_back(g);
   }
   return r;
 }

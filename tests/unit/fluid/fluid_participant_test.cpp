@@ -126,10 +126,10 @@ TEST(FluidParticipant, WallsAtFractionalPositionsRasteriseToTheExactArea) {
   u.dx_m = 2e-5;
   const Rasterized r = rasterize(slot.at(0), {-1.2e-3, -0.2e-3, 120, 20}, u);
   double fluid = 0;
-  for (double eps : r.solid_fraction) fluid += (1 - eps) * u.dx_m * u.dx_m;
+  for (const CellGeometry& g : r.cells) fluid += (1 - g.solid_fraction) * u.dx_m * u.dx_m;
   EXPECT_NEAR(fluid, 2e-3 * 2.07e-4, 1e-9 * 2e-3 * 2.07e-4);
   int partial = 0;
-  for (double eps : r.solid_fraction) partial += eps > 0 && eps < 1;
+  for (const CellGeometry& g : r.cells) partial += g.solid_fraction > 0 && g.solid_fraction < 1;
   EXPECT_EQ(partial, 2 * 100);
 }
 

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -178,12 +179,14 @@ TEST(LatticeKernels, DenseAndActiveKernelsGiveTheSamePopulations) {
     for (int q = 0; q < d2q9::Q; ++q) ASSERT_EQ(dense.population(q, c), active.population(q, c)) << c << " " << q;
 }
 
-TEST(LatticeKernels, RowKernelEqualsThePerCellRoutineBitForBit) {
+class RowKernels : public ::testing::TestWithParam<Collision> {};
+
+TEST_P(RowKernels, EqualThePerCellRoutineBitForBit) {
   // A window with a large plain-fluid region (plain row kernel) around moving walls, PSM cells
   // of several fractions and sources in the fluid and inside a PSM row (mixed row kernel), and
   // static window edges above and below (per-cell routine).
   auto run = [](bool rows) {
-    LatticeSettings s{40, 30, 0.7, true, false};
+    LatticeSettings s{40, 30, 0.7, true, false, GetParam(), 0.25};
     s.row_kernel = rows;
     Lattice lat(s);
     for (int x = 12; x < 20; ++x) {
@@ -211,6 +214,9 @@ TEST(LatticeKernels, RowKernelEqualsThePerCellRoutineBitForBit) {
   for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(std::bit_cast<std::uint64_t>(rows[i]), std::bit_cast<std::uint64_t>(cells[i])) << i;
 }
 
+INSTANTIATE_TEST_SUITE_P(BgkAndTrt, RowKernels, ::testing::Values(Collision::BGK, Collision::TRT),
+                         [](const auto& info) { return info.param == Collision::BGK ? "BGK" : "TRT"; });
+
 TEST(LatticeKernels, ResultsDoNotDependOnTheThreadCount) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
@@ -230,6 +236,63 @@ TEST(LatticeKernels, ResultsDoNotDependOnTheThreadCount) {
   omp_set_num_threads(1);
   ASSERT_EQ(one.size(), two.size());
   for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i], two[i]) << i;
+}
+
+TEST(LatticeGeometry, IncrementalRefreshEqualsTheFullRefresh) {
+  // A slot whose walls move every window: cells open, close, and change their solid fraction
+  // and wall velocity, fluid cells get and lose wall neighbours; a source sits in it. One lattice is told only the cells that changed,
+  // the other rebuilds everything; the populations, active cells and kernels' results must be
+  // equal to the last bit (the hand-over to opening and closing cells included).
+  auto geometry = [](Lattice& lat, int window, std::vector<int>& changed) {
+    changed.clear();
+    const double half = 2.2 + 1.5 * std::sin(0.7 * window);  // half-opening in cells
+    for (int y = 0; y < lat.ny(); ++y)
+      for (int x = 0; x < lat.nx(); ++x) {
+        const int c = lat.index(x, y);
+        const double d = std::abs(y + 0.5 - 10.0) - (x > 4 && x < 30 ? half + 0.1 * x / 30 : -1.0);
+        // Smooth walls, and sharp ones two windows in four (fluid cells next to new walls).
+        const double eps = window % 4 < 2 ? (d > 0 ? 1.0 : 0.0) : std::clamp(d + 0.5, 0.0, 1.0);
+        const double ux = eps < 1 ? 1e-3 * std::cos(0.3 * window + x) : 0.0;
+        if (eps != lat.solid_fraction[c]) changed.push_back(c);  // wall velocities need no refresh
+        lat.solid_fraction[c] = eps;
+        lat.wall_ux_lb[c] = ux;
+        lat.wall_uy_lb[c] = eps < 1 ? -5e-4 * (y < 10 ? 1 : -1) : 0.0;
+      }
+  };
+  for (Collision collision : {Collision::BGK, Collision::TRT}) {
+    LatticeSettings s{36, 20, 0.8, false, false, collision, 0.25};
+    Lattice incremental(s), full(s);
+    std::vector<int> changed;
+    for (Lattice* lat : {&incremental, &full}) {
+      geometry(*lat, 0, changed);
+      lat->refresh_geometry();
+      lat->initialise(1e-3, 0, 0);
+      lat->set_source({lat->index(6, 10)}, 1e-4);
+    }
+    for (int window = 1; window < 40; ++window) {
+      geometry(incremental, window, changed);
+      incremental.refresh_geometry(changed);
+      geometry(full, window, changed);
+      full.refresh_geometry();
+      for (int k = 0; k < 5; ++k) {
+        incremental.step_active();
+        window % 2 ? full.step_dense() : full.step_active();
+      }
+      ASSERT_EQ(incremental.active_cells(), full.active_cells()) << "window " << window;
+      for (int c : full.active_cells())
+        for (int q = 0; q < d2q9::Q; ++q)
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(incremental.population(q, c)),
+                    std::bit_cast<std::uint64_t>(full.population(q, c)))
+              << "window " << window << " cell " << c << " direction " << q;
+    }
+    EXPECT_GT(full.active_cells().size(), 100u);  // the slot is open
+  }
+}
+
+TEST(LatticeGeometry, ChangedCellsOutOfOrderAreRefused) {
+  Lattice lat({8, 8, 0.8, false, false});
+  EXPECT_THROW(lat.refresh_geometry({5, 3}), std::invalid_argument);
+  EXPECT_THROW(lat.refresh_geometry({64}), std::invalid_argument);
 }
 
 TEST(LatticeGuards, TauAtOneHalfIsRefusedWithWhatToChange) {

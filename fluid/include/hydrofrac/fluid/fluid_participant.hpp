@@ -42,6 +42,7 @@ class FluidParticipant final : public protocol::Solver {
  private:
   struct Saved {
     Lattice::State lattice;
+    std::vector<int> covered;
     double injected_m2 = 0, initial_volume_m2 = 0, initial_stored_m2 = 0;
     bool have_initial = false;
   };
@@ -63,6 +64,7 @@ class FluidParticipant final : public protocol::Solver {
   std::optional<PrescribedSlot> slot_;
   std::unique_ptr<Lattice> lattice_;
   Rasterized geometry_;
+  std::vector<int> covered_;  // the cells the walls covered at the last update, ascending
   double injected_m2_ = 0, initial_volume_m2_ = 0, initial_stored_m2_ = 0;
   bool have_initial_ = false;
   double injection_radius_m_ = 0;  // rate injection spreads over the fluid cells this close

@@ -46,10 +46,16 @@ class Lattice {
   int index(int x, int y) const { return y * nx_ + x; }
   double tau() const { return tau_; }
 
-  // Geometry, per cell. Call refresh_geometry() after changing it.
+  // Geometry, per cell. Call refresh_geometry() after changing a solid fraction.
   std::vector<double> solid_fraction;            // eps; 1 = wall
   std::vector<double> wall_ux_lb, wall_uy_lb;    // wall velocity
-  void refresh_geometry();                       // rebuilds the active list and neighbour table
+  // Rebuilds the active list, the neighbour table and the cell kinds, and hands mass over
+  // between cells that turned from wall to fluid or back (filling the new ones).
+  void refresh_geometry();
+  // The same when only the solid fractions of `changed` (ascending cell indices) can differ
+  // from the last refresh (wall velocities are read by the kernels directly and need none): the
+  // cost follows those cells and the active ones, not the window.
+  void refresh_geometry(const std::vector<int>& changed);
 
   void set_body_acceleration(double ax_lb, double ay_lb) { ax_ = ax_lb, ay_ = ay_lb; }
   // Volume source, in cells per step, spread over the given cells (negative = sink).
@@ -106,9 +112,9 @@ class Lattice {
   // How a non-wall cell is updated. Both row kernels do the same operations, in the same order,
   // as update_cell (so every path stays bit-identical to it) in loops the compiler vectorises:
   //   Plain: fluid (eps = 0), no source, no wall neighbour, inside the window: streaming only;
-  //   Mixed: any other cell inside the window under BGK — partially saturated, next to a
-  //          (moving) wall, or a source: gathers with a per-direction bounce-back select;
-  //   Single: window edges (periodic wrap or outside) and TRT, through update_cell.
+  //   Mixed: any other cell inside the window — partially saturated, next to a (moving) wall,
+  //          or a source: gathers with a per-direction bounce-back select;
+  //   Single: window edges (periodic wrap or outside), through update_cell.
   enum class Kind : char { Wall, Plain, Mixed, Single };
   std::vector<Kind> kind_;
   // The active list cut into runs of one kind within a row (Single runs have one cell).
@@ -118,8 +124,14 @@ class Lattice {
     Kind kind = Kind::Single;
   };
   std::vector<Segment> segments_;
-  void classify_cells();
+  std::vector<char> pending_;  // fresh cells not filled yet, during a refresh
+  void update_geometry(const std::vector<int>& changed, bool hand_over);
+  Kind kind_of(int cell) const;
+  // The kinds of `changed` and of the neighbourhoods of `walls_changed`, then the runs.
+  void classify(const std::vector<int>& changed, const std::vector<int>& walls_changed);
   void update_run(Kind kind, int first, int last, const double* src, double* dst) const;
+  void update_plain_run(int first, int last, const double* src, double* dst) const;
+  template <bool kTrt>
   void update_plain_run(int first, int last, const double* src, double* dst) const;
   void update_mixed_run(int first, int last, const double* src, double* dst) const;
   std::uint64_t steps_ = 0;

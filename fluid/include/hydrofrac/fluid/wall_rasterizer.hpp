@@ -4,7 +4,8 @@
 // mesh (the solid sends the crack connected to the injection point). Each cell's solid
 // fraction is the exact area of the cell outside that region (the cell square clipped against
 // each quadrilateral), so it changes smoothly as the walls move; its wall velocity is the
-// velocity of the nearest wall point, interpolated linearly along the segment.
+// velocity of the nearest wall point, interpolated linearly along the segment. The cost is that
+// of the cells the elements cover, not of the window.
 #include <vector>
 
 #include "hydrofrac/fluid/lattice_units.hpp"
@@ -29,9 +30,17 @@ struct ElementRegion {
   double area_m2 = 0;                // the quadrilateral's area (the opening times the length)
 };
 
+// A cell the fluid region touches: its solid fraction (< 1) and wall velocity.
+struct CellGeometry {
+  int cell = 0;
+  double solid_fraction = 1;
+  double wall_ux_lb = 0, wall_uy_lb = 0;
+};
+
+// Sparse, so that its cost follows the crack, not the window: every cell not listed is wall
+// (solid fraction 1, no wall velocity).
 struct Rasterized {
-  std::vector<double> solid_fraction;          // 1 - fluid area / cell area, per cell
-  std::vector<double> wall_ux_lb, wall_uy_lb;  // per cell
+  std::vector<CellGeometry> cells;  // by cell index
   std::vector<ElementRegion> elements;
   double fluid_area_m2 = 0;
 };
