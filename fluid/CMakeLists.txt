@@ -8,6 +8,7 @@ add_library(hydrofrac_fluid
   src/fluid_participant.cpp
   src/lattice_fields.cpp
   src/lattice_units.cpp
+  src/lattice_walls.cpp
   src/wall_rasterizer.cpp)
 target_include_directories(hydrofrac_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hydrofrac_fluid PUBLIC hydrofrac_messages hydrofrac_output)

@@ -1,9 +1,7 @@
 #include "hydrofrac/fluid/fluid_participant.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iterator>
 #include <stdexcept>
 
 #include "hydrofrac/messages/scene_table.hpp"
@@ -94,7 +92,8 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
       LatticeSettings{window_.nx, window_.ny, units_.tau(), false, false, collision_, trt_magic_});
   lattice_->solid_fraction.assign(lattice_->cells(), 1.0);
   lattice_->refresh_geometry();
-  covered_.clear();
+  // fluid.max_wall_mach: see lattice_walls.hpp.
+  walls_ = std::make_unique<LatticeWalls>(max_wall_mach_ / std::sqrt(3.0));
   // Fluid at rest at the injection pressure (pressure control) or at fluid.initial_pressure_pa
   // (rate control; e.g. the solid's priming pressure): the first walls fill with it.
   const double initial_pa = s.number_or("initial_pressure_pa", 0.0, Bounds::at_least(0));
@@ -117,48 +116,7 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
 
 void FluidParticipant::apply_walls(const protocol::WallMesh& walls) {
   geometry_ = rasterize(walls, window_, units_);
-  // Only the cells covered last window or now can change: the rest stay wall, so the update
-  // costs what the crack covers, not the window.
-  std::vector<double> was;  // the covered cells' solid fractions
-  was.reserve(covered_.size());
-  for (int c : covered_) {
-    was.push_back(lattice_->solid_fraction[c]);
-    lattice_->solid_fraction[c] = 1.0;
-    lattice_->wall_ux_lb[c] = lattice_->wall_uy_lb[c] = 0.0;
-  }
-  // A dynamic-relaxation solid moves in pseudo-time: right after an insertion its crack faces
-  // snap open at speeds of the solid's waves, far above the LB sound speed. The fluid takes the
-  // geometry exactly (solid fractions, mass-keeping fills) but caps the wall velocity it imposes
-  // at fluid.max_wall_mach * c_s; how many cells were capped is reported.
-  const double cap_lb = max_wall_mach_ / std::sqrt(3.0);
-  capped_wall_cells_ = 0;
-  std::vector<int> covered;
-  covered.reserve(geometry_.cells.size());
-  for (const CellGeometry& g : geometry_.cells) {
-    double ux = g.wall_ux_lb, uy = g.wall_uy_lb;
-    const double speed = std::hypot(ux, uy);
-    if (speed > cap_lb) {
-      ux *= cap_lb / speed;
-      uy *= cap_lb / speed;
-      ++capped_wall_cells_;
-    }
-    lattice_->solid_fraction[g.cell] = g.solid_fraction;
-    lattice_->wall_ux_lb[g.cell] = ux;
-    lattice_->wall_uy_lb[g.cell] = uy;
-    covered.push_back(g.cell);
-  }
-  // The lattice needs the cells whose solid fraction changed (a new wall velocity alone needs
-  // no refresh): both lists are ascending, walk them together.
-  std::vector<int> changed;
-  changed.reserve(covered_.size() + covered.size());
-  for (std::size_t i = 0, j = 0; i < covered_.size() || j < covered.size();) {
-    const int c = j == covered.size() || (i < covered_.size() && covered_[i] < covered[j]) ? covered_[i] : covered[j];
-    const double before = i < covered_.size() && covered_[i] == c ? was[i++] : 1.0;
-    if (j < covered.size() && covered[j] == c) ++j;
-    if (lattice_->solid_fraction[c] != before) changed.push_back(c);
-  }
-  covered_ = std::move(covered);
-  lattice_->refresh_geometry(changed);
+  capped_wall_cells_ = walls_->apply(geometry_, *lattice_);
 }
 
 void FluidParticipant::warn_once(const std::string& warning) {
@@ -293,14 +251,14 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
 }
 
 void FluidParticipant::checkpoint(std::uint32_t id) {
-  checkpoints_[id] = {lattice_->save(), covered_, injected_m2_, initial_volume_m2_, initial_stored_m2_, have_initial_};
+  checkpoints_[id] = {lattice_->save(), walls_->covered(), injected_m2_, initial_volume_m2_, initial_stored_m2_, have_initial_};
 }
 
 void FluidParticipant::restore(std::uint32_t id) {
   auto it = checkpoints_.find(id);
   if (it == checkpoints_.end()) throw std::runtime_error("fluid: no checkpoint with id " + std::to_string(id));
   lattice_->load(it->second.lattice);
-  covered_ = it->second.covered;
+  walls_->set_covered(it->second.covered);
   injected_m2_ = it->second.injected_m2;
   initial_volume_m2_ = it->second.initial_volume_m2;
   initial_stored_m2_ = it->second.initial_stored_m2;

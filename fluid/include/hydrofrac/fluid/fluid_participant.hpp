@@ -12,6 +12,7 @@
 #include "hydrofrac/fluid/lattice.hpp"
 #include "hydrofrac/fluid/lattice_fields.hpp"
 #include "hydrofrac/fluid/lattice_units.hpp"
+#include "hydrofrac/fluid/lattice_walls.hpp"
 #include "hydrofrac/fluid/wall_rasterizer.hpp"
 #include "hydrofrac/messages/solver.hpp"
 
@@ -64,7 +65,7 @@ class FluidParticipant final : public protocol::Solver {
   std::optional<PrescribedSlot> slot_;
   std::unique_ptr<Lattice> lattice_;
   Rasterized geometry_;
-  std::vector<int> covered_;  // the cells the walls covered at the last update, ascending
+  std::unique_ptr<LatticeWalls> walls_;
   double injected_m2_ = 0, initial_volume_m2_ = 0, initial_stored_m2_ = 0;
   bool have_initial_ = false;
   double injection_radius_m_ = 0;  // rate injection spreads over the fluid cells this close
