@@ -7,3 +7,6 @@ target_link_libraries(hydrofrac-bench-solid PRIVATE hydrofrac_solid)
 
 add_executable(hydrofrac-bench-lattice lattice_mlups.cpp)
 target_link_libraries(hydrofrac-bench-lattice PRIVATE hydrofrac_fluid OpenMP::OpenMP_CXX)
+
+add_executable(hydrofrac-bench-geometry geometry_update.cpp)
+target_link_libraries(hydrofrac-bench-geometry PRIVATE hydrofrac_fluid)

@@ -132,11 +132,17 @@ int main(int argc, char** argv) {
     const double m = lattice_mlups(lat, true, budget);
     std::printf("| hydrofrac dense | %d^2 | %d | %.1f | %.0f %% (%.0f %% of streaming only) |\n", n, n * n, m,
                 100 * m / limit, 100 * m / copy);
+    Lattice trt({n, n, 0.8, true, true, Collision::TRT, 0.25});
+    const double t = lattice_mlups(trt, true, budget);
+    std::printf("| hydrofrac dense, TRT | %d^2 | %d | %.1f | %.0f %% (%.0f %% of streaming only) |\n", n, n * n, t,
+                100 * t / limit, 100 * t / copy);
     std::fflush(stdout);
   }
-  for (double share : {0.01, 0.10}) {
+  for (const auto& [share, collision] : {std::pair{0.01, Collision::BGK}, std::pair{0.10, Collision::BGK},
+                                         std::pair{0.01, Collision::TRT}}) {
     const int n = 1024;
-    Lattice lat({n, n, 0.8, false, false});
+    const char* name = collision == Collision::TRT ? "hydrofrac active, TRT" : "hydrofrac active";
+    Lattice lat({n, n, 0.8, false, false, collision, 0.25});
     // A horizontal band (a fracture) of share x n rows, with a PSM row on each side.
     const int rows = std::max(1, static_cast<int>(share * n));
     const int y0 = n / 2 - rows / 2;
@@ -146,10 +152,31 @@ int main(int argc, char** argv) {
         lat.solid_fraction[lat.index(x, y)] = band ? ((y == y0 || y == y0 + rows - 1) && rows > 2 ? 0.5 : 0.0) : 1.0;
       }
     lat.refresh_geometry();
-    const double a = lattice_mlups(lat, false, budget);
+    // The active path and the dense kernel on a full window of the same collision, in turns of
+    // a tenth of the budget: the machine's load drifts (±20 %), the turns see the same drift.
+    Lattice full({n, n, 0.8, true, true, collision, 0.25});
+    lat.initialise(1e-3, 1e-3, 0);
+    full.initialise(1e-3, 1e-3, 0);
+    double active_s = 0, dense_s = 0;
+    std::uint64_t active_updates = 0, dense_updates = 0;
+    for (int turn = 0; turn < 10; ++turn) {
+      for (bool dense_turn : {false, true}) {
+        Lattice& l = dense_turn ? full : lat;
+        std::uint64_t updates = 0;
+        const auto t = Clock::now();
+        while (seconds_since(t) < budget / 10) {
+          dense_turn ? l.step_dense() : l.step_active();
+          updates += l.active_cells().size();
+        }
+        (dense_turn ? dense_s : active_s) += seconds_since(t);
+        (dense_turn ? dense_updates : active_updates) += updates;
+      }
+    }
+    const double a = active_updates / active_s / 1e6, dense = dense_updates / dense_s / 1e6;
+    std::printf("| %s | %d^2, %.0f %% wetted | %zu | %.1f | %.0f %% (dense %d^2 in the same turns: %.1f, cost per "
+                "cell %.2fx dense) |\n",
+                name, n, 100 * share, lat.active_cells().size(), a, 100 * a / limit, n, dense, dense / a);
     const double d = lattice_mlups(lat, true, budget);
-    std::printf("| hydrofrac active | %d^2, %.0f %% wetted | %zu | %.1f | %.0f %% |\n", n, 100 * share,
-                lat.active_cells().size(), a, 100 * a / limit);
     std::printf("| hydrofrac dense, same band | %d^2, %.0f %% wetted | %zu | %.1f (per wetted cell) | |\n", n, 100 * share,
                 lat.active_cells().size(), d);
     std::fflush(stdout);

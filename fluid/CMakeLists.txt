@@ -11,6 +11,13 @@ add_library(hydrofrac_fluid
   src/lattice_walls.cpp
   src/wall_rasterizer.cpp)
 target_include_directories(hydrofrac_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# The row kernels select between computed values (bounce-back or pulled population, partially
+# saturated or fluid update); GCC vectorises such selects only when floating-point operations
+# may not trap. The values do not change (no reassociation, no other rounding; nothing here
+# reads the floating-point exception flags) — the bit-for-bit kernel tests check it.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(src/lattice.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)
+endif()
 target_link_libraries(hydrofrac_fluid PUBLIC hydrofrac_messages hydrofrac_output)
 # Threads over rows / active cells; OMP_NUM_THREADS picks the count (results do not depend on it).
 target_link_libraries(hydrofrac_fluid PRIVATE OpenMP::OpenMP_CXX)

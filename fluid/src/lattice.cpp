@@ -278,6 +278,12 @@ void Lattice::update_plain_run(int first, int last, const double* src, double* d
 }
 
 void Lattice::update_mixed_run(int first, int last, const double* src, double* dst) const {
+  if (collision_ == Collision::TRT) update_mixed_run<true>(first, last, src, dst);
+  else update_mixed_run<false>(first, last, src, dst);
+}
+
+template <bool kTrt>
+void Lattice::update_mixed_run(int first, int last, const double* src, double* dst) const {
   // update_cell for cells inside the window, written out per direction so that the
   // compiler vectorises it: the gather selects the half-way bounce-back (with the moving-wall
   // term) where the source cell is a wall, and the collision is the partially saturated one with
@@ -285,10 +291,10 @@ void Lattice::update_mixed_run(int first, int last, const double* src, double* d
   // under TRT the fluid cells take the TRT update instead).
   constexpr int kBlock = 64;
   double f[Q][kBlock];
+  double feq[Q][kBlock], feq_wall[Q][kBlock];  // each equilibrium once, as update_cell
   double p[kBlock], ux[kBlock], uy[kBlock], usq[kBlock], B[kBlock], wx[kBlock], wy[kBlock], wsq[kBlock], source[kBlock];
   const double omega = 1.0 / tau_, t = tau_ - 0.5, relax_force = 1 - 0.5 * omega;
-  const bool trt = collision_ == Collision::TRT;
-  const double relax_force_minus = 1 - 0.5 * omega_minus_;
+  const double omega_minus = omega_minus_, relax_force_minus = 1 - 0.5 * omega_minus_;
   const char* wall = wall_.data();
   const double* wall_ux = wall_ux_lb.data();
   const double* wall_uy = wall_uy_lb.data();
@@ -302,8 +308,13 @@ void Lattice::update_mixed_run(int first, int last, const double* src, double* d
       const double* sux = wall_ux + b - off;
       const double* suy = wall_uy + b - off;
       const double ex = cx[q], ey = cy[q], k = 6.0 * w[q] * p0;
-      for (int i = 0; i < n; ++i) f[q][i] = from_wall[i] ? back[i] + k * (ex * sux[i] + ey * suy[i]) : in[i];
+#pragma omp simd
+      for (int i = 0; i < n; ++i) {  // both sides read, then selected: the compiler vectorises a select
+        const double bounced = back[i] + k * (ex * sux[i] + ey * suy[i]), pulled = in[i];
+        f[q][i] = from_wall[i] ? bounced : pulled;
+      }
     }
+#pragma omp simd
     for (int i = 0; i < n; ++i) {  // the moments as in update_plain_run
       p[i] = f[0][i] + f[1][i] + f[2][i] + f[3][i] + f[4][i] + f[5][i] + f[6][i] + f[7][i] + f[8][i];
       ux[i] = f[1][i] - f[3][i] + f[5][i] - f[6][i] - f[7][i] + f[8][i];
@@ -312,35 +323,41 @@ void Lattice::update_mixed_run(int first, int last, const double* src, double* d
     const double* eps = solid_fraction.data() + b;
     const char* is_source = is_source_.data() + b;
     const double per_source = source_per_cell_ * cs2;
+#pragma omp simd
     for (int i = 0; i < n; ++i) {
       ux[i] = ux[i] / p0 + 0.5 * ax_;
       uy[i] = uy[i] / p0 + 0.5 * ay_;
       usq[i] = 1.5 * (ux[i] * ux[i] + uy[i] * uy[i]);
-      B[i] = eps[i] > 0 ? eps[i] * t / ((1.0 - eps[i]) + t) : 0.0;
+      const double weight = eps[i] * t / ((1.0 - eps[i]) + t);
+      B[i] = eps[i] > 0 ? weight : 0.0;
       wx[i] = wall_ux[b + i];
       wy[i] = wall_uy[b + i];
       wsq[i] = 1.5 * (wx[i] * wx[i] + wy[i] * wy[i]);
       source[i] = is_source[i] ? per_source : 0.0;
     }
     for (int q = 0; q < Q; ++q) {
-      const int o = opposite[q];
-      const double ex = cx[q], ey = cy[q], wq = w[q], wo = w[o], ox = cx[o], oy = cy[o];
-      const double dot_a = ex * ax_ + ey * ay_;
-      double* out = dst + q * stride_ + b;
+      const double ex = cx[q], ey = cy[q], wq = w[q];
+#pragma omp simd
       for (int i = 0; i < n; ++i) {
         const double eu = ex * ux[i] + ey * uy[i];
-        const double feq = wq * (p[i] + p0 * (3.0 * eu + 4.5 * eu * eu - usq[i]));
-        const double ou = ox * ux[i] + oy * uy[i];
-        const double feq_o = wo * (p[i] + p0 * (3.0 * ou + 4.5 * ou * ou - usq[i]));
+        feq[q][i] = wq * (p[i] + p0 * (3.0 * eu + 4.5 * eu * eu - usq[i]));
         const double ew = ex * wx[i] + ey * wy[i];
-        const double feq_wall = wq * (p[i] + p0 * (3.0 * ew + 4.5 * ew * ew - wsq[i]));
-        const double omega_s = f[o][i] - f[q][i] + feq_wall - feq_o;
-        const double psm = f[q][i] - omega * (1.0 - B[i]) * (f[q][i] - feq) + B[i] * omega_s +
+        feq_wall[q][i] = wq * (p[i] + p0 * (3.0 * ew + 4.5 * ew * ew - wsq[i]));
+      }
+    }
+    for (int q = 0; q < Q; ++q) {
+      const int o = opposite[q];
+      const double wq = w[q], dot_a = cx[q] * ax_ + cy[q] * ay_;
+      double* out = dst + q * stride_ + b;
+#pragma omp simd
+      for (int i = 0; i < n; ++i) {
+        const double omega_s = f[o][i] - f[q][i] + feq_wall[q][i] - feq[o][i];
+        const double psm = f[q][i] - omega * (1.0 - B[i]) * (f[q][i] - feq[q][i]) + B[i] * omega_s +
                            (1.0 - B[i]) * relax_force * wq * dot_a + wq * source[i];
-        if (trt) {  // TRT for fluid cells; partially saturated ones relax as under BGK (update_cell)
-          const double sym = 0.5 * (f[q][i] + f[o][i]) - 0.5 * (feq + feq_o);
-          const double anti = 0.5 * (f[q][i] - f[o][i]) - 0.5 * (feq - feq_o);
-          const double fluid = f[q][i] - omega * sym - omega_minus_ * anti + relax_force_minus * wq * dot_a + wq * source[i];
+        if constexpr (kTrt) {  // TRT for fluid cells; partially saturated ones relax as under BGK (update_cell)
+          const double sym = 0.5 * (f[q][i] + f[o][i]) - 0.5 * (feq[q][i] + feq[o][i]);
+          const double anti = 0.5 * (f[q][i] - f[o][i]) - 0.5 * (feq[q][i] - feq[o][i]);
+          const double fluid = f[q][i] - omega * sym - omega_minus * anti + relax_force_minus * wq * dot_a + wq * source[i];
           out[i] = eps[i] > 0 ? psm : fluid;
         } else {
           out[i] = psm;

@@ -134,6 +134,8 @@ class Lattice {
   template <bool kTrt>
   void update_plain_run(int first, int last, const double* src, double* dst) const;
   void update_mixed_run(int first, int last, const double* src, double* dst) const;
+  template <bool kTrt>
+  void update_mixed_run(int first, int last, const double* src, double* dst) const;
   std::uint64_t steps_ = 0;
 };
 
