@@ -255,25 +255,33 @@ void Lattice::update_plain_run(int first, int last, const double* src, double* d
     auto feq = [&](double eu, double wq) { return wq * (p + p0 * (3.0 * eu + 4.5 * eu * eu - usq)); };
     const double e0 = feq(0.0, w0), e1 = feq(ux, w1), e2 = feq(uy, w1), e3 = feq(-ux, w1), e4 = feq(-uy, w1),
                  e5 = feq(ux + uy, w5), e6 = feq(-ux + uy, w5), e7 = feq(-ux - uy, w5), e8 = feq(ux - uy, w5);
-    // Direction q with population f and equilibrium e; its opposite has fo, eo (TRT only).
-    auto post = [&](double f, double e, double fo, double eo, double fq) {
-      if constexpr (kTrt) {
-        const double sym = 0.5 * (f + fo) - 0.5 * (e + eo);
-        const double anti = 0.5 * (f - fo) - 0.5 * (e - eo);
-        return f - omega * sym - omega_minus * anti + fq;
-      } else {
-        return f - omega * (f - e) + fq;
-      }
-    };
-    g0[i] = post(a0, e0, a0, e0, force[0]);
-    g1[i] = post(a1, e1, a3, e3, force[1]);
-    g2[i] = post(a2, e2, a4, e4, force[2]);
-    g3[i] = post(a3, e3, a1, e1, force[3]);
-    g4[i] = post(a4, e4, a2, e2, force[4]);
-    g5[i] = post(a5, e5, a7, e7, force[5]);
-    g6[i] = post(a6, e6, a8, e8, force[6]);
-    g7[i] = post(a7, e7, a5, e5, force[7]);
-    g8[i] = post(a8, e8, a6, e6, force[8]);
+    if constexpr (kTrt) {
+      // A direction q and its opposite o share the symmetric part and have opposite
+      // antisymmetric parts, exactly (IEEE addition commutes, subtraction is antisymmetric):
+      // each pair's parts are formed once. The rest direction's antisymmetric part is 0.
+      auto pair = [&](double f, double e, double fo, double eo, double fq, double fqo, double& gq, double& go) {
+        const double sym = omega * (0.5 * (f + fo) - 0.5 * (e + eo));
+        const double anti = omega_minus * (0.5 * (f - fo) - 0.5 * (e - eo));
+        gq = f - sym - anti + fq;
+        go = fo - sym + anti + fqo;
+      };
+      g0[i] = a0 - omega * (0.5 * (a0 + a0) - 0.5 * (e0 + e0)) + force[0];
+      pair(a1, e1, a3, e3, force[1], force[3], g1[i], g3[i]);
+      pair(a2, e2, a4, e4, force[2], force[4], g2[i], g4[i]);
+      pair(a5, e5, a7, e7, force[5], force[7], g5[i], g7[i]);
+      pair(a6, e6, a8, e8, force[6], force[8], g6[i], g8[i]);
+    } else {
+      auto post = [&](double f, double e, double fq) { return f - omega * (f - e) + fq; };
+      g0[i] = post(a0, e0, force[0]);
+      g1[i] = post(a1, e1, force[1]);
+      g2[i] = post(a2, e2, force[2]);
+      g3[i] = post(a3, e3, force[3]);
+      g4[i] = post(a4, e4, force[4]);
+      g5[i] = post(a5, e5, force[5]);
+      g6[i] = post(a6, e6, force[6]);
+      g7[i] = post(a7, e7, force[7]);
+      g8[i] = post(a8, e8, force[8]);
+    }
   }
 }
 
