@@ -103,10 +103,26 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
     const int i1 = std::min(window.nx - 1, static_cast<int>(std::floor((hi_x - window.x0_m) / dx)));
     const int j0 = std::max(0, static_cast<int>(std::floor((lo_y - window.y0_m) / dx)));
     const int j1 = std::min(window.ny - 1, static_cast<int>(std::floor((hi_y - window.y0_m) / dx)));
+    // A strictly convex quadrilateral (counter-clockwise) contains a cell whose four corners
+    // it contains: that cell's area is the whole cell's, without clipping (most covered cells
+    // of an open crack). Other shapes (a face crossing the other) are always clipped.
+    bool convex = e.area_m2 > 0;
+    for (int k = 0; k < 4 && convex; ++k) {
+      const Point &a = quad[k], &b = quad[(k + 1) % 4], &c = quad[(k + 2) % 4];
+      convex = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) > 0;
+    }
+    auto inside = [&](double x, double y) {
+      for (int k = 0; k < 4; ++k) {
+        const Point &a = quad[k], &b = quad[(k + 1) % 4];
+        if ((b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x) < 0) return false;
+      }
+      return true;
+    };
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
-        const double x0 = window.x0_m + i * dx, y0 = window.y0_m + j * dx;
-        const double a = e.area_m2 > 0 ? clipped_area(quad, x0, y0, x0 + dx, y0 + dx) : 0.0;
+        const double x0 = window.x0_m + i * dx, y0 = window.y0_m + j * dx, x1 = x0 + dx, y1 = y0 + dx;
+        const bool whole = convex && inside(x0, y0) && inside(x1, y0) && inside(x1, y1) && inside(x0, y1);
+        const double a = whole ? (x1 - x0) * (y1 - y0) : e.area_m2 > 0 ? clipped_area(quad, x0, y0, x1, y1) : 0.0;
         if (a <= 0) continue;
         const int c = j * window.nx + i;
         e.overlaps.push_back({c, a});

@@ -133,6 +133,38 @@ TEST(FluidParticipant, WallsAtFractionalPositionsRasteriseToTheExactArea) {
   EXPECT_EQ(partial, 2 * 100);
 }
 
+TEST(FluidParticipant, InclinedSlotRasterisesAsCellByCellClipping) {
+  // A slot at 30 degrees, opening 5.3 cells: most covered cells lie wholly inside an element
+  // (taken as whole cells without clipping); each cell's fluid area must equal the sum of its
+  // clipped areas against every element's quadrilateral, computed here independently.
+  LatticeUnits u;
+  u.dx_m = 1e-5;
+  const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
+  const PrescribedSlot slot{{-4e-4 * c30, -4e-4 * s30}, {4e-4 * c30, 4e-4 * s30}, 5.3e-5, 0, 16};
+  const protocol::WallMesh walls = slot.at(0);
+  const Window window{-5e-4, -3e-4, 100, 60};
+  const Rasterized r = rasterize(walls, window, u);
+  const auto index = protocol::index_nodes(walls);
+  int whole = 0;
+  for (const CellGeometry& g : r.cells) {
+    const int i = g.cell % window.nx, j = g.cell / window.nx;
+    const double x0 = window.x0_m + i * u.dx_m, y0 = window.y0_m + j * u.dx_m;
+    double area = 0;
+    for (const ElementRegion& e : r.elements) {
+      const auto& s0 = walls.segments[e.segment[0]];
+      const auto& s1 = walls.segments[e.segment[1]];
+      std::vector<protocol::Point> quad;
+      for (std::uint32_t id : {s0.n1, s0.n2, s1.n1, s1.n2}) quad.push_back({walls.nodes[index.at(id)].x, walls.nodes[index.at(id)].y});
+      area += clipped_area(quad, x0, y0, x0 + u.dx_m, y0 + u.dx_m);
+    }
+    const double share = area / (u.dx_m * u.dx_m);
+    // 1e-9: the rasteriser takes shares within 1e-9 of 0 or 1 as none or all (slivers).
+    EXPECT_NEAR(1 - g.solid_fraction, share, 1e-9) << "cell " << i << ", " << j;
+    whole += g.solid_fraction == 0;
+  }
+  EXPECT_GT(whole, 200);  // the fast path was taken
+}
+
 TEST(FluidParticipant, PressureControlledInjectionFollowsAPressureRamp) {
   // The slot starts at rest at 0.1 Pa (the fluid begins at the injection pressure) and the
   // injection cell follows 0.1 + 0.5 t Pa. The slot's mean pressure follows with a lag (the
