@@ -108,13 +108,15 @@ class Lattice {
   double source_per_cell_ = 0;
   std::vector<int> active_;
   std::vector<int> neighbours_;  // active_.size() x Q, source cell or wall code
-  std::vector<char> wall_;       // solid_fraction >= 1, per cell (for the dense kernel)
-  // How a non-wall cell is updated. Both row kernels do the same operations, in the same order,
-  // as update_cell (so every path stays bit-identical to it) in loops the compiler vectorises:
+  std::vector<char> wall_;       // solid_fraction >= 1 at the last refresh, per cell
+  // How a non-wall cell is updated. Both row kernels compute what update_cell computes, to the
+  // last bit (same operations in the same order, less products that add exactly nothing), in
+  // loops the compiler vectorises:
   //   Plain: fluid (eps = 0), no source, no wall neighbour, inside the window: streaming only;
   //   Mixed: any other cell inside the window — partially saturated, next to a (moving) wall,
   //          or a source: gathers with a per-direction bounce-back select;
-  //   Single: window edges (periodic wrap or outside), through update_cell.
+  //   Single: window edges (periodic wrap or outside), and every cell with row_kernel off,
+  //           through update_cell.
   enum class Kind : char { Wall, Plain, Mixed, Single };
   std::vector<Kind> kind_;
   // The active list cut into runs of one kind within a row (Single runs have one cell).
