@@ -8,6 +8,7 @@
 // Usage: hydrofrac-bench-geometry [windows]
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <vector>
@@ -48,7 +49,7 @@ int main(int argc, char** argv) {
     lattice.solid_fraction.assign(lattice.cells(), 1.0);
     lattice.refresh_geometry();
     lattice.initialise(0.0, 0, 0);
-    LatticeWalls walls(0.1 / 1.7320508075688772);
+    LatticeWalls walls(0.1 / std::sqrt(3.0));  // fluid.max_wall_mach's default, 0.1 c_s
     std::vector<double> raster_us, apply_us, full_us, step_us;
     std::size_t covered = 0;
     for (int k = 0; k < windows; ++k) {

@@ -57,11 +57,13 @@ int Lattice::neighbour(int x, int y, int q) const {
   return solid_fraction[s] >= 1.0 ? wall_code(s) : s;
 }
 
-void Lattice::refresh_geometry() {
+std::vector<int> Lattice::all_cells() const {
   std::vector<int> all(cells());
   std::iota(all.begin(), all.end(), 0);
-  update_geometry(all, true);
+  return all;
 }
+
+void Lattice::refresh_geometry() { update_geometry(all_cells(), true); }
 
 void Lattice::refresh_geometry(const std::vector<int>& changed) {
   for (std::size_t k = 0; k < changed.size(); ++k)
@@ -537,9 +539,7 @@ void Lattice::load(const State& s) {
   solid_fraction = s.solid_fraction;
   wall_ux_lb = s.wall_ux;
   wall_uy_lb = s.wall_uy;
-  std::vector<int> all(cells());
-  std::iota(all.begin(), all.end(), 0);
-  update_geometry(all, false);  // the populations come with the state: no fill or hand-over
+  update_geometry(all_cells(), false);  // the populations come with the state: no fill or hand-over
   f_[cur_] = s.populations;
   f_[1 - cur_] = s.populations;
   steps_ = s.steps;

@@ -128,6 +128,7 @@ class Lattice {
   std::vector<Segment> segments_;
   std::vector<char> pending_;  // fresh cells not filled yet, during a refresh
   void update_geometry(const std::vector<int>& changed, bool hand_over);
+  std::vector<int> all_cells() const;  // 0 .. cells() - 1
   Kind kind_of(int cell) const;
   // The kinds of `changed` and of the neighbourhoods of `walls_changed`, then the runs.
   void classify(const std::vector<int>& changed, const std::vector<int>& walls_changed);
