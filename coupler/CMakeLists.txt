@@ -6,7 +6,18 @@ add_library(hydrofrac_coupler
   src/process_launcher.cpp
   src/session.cpp
   src/participant.cpp
+  src/coupling_scheme.cpp
   src/serial_explicit_scheme.cpp
+  src/parallel_explicit_scheme.cpp
+  src/serial_implicit_scheme.cpp
+  src/parallel_implicit_scheme.cpp
+  src/explicit_stability_watch.cpp
+  src/coupling_iteration.cpp
+  src/interface_vector.cpp
+  src/acceleration.cpp
+  src/constant_relaxation.cpp
+  src/aitken_relaxation.cpp
+  src/iqn_ils.cpp
   src/load_relaxation.cpp
   src/convergence_monitor.cpp
   src/run_file.cpp
@@ -14,7 +25,7 @@ add_library(hydrofrac_coupler
   src/progress_meter.cpp
   src/coupled_run.cpp)
 target_include_directories(hydrofrac_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${HDF5_INCLUDE_DIRS})
-target_link_libraries(hydrofrac_coupler PUBLIC hydrofrac_messages hydrofrac_output ${HDF5_C_LIBRARIES})
+target_link_libraries(hydrofrac_coupler PUBLIC hydrofrac_messages hydrofrac_output Eigen3::Eigen ${HDF5_C_LIBRARIES})
 
 add_executable(hydrofrac-coupler src/main.cpp)
 target_link_libraries(hydrofrac-coupler PRIVATE hydrofrac_coupler CLI11::CLI11)

@@ -25,9 +25,12 @@ target_link_libraries(hydrofrac_fluid PRIVATE OpenMP::OpenMP_CXX)
 add_executable(hydrofrac-fluid src/fluid_main.cpp)
 target_link_libraries(hydrofrac-fluid PRIVATE hydrofrac_fluid)
 
-add_library(hydrofrac_reference_fluid reference/compressible_reservoir.cpp)
+add_library(hydrofrac_reference_fluid reference/compressible_reservoir.cpp reference/incompressible_reservoir.cpp)
 target_include_directories(hydrofrac_reference_fluid PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hydrofrac_reference_fluid PUBLIC hydrofrac_messages)
 
 add_executable(hydrofrac-compressible-reservoir reference/compressible_reservoir_main.cpp)
 target_link_libraries(hydrofrac-compressible-reservoir PRIVATE hydrofrac_reference_fluid)
+
+add_executable(hydrofrac-incompressible-reservoir reference/incompressible_reservoir_main.cpp)
+target_link_libraries(hydrofrac-incompressible-reservoir PRIVATE hydrofrac_reference_fluid)

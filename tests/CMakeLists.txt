@@ -21,6 +21,7 @@ add_executable(hydrofrac_unit_tests
   unit/messages/wall_geometry_test.cpp
   unit/coupler/run_settings_test.cpp
   unit/coupler/serial_explicit_scheme_test.cpp
+  unit/coupler/implicit_schemes_test.cpp
   unit/coupler/convergence_monitor_test.cpp
   unit/coupler/run_file_test.cpp
   unit/coupler/wall_snapshots_test.cpp
@@ -66,7 +67,7 @@ add_executable(hydrofrac_integration_tests
   integration/kgd_verification_test.cpp)
 target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support cppzmq GTest::gtest_main)
 # The processes under test must be built before the tests run.
-add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir
+add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir hydrofrac-incompressible-reservoir
   hydrofrac-solid hydrofrac-fluid)
 target_compile_definitions(hydrofrac_integration_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # TIMEOUT: the reduced kgd_verification takes 90 s alone and about twice that beside other tests.

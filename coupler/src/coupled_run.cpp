@@ -35,7 +35,8 @@ void note(std::FILE* log, const std::string& text) {
 class HistoryRow {
  public:
   std::vector<std::string> define(const WindowResult& first) {
-    names_ = {"time_s", "step", "coupler/wall_s", "coupler/window_s", "coupler/comm_s"};
+    names_ = {"time_s", "step", "coupler/wall_s", "coupler/window_s", "coupler/comm_s", "coupler/iterations"};
+    for (const protocol::Scalar& s : first.scalars) names_.push_back("coupler/" + s.name);
     for (const ParticipantReport& r : first.reports) {
       const std::string p = r.participant->name() + "/";
       for (const char* n : {"residual", "substeps", "compute_s", "comm_wait_s"}) names_.push_back(p + n);
@@ -54,6 +55,8 @@ class HistoryRow {
     set("step", step);
     set("coupler/wall_s", wall_s);
     set("coupler/window_s", window_s);
+    set("coupler/iterations", w.iterations);
+    for (const protocol::Scalar& s : w.scalars) set("coupler/" + s.name, s.value);
     for (const ParticipantReport& r : w.reports) {
       const std::string p = r.participant->name() + "/";
       const protocol::Diagnostics& d = r.result.diagnostics;

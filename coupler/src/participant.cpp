@@ -29,6 +29,18 @@ protocol::AdvanceResult RemoteParticipant::advance(const protocol::Advance& requ
   return std::get<protocol::AdvanceResult>(std::move(reply.body));
 }
 
+void RemoteParticipant::start_advance(const protocol::Advance& request) {
+  step_ = request.step;
+  started_at_ = Clock::now();
+  started_seq_ = session_.send_request(role_, request, request.step);
+}
+
+protocol::AdvanceResult RemoteParticipant::finish_advance() {
+  auto reply = session_.await_reply(role_, started_seq_, "Advance", step_);
+  last_round_trip_s_ = std::chrono::duration<double>(session_.last_reply_time() - started_at_).count();
+  return std::get<protocol::AdvanceResult>(std::move(reply.body));
+}
+
 void RemoteParticipant::checkpoint(std::uint32_t id) { ack(protocol::Checkpoint{id}, step_); }
 void RemoteParticipant::restore(std::uint32_t id) { ack(protocol::Restore{id}, step_); }
 void RemoteParticipant::finalize(const std::string& reason) { ack(protocol::Finalize{reason}, step_); }

@@ -26,6 +26,42 @@ ParticipantSpec read_participant(const SceneTable& section, protocol::Role role)
   return spec;
 }
 
+// The keys of the implicit schemes; each one is an error under an explicit scheme (it would
+// silently do nothing).
+void read_implicit_settings(const SceneTable& c, const std::string& source, CouplingSettings& cs) {
+  static const char* keys[] = {"acceleration", "initial_relaxation", "max_iterations", "windows_reused",
+                               "max_used_iterations", "filter", "filter_limit", "walls_limit", "loads_limit",
+                               "divergence_factor"};
+  if (!cs.implicit()) {
+    for (const char* k : keys)
+      if (c.has(k))
+        throw SceneError("scene '" + source + "': key 'coupling." + k + "' is for the implicit schemes; coupling.scheme = \"" +
+                         cs.scheme + "\" does not iterate (use \"serial-implicit\" or \"parallel-implicit\")");
+    return;
+  }
+  AccelerationSettings& a = cs.acceleration;
+  a.kind = c.string_or("acceleration", a.kind);
+  if (a.kind != "constant" && a.kind != "aitken" && a.kind != "iqn-ils")
+    throw SceneError("scene '" + source + "': key 'coupling.acceleration' = \"" + a.kind +
+                     "\" must be \"constant\", \"aitken\" or \"iqn-ils\"");
+  // Constant relaxation converges only for omega < 2 / (1 + r); above 1 it extrapolates.
+  a.initial_relaxation = c.number_or("initial_relaxation", a.kind == "constant" ? 0.5 : a.initial_relaxation, {1e-9, 2.0});
+  a.windows_reused = static_cast<std::uint32_t>(c.integer_or("windows_reused", a.windows_reused, {0, 1e4}));
+  a.max_used_iterations = static_cast<std::uint32_t>(c.integer_or("max_used_iterations", a.max_used_iterations, {1, 1e4}));
+  if (cs.scheme == "parallel-implicit" && a.kind == "aitken")
+    throw SceneError("scene '" + source + "': key 'coupling.acceleration' = \"aitken\" does not converge under "
+                     "coupling.scheme = \"parallel-implicit\" (the Jacobi iteration's eigenvalues are complex, "
+                     "docs/coupling.md); use \"iqn-ils\" or \"constant\"");
+  a.filter = c.string_or("filter", a.filter);
+  if (a.filter != "qr1" && a.filter != "qr2" && a.filter != "none")
+    throw SceneError("scene '" + source + "': key 'coupling.filter' = \"" + a.filter + "\" must be \"qr1\", \"qr2\" or \"none\"");
+  a.filter_limit = c.number_or("filter_limit", a.filter_limit, {0.0, 1.0});
+  cs.max_iterations = static_cast<std::uint32_t>(c.integer_or("max_iterations", cs.max_iterations, {1, 1e6}));
+  cs.walls_limit = c.number_or("walls_limit", cs.walls_limit, Bounds::positive());
+  cs.loads_limit = c.number_or("loads_limit", cs.loads_limit, Bounds::positive());
+  cs.divergence_factor = c.number_or("divergence_factor", cs.divergence_factor, Bounds::at_least(1.0));
+}
+
 }  // namespace
 
 void set_step_count(RunSettings& s) {
@@ -62,9 +98,12 @@ RunSettings read_run_settings(const std::string& scene_text, const std::string& 
 
   if (auto c = scene.optional_section("coupling")) {
     s.coupling.scheme = c->string_or("scheme", s.coupling.scheme);
-    if (s.coupling.scheme != "serial-explicit" && s.coupling.scheme != "serial-explicit-relaxed")
-      throw SceneError("scene '" + source + "': key 'coupling.scheme' = \"" + s.coupling.scheme +
-                       "\" is not a known scheme (known: \"serial-explicit\", \"serial-explicit-relaxed\")");
+    const std::string& scheme = s.coupling.scheme;
+    if (scheme != "serial-explicit" && scheme != "serial-explicit-relaxed" && scheme != "parallel-explicit" &&
+        !s.coupling.implicit())
+      throw SceneError("scene '" + source + "': key 'coupling.scheme' = \"" + scheme +
+                       "\" is not a known scheme (known: " + kKnownSchemes + ")");
+    read_implicit_settings(*c, source, s.coupling);
     if (s.coupling.scheme == "serial-explicit-relaxed")
       s.coupling.load_relaxation = c->number("load_relaxation", {1e-6, 1.0});
     else if (c->has("load_relaxation"))

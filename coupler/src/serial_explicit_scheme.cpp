@@ -4,13 +4,6 @@
 
 namespace hydrofrac::coupler {
 
-std::unique_ptr<CouplingScheme> make_coupling_scheme(const CouplingSettings& settings, Participant* solid,
-                                                     Participant* fluid) {
-  if (settings.scheme == "serial-explicit" || settings.scheme == "serial-explicit-relaxed")
-    return std::make_unique<SerialExplicitScheme>(settings, solid, fluid);
-  throw std::invalid_argument("unknown coupling scheme '" + settings.scheme + "'");
-}
-
 void SerialExplicitScheme::initialize(const protocol::InterfaceData& solid_initial,
                                       const protocol::InterfaceData& fluid_initial) {
   walls_ = solid_initial;
@@ -38,9 +31,15 @@ WindowResult SerialExplicitScheme::advance(const Window& window) {
   // 1. LB steps on the current walls -> loads.
   if (fluid_) {
     request.input = walls_;
-    out.reports.push_back(run(*fluid_, request));
+    request.input.wall_loads = loads_.wall_loads;
+    try {
+      out.reports.push_back(run(*fluid_, request));
+    } catch (const std::exception&) {
+      watch_.participant_failed(window.first_step, window.t_start_s);
+    }
     loads_ = std::move(out.reports.back().result.output);
     out.reports.back().result.output = {};
+    if (loads_.wall_loads && solid_) watch_.check(*loads_.wall_loads, window.first_step, window.t_start_s);
     if (relaxation_ && loads_.wall_loads && walls_.wall_mesh)
       loads_.wall_loads = relaxation_->apply(*walls_.wall_mesh, *loads_.wall_loads);
   }
@@ -50,7 +49,11 @@ WindowResult SerialExplicitScheme::advance(const Window& window) {
     request.substeps = settings_.substeps;
     request.until_converged = settings_.until_converged;
     request.max_substeps = settings_.max_substeps;
-    out.reports.push_back(run(*solid_, request));
+    try {
+      out.reports.push_back(run(*solid_, request));
+    } catch (const std::exception&) {
+      watch_.participant_failed(window.first_step, window.t_start_s);
+    }
     walls_ = std::move(out.reports.back().result.output);
     out.reports.back().result.output = {};
   }

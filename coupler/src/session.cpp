@@ -183,18 +183,36 @@ void Session::await_participants(const std::vector<Role>& roles) {
   }
 }
 
-protocol::Message Session::exchange(Role role, std::span<const std::uint8_t> command, std::uint64_t seq,
-                                   std::string_view what_name, std::uint64_t step) {
+void Session::send(Role role, std::span<const std::uint8_t> command, std::string_view what_name, std::uint64_t step) {
   PeerInfo& p = peers_.at(role);
   const std::string what(what_name);
-  const std::string expected = what == "Advance" ? "AdvanceResult" : "Ack";
-  const std::string context = "while the coupler waited for the " + expected + " to " + what + " of step " +
-                              std::to_string(step) + " from '" + p.name + "'";
   if (!channel_.send(p.main_id, command)) {
     // The connection is gone. If the launcher knows why (exit status, signal), say that.
     if (probe_) probe_("while the coupler sent " + what + " of step " + std::to_string(step));
     throw PeerError(describe(p) + " is not connected any more (sending " + what + " of step " +
                     std::to_string(step) + ")");
+  }
+  awaited_seq_[role] = next_seq_ - 1;
+}
+
+protocol::Message Session::await_reply(Role role, std::uint64_t seq, std::string_view what_name, std::uint64_t step) {
+  PeerInfo& p = peers_.at(role);
+  const std::string what(what_name);
+  const std::string expected = what == "Advance" ? "AdvanceResult" : "Ack";
+  const std::string context = "while the coupler waited for the " + expected + " to " + what + " of step " +
+                              std::to_string(step) + " from '" + p.name + "'";
+  auto take = [&](protocol::Message m, Clock::time_point arrived) {
+    awaited_seq_.erase(role);
+    last_reply_time_ = arrived;
+    return m;
+  };
+  if (auto it = pending_.find(role); it != pending_.end()) {
+    Pending got = std::move(it->second);
+    pending_.erase(it);
+    if (got.message.seq != seq || protocol::body_name(got.message.body) != expected)
+      throw PeerError(describe(p) + " sent an unexpected " + std::string(protocol::body_name(got.message.body)) +
+                      " (seq " + std::to_string(got.message.seq) + ") " + context);
+    return take(std::move(got.message), got.arrived);
   }
   const auto deadline = Clock::now() + std::chrono::duration<double>(settings_.reply_timeout_s);
   for (;;) {
@@ -204,10 +222,18 @@ protocol::Message Session::exchange(Role role, std::span<const std::uint8_t> com
     std::optional<Received> got = poll_once(context);
     if (!got) continue;
     const std::string_view name = protocol::body_name(got->message.body);
+    if (got->role != role) {
+      // Another peer computing at the same time (parallel schemes) answered first: keep it.
+      auto other = awaited_seq_.find(got->role);
+      if (other != awaited_seq_.end() && other->second == got->message.seq && !pending_.count(got->role)) {
+        pending_[got->role] = Pending{std::move(got->message), Clock::now()};
+        continue;
+      }
+    }
     if (got->role != role || got->message.seq != seq || name != expected)
       throw PeerError(describe(peers_.at(got->role)) + " sent an unexpected " + std::string(name) + " (seq " +
                       std::to_string(got->message.seq) + ") " + context);
-    return std::move(got->message);
+    return take(std::move(got->message), Clock::now());
   }
 }
 

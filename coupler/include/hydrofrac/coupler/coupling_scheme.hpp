@@ -5,8 +5,9 @@
 //   initialize(initial data)    once, with what configure returned
 //   advance(window)             once per window, in time order
 //
-// A new scheme (under-relaxation, Aitken, IQN-ILS) is a new class behind this interface; it
-// may use Participant::checkpoint/restore to repeat a window.
+// A new scheme is a new class behind this interface (docs/coupling.md): serial_explicit_scheme,
+// parallel_explicit_scheme, serial_implicit_scheme, parallel_implicit_scheme. The implicit
+// ones repeat a window with Participant::checkpoint/restore.
 #include <cstdint>
 #include <memory>
 #include <string_view>
@@ -36,6 +37,9 @@ struct WindowResult {
   // itself stays inside the scheme.
   std::vector<ParticipantReport> reports;
   std::uint32_t iterations = 1;            // implicit schemes: coupling iterations used
+  // The scheme's own numbers for the history, as columns coupler/<name> (implicit schemes:
+  // the convergence measures of the accepted iterate; docs/coupling.md).
+  std::vector<protocol::Scalar> scalars;
 };
 
 class CouplingScheme {

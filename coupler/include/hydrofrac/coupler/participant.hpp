@@ -3,6 +3,7 @@
 // protocol's order: configure, then advance / checkpoint / restore, then finalize.
 // RemoteParticipant speaks the protocol over the transport; InProcessParticipant calls a
 // protocol::Solver directly (unit tests of schemes, no sockets).
+#include <chrono>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -23,6 +24,11 @@ class Participant {
 
   virtual protocol::Ack configure(const protocol::Configure& request) = 0;
   virtual protocol::AdvanceResult advance(const protocol::Advance& request) = 0;
+  // advance() in two halves, so that a parallel scheme lets several participants compute at
+  // once: start_advance sends the request, finish_advance waits for its answer. Participants
+  // that cannot overlap (in-process ones) compute in finish_advance.
+  virtual void start_advance(const protocol::Advance& request) { started_ = request; }
+  virtual protocol::AdvanceResult finish_advance() { return advance(started_); }
   virtual void checkpoint(std::uint32_t id) = 0;
   virtual void restore(std::uint32_t id) = 0;
   virtual void finalize(const std::string& reason) = 0;
@@ -32,6 +38,9 @@ class Participant {
 
  protected:
   double last_round_trip_s_ = 0;
+
+ private:
+  protocol::Advance started_;
 };
 
 class RemoteParticipant final : public Participant {
@@ -42,11 +51,15 @@ class RemoteParticipant final : public Participant {
   std::string name() const override { return name_; }
   protocol::Ack configure(const protocol::Configure& request) override;
   protocol::AdvanceResult advance(const protocol::Advance& request) override;
+  void start_advance(const protocol::Advance& request) override;
+  protocol::AdvanceResult finish_advance() override;
   void checkpoint(std::uint32_t id) override;
   void restore(std::uint32_t id) override;
   void finalize(const std::string& reason) override;
 
  private:
+  std::uint64_t started_seq_ = 0;
+  std::chrono::steady_clock::time_point started_at_{};
   template <class T>
   protocol::Ack ack(const T& body, std::uint64_t step);
   Session& session_;

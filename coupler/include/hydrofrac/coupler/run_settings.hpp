@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "hydrofrac/coupler/acceleration.hpp"
 #include "hydrofrac/messages/protocol.hpp"
 #include "hydrofrac/messages/scene_table.hpp"
 
@@ -33,7 +34,21 @@ struct CouplingSettings {
   // coupling or an under-resolved solver; docs/stability.md). Above 1 never stops.
   double max_unconverged_share = 0.75;
   double load_relaxation = 1.0;         // "serial-explicit-relaxed": omega for the solid's loads
+
+  // Implicit schemes ("serial-implicit", "parallel-implicit"; docs/coupling.md).
+  AccelerationSettings acceleration;
+  std::uint32_t max_iterations = 50;    // coupling iterations per window
+  double walls_limit = 1e-4;            // relative change of the wall positions between iterations
+  double loads_limit = 1e-4;            // relative fixed-point residual of the wall pressures
+  // A window whose coupling residual exceeds this multiple of its first iteration's stops the
+  // run: the iteration diverges (e.g. constant relaxation with omega above 2 / (1 + r)).
+  double divergence_factor = 1e3;
+  bool implicit() const { return scheme == "serial-implicit" || scheme == "parallel-implicit"; }
 };
+
+// Every scheme a scene may name, for messages.
+inline constexpr const char* kKnownSchemes =
+    "\"serial-explicit\", \"serial-explicit-relaxed\", \"parallel-explicit\", \"serial-implicit\", \"parallel-implicit\"";
 
 struct TransportSettings {
   std::string endpoint = "tcp://127.0.0.1:*";

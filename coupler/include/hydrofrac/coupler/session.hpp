@@ -53,8 +53,23 @@ class Session {
   template <class T>
   protocol::Message request(protocol::Role role, const T& body, std::uint64_t step) {
     const std::uint64_t seq = next_seq_++;
-    return exchange(role, encoder_.encode(seq, body), seq, protocol::body_name<T>(), step);
+    send(role, encoder_.encode(seq, body), protocol::body_name<T>(), step);
+    return await_reply(role, seq, protocol::body_name<T>(), step);
   }
+
+  // The same in two halves, so that several participants compute at once (the parallel
+  // schemes): send_request returns the sequence number that await_reply waits for. A reply
+  // that arrives while the session waits for another peer's is kept until asked for.
+  template <class T>
+  std::uint64_t send_request(protocol::Role role, const T& body, std::uint64_t step) {
+    const std::uint64_t seq = next_seq_++;
+    send(role, encoder_.encode(seq, body), protocol::body_name<T>(), step);
+    return seq;
+  }
+  // Waits for the answer to `what` (the message name sent) with sequence number `seq`.
+  protocol::Message await_reply(protocol::Role role, std::uint64_t seq, std::string_view what, std::uint64_t step);
+  // When the reply last returned by await_reply arrived (for round-trip times).
+  std::chrono::steady_clock::time_point last_reply_time() const { return last_reply_time_; }
 
   // The participant of `role` has been finalized: it is no longer watched or told anything.
   // Its connections' late messages (a heartbeat sent while it was exiting) are dropped.
@@ -79,8 +94,15 @@ class Session {
   static constexpr int kDrainOnExitMs = 100;
   std::optional<Clock::time_point> exit_seen_;
   std::set<std::string> forgotten_;  // routing ids of finalized participants
-  protocol::Message exchange(protocol::Role role, std::span<const std::uint8_t> command, std::uint64_t seq,
-                             std::string_view what, std::uint64_t step);
+  void send(protocol::Role role, std::span<const std::uint8_t> command, std::string_view what, std::uint64_t step);
+  // Replies that arrived while another peer's was awaited, with their arrival time.
+  struct Pending {
+    protocol::Message message;
+    Clock::time_point arrived;
+  };
+  std::map<protocol::Role, Pending> pending_;
+  std::map<protocol::Role, std::uint64_t> awaited_seq_;  // sent and not yet answered, per peer
+  Clock::time_point last_reply_time_{};
   void register_hello(const std::string& routing_id, const protocol::Hello& hello);
   void send_heartbeats();
   PeerInfo* by_routing_id(const std::string& id);

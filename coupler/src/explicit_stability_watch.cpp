@@ -1,0 +1,57 @@
+#include "hydrofrac/coupler/explicit_stability_watch.hpp"
+
+#include <cmath>
+#include <exception>
+#include <sstream>
+
+#include "hydrofrac/coupler/convergence_monitor.hpp"
+
+namespace hydrofrac::coupler {
+
+void ExplicitStabilityWatch::check(const protocol::WallLoads& loads, std::uint64_t step, double t_s) {
+  double sum = 0;
+  std::size_t wetted = 0;
+  for (const protocol::SegmentLoad& s : loads.segments)
+    if (s.wetted) sum += s.pressure_pa, ++wetted;
+  if (wetted == 0) return;
+  const double mean = sum / static_cast<double>(wetted);
+  if (have_mean_) {
+    const double change = mean - mean_pa_;
+    if (have_change_ && change * change_pa_ < 0 && std::abs(change) >= kGrowth * std::abs(change_pa_))
+      ++growing_, since_growth_ = 0;
+    else
+      growing_ = 0, ++since_growth_;
+    change_pa_ = change;
+    have_change_ = true;
+    mean_pa_ = mean;
+    if (growing_ >= kWindows) throw ConvergenceError(explain(step, t_s));
+  }
+  mean_pa_ = mean;
+  have_mean_ = true;
+}
+
+std::string ExplicitStabilityWatch::explain(std::uint64_t step, double t_s) const {
+  std::ostringstream os;
+  os << "coupling.scheme = \"" << scheme_ << "\" is unstable at step " << step << " (t = " << t_s
+     << " s): the mean wall pressure swings with alternating sign and growing amplitude (" << growing_
+     << " successive growing swings; last change " << change_pa_ << " Pa, now " << mean_pa_
+     << " Pa). This is the explicit coupling's added-compliance instability: the fluid is stiffer than the "
+        "crack is compliant (r = K C / V > 1, i.e. its bulk modulus above the crack pressure; docs/coupling.md). "
+        "Use coupling.scheme = \"serial-implicit\" with coupling.acceleration = \"iqn-ils\", or a softer fluid";
+  return os.str();
+}
+
+void ExplicitStabilityWatch::participant_failed(std::uint64_t step, double t_s) const {
+  const std::exception_ptr failure = std::current_exception();
+  if (since_growth_ >= 3) std::rethrow_exception(failure);
+  std::string what = "(unknown error)";
+  try {
+    std::rethrow_exception(failure);
+  } catch (const std::exception& e) {
+    what = e.what();
+  } catch (...) {
+  }
+  throw ConvergenceError(explain(step, t_s) + ". Then a participant failed: " + what);
+}
+
+}  // namespace hydrofrac::coupler

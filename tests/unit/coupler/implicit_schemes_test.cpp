@@ -1,0 +1,286 @@
+// The implicit schemes and their accelerations on the reference pair (compliant slot +
+// reservoir, in-process): they converge to the closed-form answer at added-compliance ratios
+// r = K C / V0 of 0.5, 10 and 1000, where the serial explicit scheme is stable only at 0.5;
+// and the incompressible reservoir, which no explicit scheme can couple, holds its volume.
+// Counts per r and acceleration are reported in docs/coupling.md (measured here).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "fluid/reference/compressible_reservoir.hpp"
+#include "fluid/reference/incompressible_reservoir.hpp"
+#include "hydrofrac/coupler/convergence_monitor.hpp"
+#include "hydrofrac/coupler/serial_explicit_scheme.hpp"
+#include "solid/reference/compliant_slot.hpp"
+#include "support/reference_problem.hpp"
+
+namespace hydrofrac::coupler {
+namespace {
+
+// V0 = L w0 = 1e-3 m^2, C = L c_w = 5e-10 m^2/Pa: r = K C / V0 = K / 2e6.
+double bulk_modulus_for(double r) { return r * 2e6; }
+
+struct RunOutcome {
+  double max_error = 0;        // largest |p - p_exact| / p_exact(T) over the windows
+  double mean_iterations = 0;  // coupling iterations per window
+  double last_pressure_pa = 0;
+  std::uint64_t windows = 0;
+};
+
+struct Pair {
+  InProcessParticipant solid{std::make_unique<reference::CompliantSlot>(), "solid"};
+  std::unique_ptr<InProcessParticipant> fluid;
+  protocol::InterfaceData walls, loads;
+};
+
+// The compliant slot reaches w_eq in one sub-step (relaxation 1): a quasi-static solid.
+Pair make_pair(double dt, const std::string& fluid_scene, bool incompressible) {
+  Pair p;
+  if (incompressible)
+    p.fluid = std::make_unique<InProcessParticipant>(std::make_unique<reference::IncompressibleReservoir>(), "fluid");
+  else
+    p.fluid = std::make_unique<InProcessParticipant>(std::make_unique<reference::CompressibleReservoir>(), "fluid");
+  protocol::Configure conf{"length_m = 1.0\nopening_m = 1e-3\ncompliance_m_per_pa = 5e-10\nrelaxation = 1.0\nwall_nodes = 5\n",
+                           0, dt, 1, 1, 0.1, 1};
+  p.walls = p.solid.configure(conf).output;
+  conf.scene = fluid_scene;
+  p.loads = p.fluid->configure(conf).output;
+  return p;
+}
+
+CouplingSettings implicit(const std::string& scheme, const std::string& acceleration, double tolerance = 1e-6) {
+  CouplingSettings s;
+  s.scheme = scheme;
+  s.acceleration.kind = acceleration;
+  s.acceleration.initial_relaxation = acceleration == "constant" ? 0.5 : 0.1;
+  s.max_iterations = 200;
+  s.walls_limit = tolerance;
+  s.loads_limit = tolerance;
+  s.residual_tolerance = 1.0;
+  s.on_unconverged = OnUnconverged::Error;
+  return s;
+}
+
+double fluid_pressure(const WindowResult& r) {
+  for (const ParticipantReport& rep : r.reports)
+    if (rep.participant->role() == protocol::Role::Fluid) return rep.result.diagnostics.scalars.at(0).value;
+  throw std::logic_error("no fluid report");
+}
+
+RunOutcome run_reference(const CouplingSettings& settings, double r, std::uint64_t steps = 200) {
+  const testing::ReferenceProblem ref{1.0, 1e-3, 5e-10, bulk_modulus_for(r), 1e-3};
+  const double T = 1.0, dt = T / static_cast<double>(steps);
+  Pair p = make_pair(dt, "bulk_modulus_pa = " + std::to_string(ref.bulk_modulus_pa) + "\ninjection_rate_m2_per_s = 1e-3\n",
+                     false);
+  auto scheme = make_coupling_scheme(settings, &p.solid, p.fluid.get());
+  scheme->initialize(p.walls, p.loads);
+  RunOutcome out;
+  double iterations = 0;
+  for (std::uint64_t step = 0; step < steps; ++step) {
+    const WindowResult w = scheme->advance({step, step * dt, dt, 1});
+    iterations += w.iterations;
+    const double pressure = fluid_pressure(w);
+    out.max_error = std::max(out.max_error, std::abs(pressure - ref.pressure_pa((step + 1) * dt)) / ref.pressure_pa(T));
+    out.last_pressure_pa = pressure;
+    ++out.windows;
+  }
+  out.mean_iterations = iterations / static_cast<double>(steps);
+  return out;
+}
+
+// First-order time error of the scheme, as the serial explicit one: about (1 + r) dt / T
+// relative before the pressure's curvature bends it (docs/reference-problem.md); the
+// tolerance is that with a factor 2 for the quadratic term.
+double time_error_bound(double r, std::uint64_t steps) { return 2.0 * std::max(1.0, std::log1p(r)) / steps; }
+
+TEST(SerialExplicitScheme, MatchesTheClosedFormAtRatioHalf) {
+  CouplingSettings s;
+  s.residual_tolerance = 1.0;
+  const RunOutcome run = run_reference(s, 0.5);
+  EXPECT_LT(run.max_error, time_error_bound(0.5, 200)) << run.max_error;
+}
+
+TEST(SerialExplicitScheme, IsStoppedAsUnstableAtRatioTenWithTheCauseNamed) {
+  CouplingSettings s;
+  s.residual_tolerance = 1.0;
+  try {
+    run_reference(s, 10);
+    FAIL() << "the explicit scheme ran through at r = 10";
+  } catch (const ConvergenceError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("is unstable"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("added-compliance"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("serial-implicit"), std::string::npos) << msg;
+  }
+}
+
+struct Case {
+  const char* scheme;
+  const char* acceleration;
+  double r;
+};
+
+class ImplicitOnReference : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ImplicitOnReference, ConvergesToTheClosedForm) {
+  const Case c = GetParam();
+  const RunOutcome run = run_reference(implicit(c.scheme, c.acceleration), c.r);
+  std::printf("[measured] %s %s r = %g: %.2f iterations per window, max error %.3g\n", c.scheme, c.acceleration, c.r,
+              run.mean_iterations, run.max_error);
+  EXPECT_LT(run.max_error, time_error_bound(c.r, 200)) << run.max_error;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RatiosAndAccelerations, ImplicitOnReference,
+    ::testing::Values(Case{"serial-implicit", "constant", 0.5}, Case{"serial-implicit", "aitken", 0.5},
+                      Case{"serial-implicit", "iqn-ils", 0.5}, Case{"serial-implicit", "aitken", 10},
+                      Case{"serial-implicit", "iqn-ils", 10}, Case{"serial-implicit", "aitken", 1000},
+                      Case{"serial-implicit", "iqn-ils", 1000}, Case{"parallel-implicit", "constant", 0.5},
+                      Case{"parallel-implicit", "iqn-ils", 0.5},
+                      Case{"parallel-implicit", "iqn-ils", 10}, Case{"parallel-implicit", "iqn-ils", 1000}),
+    [](const ::testing::TestParamInfo<Case>& info) {
+      std::string n = std::string(info.param.scheme) + "_" + info.param.acceleration + "_r" +
+                      std::to_string(static_cast<int>(info.param.r * 10));
+      for (char& ch : n)
+        if (ch == '-') ch = '_';
+      return n;
+    });
+
+TEST(SerialImplicitScheme, ConstantRelaxationConvergesAtRatioTenWithOmegaBelowTheBound) {
+  // Linearised, the iteration multiplies the error by 1 - omega (1 + r): omega < 2 / 11.
+  CouplingSettings s = implicit("serial-implicit", "constant");
+  s.acceleration.initial_relaxation = 0.15;
+  const RunOutcome run = run_reference(s, 10);
+  EXPECT_LT(run.max_error, time_error_bound(10, 200));
+}
+
+TEST(SerialImplicitScheme, IqnIlsAtRatioThousandNeedsAtMostEightIterationsAndFewerThanAitken) {
+  // The goal, to a relative tolerance of 1e-6 on both measures.
+  const RunOutcome iqn = run_reference(implicit("serial-implicit", "iqn-ils"), 1000);
+  const RunOutcome aitken = run_reference(implicit("serial-implicit", "aitken"), 1000);
+  std::printf("[measured] r = 1000: IQN-ILS %.2f, Aitken %.2f iterations per window\n", iqn.mean_iterations,
+              aitken.mean_iterations);
+  EXPECT_LE(iqn.mean_iterations, 8.0);
+  EXPECT_LT(iqn.mean_iterations, aitken.mean_iterations);
+}
+
+TEST(SerialImplicitScheme, ConstantRelaxationAboveTheBoundIsStoppedAsDiverging) {
+  // r = 1000, omega = 0.5: each iteration multiplies the residual by about 500.
+  CouplingSettings s = implicit("serial-implicit", "constant");
+  s.acceleration.initial_relaxation = 0.5;
+  try {
+    run_reference(s, 1000, 10);
+    FAIL() << "a diverging iteration ran through";
+  } catch (const ConvergenceError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("diverges"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("window at step 0"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("loads residual"), std::string::npos) << msg;
+  }
+}
+
+TEST(SerialImplicitScheme, UnconvergedWindowFollowsOnUnconverged) {
+  // omega = 0.01 at r = 10 shrinks the error by 0.89 per iteration: 3 iterations cannot reach 1e-6.
+  CouplingSettings s = implicit("serial-implicit", "constant");
+  s.acceleration.initial_relaxation = 0.01;
+  s.max_iterations = 3;
+  EXPECT_THROW(
+      {
+        try {
+          run_reference(s, 10, 5);
+        } catch (const ConvergenceError& e) {
+          EXPECT_NE(std::string(e.what()).find("not converged after coupling.max_iterations = 3"), std::string::npos)
+              << e.what();
+          throw;
+        }
+      },
+      ConvergenceError);
+  // Under "warn" the window is accepted after 3 iterations and the history says it was not converged.
+  s.on_unconverged = OnUnconverged::Warn;
+  const double dt = 0.2;
+  Pair p = make_pair(dt, "bulk_modulus_pa = 2e7\ninjection_rate_m2_per_s = 1e-3\n", false);
+  auto scheme = make_coupling_scheme(s, &p.solid, p.fluid.get());
+  scheme->initialize(p.walls, p.loads);
+  const WindowResult w = scheme->advance({0, 0, dt, 1});
+  EXPECT_EQ(w.iterations, 3u);
+  for (const protocol::Scalar& sc : w.scalars)
+    if (sc.name == "converged") EXPECT_EQ(sc.value, 0.0);
+}
+
+TEST(ParallelImplicitScheme, RefusesAitkenWhoseScalarFactorCannotConverge) {
+  const double dt = 0.01;
+  Pair p = make_pair(dt, "bulk_modulus_pa = 1e6\ninjection_rate_m2_per_s = 1e-3\n", false);
+  EXPECT_THROW(make_coupling_scheme(implicit("parallel-implicit", "aitken"), &p.solid, p.fluid.get()), std::invalid_argument);
+}
+
+TEST(ParallelImplicitScheme, ConstantRelaxationConvergesBelowItsBound) {
+  // Jacobi: the error's factor is |1 - omega + i omega sqrt(r)|, below 1 for omega < 2 / (1 + r).
+  CouplingSettings s = implicit("parallel-implicit", "constant");
+  s.acceleration.initial_relaxation = 0.05;
+  s.max_iterations = 2000;
+  const RunOutcome run = run_reference(s, 10, 50);
+  std::printf("[measured] parallel-implicit constant (omega 0.05) r = 10: %.1f iterations per window\n", run.mean_iterations);
+  EXPECT_LT(run.max_error, time_error_bound(10, 50));
+}
+
+TEST(SerialImplicitScheme, HistoryScalarsNameTheMeasuresOfTheAcceptedIterate) {
+  const double dt = 0.01;
+  Pair p = make_pair(dt, "bulk_modulus_pa = 2e7\ninjection_rate_m2_per_s = 1e-3\n", false);
+  auto scheme = make_coupling_scheme(implicit("serial-implicit", "iqn-ils"), &p.solid, p.fluid.get());
+  scheme->initialize(p.walls, p.loads);
+  const WindowResult w = scheme->advance({0, 0, dt, 1});
+  std::map<std::string, double> by_name;
+  for (const protocol::Scalar& sc : w.scalars) by_name[sc.name] = sc.value;
+  EXPECT_LE(by_name.at("walls_change"), 1e-6);
+  EXPECT_LE(by_name.at("loads_residual"), 1e-6);
+  EXPECT_EQ(by_name.at("converged"), 1.0);
+  ASSERT_EQ(w.reports.size(), 2u);
+  // Sub-steps are summed over the iterations: one per iteration for this solid.
+  EXPECT_EQ(w.reports[0].result.diagnostics.substeps, w.iterations);
+}
+
+// --- the incompressible reservoir -------------------------------------------------------
+
+// V(p) = V0 + C p and V = V0 + Q t give p(t) = Q t / C exactly at every window end.
+RunOutcome run_incompressible(const CouplingSettings& settings, std::uint64_t steps = 50) {
+  const double T = 1.0, dt = T / static_cast<double>(steps), Q = 1e-3, C = 5e-10;
+  Pair p = make_pair(dt, "injection_rate_m2_per_s = 1e-3\nconstraint_modulus_pa = 2.2e9\n", true);
+  auto scheme = make_coupling_scheme(settings, &p.solid, p.fluid.get());
+  scheme->initialize(p.walls, p.loads);
+  RunOutcome out;
+  double iterations = 0;
+  for (std::uint64_t step = 0; step < steps; ++step) {
+    const WindowResult w = scheme->advance({step, step * dt, dt, 1});
+    iterations += w.iterations;
+    const double exact = Q * (step + 1) * dt / C;
+    out.max_error = std::max(out.max_error, std::abs(fluid_pressure(w) - exact) / (Q * T / C));
+    ++out.windows;
+  }
+  out.mean_iterations = iterations / static_cast<double>(steps);
+  return out;
+}
+
+TEST(IncompressibleReservoir, SerialExplicitCannotCoupleIt) {
+  // K_c C / V0 = 1100: the explicit loop amplifies by about -1100 per window.
+  CouplingSettings s;
+  s.residual_tolerance = 1.0;
+  EXPECT_THROW(run_incompressible(s), ConvergenceError);
+}
+
+TEST(IncompressibleReservoir, ImplicitSchemesHoldTheVolumeAndGiveThePressureOfTheCompliance) {
+  for (const char* scheme : {"serial-implicit", "parallel-implicit"})
+    for (const char* acceleration : {"aitken", "iqn-ils"}) {
+      if (std::string(scheme) == "parallel-implicit" && std::string(acceleration) == "aitken") continue;  // refused
+      const RunOutcome run = run_incompressible(implicit(scheme, acceleration, 1e-8));
+      std::printf("[measured] incompressible %s %s: %.2f iterations per window, max error %.3g\n", scheme,
+                  acceleration, run.mean_iterations, run.max_error);
+      // No time error: the constraint holds at each window end; what is left is the
+      // iteration's tolerance (1e-8) times the amplification of the pressure's error by
+      // the stiff constraint (r ~ 1e3).
+      EXPECT_LT(run.max_error, 1e-4) << scheme << " " << acceleration;
+    }
+}
+
+}  // namespace
+}  // namespace hydrofrac::coupler
