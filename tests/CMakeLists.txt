@@ -56,6 +56,7 @@ gtest_discover_tests(hydrofrac_verification_tests PROPERTIES LABELS verification
 add_executable(hydrofrac_integration_tests
   integration/reference_run.cpp
   integration/coupled_reference_test.cpp
+  integration/implicit_coupling_test.cpp
   integration/peer_failure_test.cpp
   integration/solid_scenes_test.cpp
   integration/fluid_scenes_test.cpp

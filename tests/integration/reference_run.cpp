@@ -22,7 +22,8 @@ std::string write_reference_scene(const std::string& dir, const SceneOptions& o)
     << "[solid]\nexecutable = \"" << o.solid_executable << "\"\nlength_m = 1.0\nopening_m = 1e-3\n"
     << "compliance_m_per_pa = 5e-10\nrelaxation = " << o.relaxation << "\nwall_nodes = 21\n";
   if (o.with_fluid)
-    f << "[fluid]\nexecutable = \"hydrofrac-compressible-reservoir\"\nbulk_modulus_pa = 1e6\n"
+    f << "[fluid]\nexecutable = \"" << o.fluid_executable << "\"\n"
+      << (o.fluid_executable == "hydrofrac-compressible-reservoir" ? "bulk_modulus_pa = " + std::to_string(o.bulk_modulus_pa) + "\n" : "")
       << "injection_rate_m2_per_s = 1e-3\n" << o.fluid_extra << "\n";
   return path;
 }
@@ -39,11 +40,12 @@ CouplerRun run_coupler(const std::string& dir, const SceneOptions& o, double tim
   return run;
 }
 
-double max_pressure_error(const std::string& result_path) {
+double max_pressure_error(const std::string& result_path, double bulk_modulus_pa) {
   H5Reader h5(result_path);
   const auto t = h5.column("history/time_s");
   const auto p = h5.column("history/fluid/pressure_pa");
-  const ReferenceProblem ref;
+  ReferenceProblem ref;
+  ref.bulk_modulus_pa = bulk_modulus_pa;
   double worst = 0;
   for (std::size_t i = 0; i < t.size(); ++i)
     worst = std::max(worst, std::abs(p[i] - ref.pressure_pa(t[i])) / ref.pressure_pa(t.back()));

@@ -19,6 +19,8 @@ struct SceneOptions {
   double heartbeat_timeout_s = 0.6;
   double connect_timeout_s = 20;
   std::string solid_executable = "hydrofrac-compliant-slot";
+  std::string fluid_executable = "hydrofrac-compressible-reservoir";
+  double bulk_modulus_pa = 1e6;  // the compressible reservoir's K (r = K C / V0 = K / 2e6)
   std::string fluid_extra;  // appended to the [fluid] section
   bool with_fluid = true;
   std::string coupling_extra;  // appended to the [coupling] section
@@ -36,6 +38,6 @@ struct CouplerRun {
 CouplerRun run_coupler(const std::string& dir, const SceneOptions& o, double timeout_s = 60);
 
 // Largest |p - p_exact| / p_exact(end) over the history of a finished run.
-double max_pressure_error(const std::string& result_path);
+double max_pressure_error(const std::string& result_path, double bulk_modulus_pa = 1e6);
 
 }  // namespace hydrofrac::testing

@@ -1,0 +1,95 @@
+// The implicit and parallel schemes through real processes over real ZeroMQ sockets, on the
+// reference pair (coupler + compliant slot + reservoir): the answer matches the closed form
+// where the explicit scheme cannot run (r = K C / V0 = 1000), the parallel scheme's two
+// participants compute concurrently, and the incompressible reservoir holds its volume.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+#include "reference_run.hpp"
+#include "support/h5_reader.hpp"
+
+namespace hydrofrac::testing {
+namespace {
+
+// r = 1000; the quasi-static slot (relaxation 1, one sub-step per window).
+SceneOptions stiff(const std::string& scheme) {
+  SceneOptions o;
+  o.bulk_modulus_pa = 2e9;
+  o.relaxation = 1.0;
+  o.substeps = 1;
+  o.end_time_s = 0.5;
+  o.dt_s = 5e-3;
+  o.coupling_extra = "scheme = \"" + scheme + "\"\nacceleration = \"iqn-ils\"\nwalls_limit = 1e-6\nloads_limit = 1e-6\n";
+  return o;
+}
+
+double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
+
+// First-order in time like the explicit scheme (the in-process test states the bound):
+// 2 ln(1 + r) dt / T.
+double bound(double r, double dt, double T) { return 2.0 * std::log1p(r) * dt / T; }
+
+TEST(ImplicitCoupling, SerialIqnIlsMatchesTheClosedFormAtRatioThousandOverTcp) {
+  const SceneOptions o = stiff("serial-implicit");
+  const CouplerRun run = run_coupler(scratch_dir("implicit_serial"), o);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  H5Reader h5(run.result_path);
+  EXPECT_EQ(h5.string_attribute("status"), "completed");
+  EXPECT_LT(max_pressure_error(run.result_path, o.bulk_modulus_pa), bound(1000, o.dt_s, o.end_time_s));
+  const auto iterations = h5.column("history/coupler/iterations");
+  EXPECT_LE(mean(iterations), 8.0);
+  for (double c : h5.column("history/coupler/converged")) EXPECT_EQ(c, 1.0);
+  for (double m : h5.column("history/coupler/loads_residual")) EXPECT_LE(m, 1e-6);
+}
+
+TEST(ImplicitCoupling, ParallelIqnIlsMatchesTheClosedFormWithBothSolversAtOnce) {
+  const SceneOptions o = stiff("parallel-implicit");
+  const CouplerRun run = run_coupler(scratch_dir("implicit_parallel"), o);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  EXPECT_LT(max_pressure_error(run.result_path, o.bulk_modulus_pa), bound(1000, o.dt_s, o.end_time_s));
+  H5Reader h5(run.result_path);
+  EXPECT_LE(mean(h5.column("history/coupler/iterations")), 8.0);
+}
+
+TEST(ImplicitCoupling, ParallelExplicitMatchesTheClosedFormAtRatioHalf) {
+  SceneOptions o;
+  o.relaxation = 1.0;
+  o.substeps = 1;
+  o.coupling_extra = "scheme = \"parallel-explicit\"\n";
+  const CouplerRun run = run_coupler(scratch_dir("parallel_explicit"), o);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  // Both sides lag one window: twice the serial scheme's first-order bound.
+  EXPECT_LT(max_pressure_error(run.result_path), 2 * bound(0.5, o.dt_s, o.end_time_s));
+}
+
+TEST(ImplicitCoupling, ExplicitSchemeOnAStiffFluidStopsNamingTheInstability) {
+  SceneOptions o = stiff("serial-explicit");
+  o.coupling_extra = "";
+  const CouplerRun run = run_coupler(scratch_dir("explicit_stiff"), o);
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.output.find("added-compliance instability"), std::string::npos) << run.output;
+  H5Reader h5(run.result_path);
+  EXPECT_EQ(h5.string_attribute("status"), "failed");
+}
+
+TEST(ImplicitCoupling, IncompressibleReservoirHoldsItsVolumeUnderSerialImplicit) {
+  SceneOptions o = stiff("serial-implicit");
+  o.fluid_executable = "hydrofrac-incompressible-reservoir";
+  o.coupling_extra = "scheme = \"serial-implicit\"\nacceleration = \"iqn-ils\"\nwalls_limit = 1e-9\nloads_limit = 1e-9\n";
+  const CouplerRun run = run_coupler(scratch_dir("implicit_incompressible"), o);
+  ASSERT_EQ(run.exit_code, 0) << run.output;
+  H5Reader h5(run.result_path);
+  const auto t = h5.column("history/time_s");
+  const auto p = h5.column("history/fluid/pressure_pa");
+  const auto volume_error = h5.column("history/fluid/volume_error");
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    // V = V0 + C p = V0 + Q t: p = Q t / C exactly; the iteration's 1e-9 times r ~ 1e3 is left.
+    EXPECT_NEAR(p[i], 1e-3 * t[i] / 5e-10, 1e-5 * 1e-3 * t.back() / 5e-10) << "t = " << t[i];
+    EXPECT_LT(std::abs(volume_error[i]), 1e-8);
+  }
+}
+
+}  // namespace
+}  // namespace hydrofrac::testing
