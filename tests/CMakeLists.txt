@@ -22,6 +22,7 @@ add_executable(hydrofrac_unit_tests
   unit/coupler/run_settings_test.cpp
   unit/coupler/serial_explicit_scheme_test.cpp
   unit/coupler/implicit_schemes_test.cpp
+  unit/coupler/acceleration_test.cpp
   unit/coupler/convergence_monitor_test.cpp
   unit/coupler/run_file_test.cpp
   unit/coupler/wall_snapshots_test.cpp

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <map>
+#include <tuple>
 
 #include "fluid/reference/compressible_reservoir.hpp"
 #include "fluid/reference/incompressible_reservoir.hpp"
@@ -280,6 +282,107 @@ TEST(IncompressibleReservoir, ImplicitSchemesHoldTheVolumeAndGiveThePressureOfTh
       // the stiff constraint (r ~ 1e3).
       EXPECT_LT(run.max_error, 1e-4) << scheme << " " << acceleration;
     }
+}
+
+}  // namespace
+}  // namespace hydrofrac::coupler
+
+namespace hydrofrac::coupler {
+namespace {
+
+// --- the topology rule ------------------------------------------------------------------
+
+// The compliant slot, which "inserts" a zero-area interface element (two opposite segments
+// between its last two bottom nodes, element 1000) once its opening passes a threshold —
+// inside whichever iteration that happens. Like the real solid it requires the loads it is
+// given to be in the layout of the walls it last published, which Restore brings back.
+class InsertingSlot final : public protocol::Solver {
+ public:
+  explicit InsertingSlot(double threshold_m) : threshold_m_(threshold_m) {}
+  protocol::Role role() const override { return protocol::Role::Solid; }
+  protocol::Ack configure(const protocol::Configure& c) override {
+    protocol::Ack a = slot_.configure(c);
+    inserted_ = loaded_new_segments_ = false;
+    insertion_step_ = 0;
+    published_segments_ = a.output.wall_mesh->segments.size();
+    return a;
+  }
+  protocol::AdvanceResult advance(const protocol::Advance& request) override {
+    if (request.input.wall_loads && request.input.wall_loads->segments.size() != published_segments_)
+      throw std::runtime_error("loads for " + std::to_string(request.input.wall_loads->segments.size()) +
+                               " segments; published " + std::to_string(published_segments_));
+    if (request.input.wall_loads && inserted_)
+      for (std::size_t s = published_segments_ - 2; s < published_segments_; ++s)
+        loaded_new_segments_ = loaded_new_segments_ || request.input.wall_loads->segments[s].wetted;
+    protocol::Advance to_slot = request;
+    if (to_slot.input.wall_loads && inserted_) to_slot.input.wall_loads->segments.resize(published_segments_ - 2);
+    protocol::AdvanceResult r = slot_.advance(to_slot);
+    if (slot_.opening_m() > threshold_m_ && !inserted_) inserted_ = true, insertion_step_ = request.step;
+    if (inserted_) {
+      protocol::WallMesh& m = *r.output.wall_mesh;
+      const std::uint32_t a = 3, b = 4;  // bottom wall nodes 3 and 4 of 5
+      m.segments.push_back({a, b, 1000, 0});
+      m.segments.push_back({b, a, 1000, 1});
+      m.topology_version = 2;
+    }
+    published_segments_ = r.output.wall_mesh->segments.size();
+    return r;
+  }
+  void checkpoint(std::uint32_t id) override {
+    slot_.checkpoint(id);
+    saved_[id] = {inserted_, published_segments_, insertion_step_};
+  }
+  void restore(std::uint32_t id) override {
+    slot_.restore(id);
+    std::tie(inserted_, published_segments_, insertion_step_) = saved_.at(id);
+  }
+  bool loaded_new_segments() const { return loaded_new_segments_; }
+  std::uint64_t insertion_step() const { return insertion_step_; }
+
+ private:
+  reference::CompliantSlot slot_;
+  double threshold_m_;
+  bool inserted_ = false, loaded_new_segments_ = false;
+  std::size_t published_segments_ = 0;
+  std::uint64_t insertion_step_ = 0;
+  std::map<std::uint32_t, std::tuple<bool, std::size_t, std::uint64_t>> saved_;
+};
+
+TEST(SerialImplicitScheme, AnInsertionInsideAWindowKeepsTheWindowsLayoutAndLoadsTheNewSegmentsNextWindow) {
+  const double dt = 0.01;
+  auto solver = std::make_unique<InsertingSlot>(1.0e-3 + 5e-10 * 2e5);  // at about 0.2 MPa
+  InsertingSlot* slot = solver.get();
+  InProcessParticipant solid(std::move(solver), "solid");
+  InProcessParticipant fluid(std::make_unique<reference::CompressibleReservoir>(), "fluid");
+  protocol::Configure conf{"length_m = 1.0\nopening_m = 1e-3\ncompliance_m_per_pa = 5e-10\nrelaxation = 1.0\nwall_nodes = 5\n",
+                           0, dt, 1, 1, 0.1, 1};
+  const auto walls = solid.configure(conf).output;
+  conf.scene = "bulk_modulus_pa = 2e9\ninjection_rate_m2_per_s = 1e-3\n";
+  const auto loads = fluid.configure(conf).output;
+  for (const char* scheme : {"serial-implicit", "parallel-implicit"}) {
+    SCOPED_TRACE(scheme);
+    auto s = make_coupling_scheme(implicit(scheme, "iqn-ils"), &solid, &fluid);
+    s->initialize(walls, loads);
+    const testing::ReferenceProblem ref{1.0, 1e-3, 5e-10, 2e9, 1e-3};
+    for (std::uint64_t step = 0; step < 30; ++step) {
+      // Throws if the solid is ever given loads in another layout than it published.
+      const WindowResult w = s->advance({step, step * dt, dt, 1});
+      for (const protocol::Scalar& sc : w.scalars)
+        if (sc.name == "converged") EXPECT_EQ(sc.value, 1.0) << "step " << step;
+      // The inserted element encloses no area: the closed form still holds.
+      EXPECT_LT(std::abs(fluid_pressure(w) - ref.pressure_pa((step + 1) * dt)) / ref.pressure_pa(0.3),
+                time_error_bound(1000, 30));
+    }
+    EXPECT_GT(slot->insertion_step(), 0u);
+    EXPECT_LT(slot->insertion_step(), 29u);
+    EXPECT_EQ(s->walls().wall_mesh->segments.size(), 2u * 5u + 2u);
+    EXPECT_TRUE(slot->loaded_new_segments()) << "the new segments never carried a load";
+    // Fresh participants for the next scheme.
+    solid.configure(conf = {"length_m = 1.0\nopening_m = 1e-3\ncompliance_m_per_pa = 5e-10\nrelaxation = 1.0\nwall_nodes = 5\n",
+                            0, dt, 1, 1, 0.1, 1});
+    conf.scene = "bulk_modulus_pa = 2e9\ninjection_rate_m2_per_s = 1e-3\n";
+    fluid.configure(conf);
+  }
 }
 
 }  // namespace

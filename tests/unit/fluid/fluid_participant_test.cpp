@@ -11,6 +11,7 @@
 
 #include "hydrofrac/messages/scene_table.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
+#include "support/bitwise_equal.hpp"
 
 namespace hydrofrac::fluid {
 namespace {
@@ -196,6 +197,29 @@ TEST(FluidParticipant, CheckpointRestoreReturnsToTheSameState) {
   fluid.advance(window(400, dt, 200));
   fluid.restore(3);
   EXPECT_EQ(scalar(fluid.advance(window(200, dt, 200)).diagnostics, "injection_pressure_pa"), first);
+}
+
+TEST(FluidParticipant, AdvanceRestoreAdvanceIsBitForBitIdenticalWithMovingWalls) {
+  // Walls opening by a third of a cell per window, so that cells change solid fraction and
+  // new cells fill inside the repeated windows: populations and geometry must both come back.
+  FluidParticipant fluid;
+  const double dt = 4e-5;
+  std::string s = scene(1e-8);
+  s.replace(s.find("elements = 20"), 13, "elements = 20\nopening_rate_m_per_s = 0.0016667");
+  fluid.configure({s, 0, dt, 1, 1, 0.1, 5});
+  for (int k = 0; k < 400; k += 100) fluid.advance(window(k, dt, 100));
+  fluid.checkpoint(9);
+  auto windows = [&] {
+    std::vector<protocol::AdvanceResult> out;
+    for (int k = 400; k < 1000; k += 100) out.push_back(fluid.advance(window(k, dt, 100)));
+    return out;
+  };
+  const auto first = windows();
+  EXPECT_GT(scalar(first.back().diagnostics, "wetted_cells"), scalar(first.front().diagnostics, "wetted_cells"))
+      << "the repeated windows did not change the geometry";
+  fluid.restore(9);
+  const auto again = windows();
+  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_TRUE(testing::bitwise_equal(first[i], again[i])) << "window " << i;
 }
 
 TEST(FluidParticipant, AutoTimeStepMeetsTheCompressibilityTargetAndTheMachLimit) {

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "hydrofrac/messages/wall_geometry.hpp"
+#include "support/bitwise_equal.hpp"
 
 namespace hydrofrac::solid {
 namespace {
@@ -23,6 +24,8 @@ std::string notch_section() {
   const auto scene = protocol::SceneTable::parse(text.str(), "notch_growth.toml");
   return scene.section("solid").to_toml();
 }
+
+constexpr std::uint32_t kWindowId = 4;
 
 protocol::Configure configure_request(double dt, std::uint32_t substeps) {
   return {notch_section(), 0, dt, substeps, 1, 0.1, 5};
@@ -146,6 +149,36 @@ TEST(SolidParticipant, RestoreReplaysInsertionsAndReturnsToTheSavedState) {
   EXPECT_EQ(scalar(again.diagnostics, "wellbore_opening_m"), scalar(reference.diagnostics, "wellbore_opening_m"));
   EXPECT_EQ(scalar(again.diagnostics, "crack_length_m"), scalar(reference.diagnostics, "crack_length_m"));
   EXPECT_THROW(solid.restore(7), std::runtime_error);
+}
+
+TEST(SolidParticipant, AdvanceRestoreAdvanceIsBitForBitIdenticalThroughInsertions) {
+  // What an implicit scheme does each iteration: checkpoint, advance some windows (with the
+  // fluid's wall loads, inserting as the crack grows), restore, advance the same windows again.
+  SolidParticipant solid;
+  const double dt = 1e-3;
+  const protocol::Ack ack = solid.configure(configure_request(dt, 500));
+  protocol::AdvanceResult last;
+  for (std::uint64_t k = 0; k < 44; ++k) last = solid.advance(step(k, dt, 500));
+  solid.checkpoint(kWindowId);
+  auto windows = [&] {
+    std::vector<protocol::AdvanceResult> out;
+    protocol::WallMesh walls = *last.output.wall_mesh;
+    for (std::uint64_t k = 44; k < 52; ++k) {
+      protocol::Advance a = step(k, dt, 500);
+      a.input.wall_loads = protocol::uniform_pressure_loads(walls, 0.7e6 + 1e4 * static_cast<double>(k));
+      out.push_back(solid.advance(a));
+      walls = *out.back().output.wall_mesh;
+    }
+    return out;
+  };
+  const auto first = windows();
+  ASSERT_GT(first.back().output.wall_mesh->segments.size(), last.output.wall_mesh->segments.size())
+      << "nothing was inserted in the repeated windows";
+  solid.restore(kWindowId);
+  const auto again = windows();
+  ASSERT_EQ(first.size(), again.size());
+  for (std::size_t i = 0; i < first.size(); ++i) EXPECT_TRUE(testing::bitwise_equal(first[i], again[i])) << "window " << i;
+  (void)ack;
 }
 
 TEST(SolidParticipant, UnstableDrStepIsRefusedWithBothNumbers) {
