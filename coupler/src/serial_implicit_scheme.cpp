@@ -16,6 +16,7 @@ protocol::Advance advance_request(const Window& window, const CouplingSettings& 
   request.substeps = settings.substeps;
   request.until_converged = settings.until_converged;
   request.max_substeps = settings.max_substeps;
+  request.repeatable = settings.implicit();
   return request;
 }
 

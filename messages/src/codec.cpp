@@ -83,7 +83,8 @@ struct BodyWriter {
   std::pair<w::Body, fb::Offset<void>> operator()(const Advance& m) {
     auto input = put(b, m.input);
     auto off = w::CreateAdvance(b, m.step, m.t_start_s, m.dt_s, m.n_steps, m.substeps,
-                                m.until_converged, m.max_substeps, m.tolerance, input, m.write_fields);
+                                m.until_converged, m.max_substeps, m.tolerance, input, m.write_fields,
+                                m.repeatable);
     return {w::Body_Advance, off.Union()};
   }
   std::pair<w::Body, fb::Offset<void>> operator()(const AdvanceResult& m) {
@@ -192,7 +193,7 @@ Body get_body(const w::Envelope& e) {
       const auto* m = e.body_as_Advance();
       return Advance{m->step(),         m->t_start_s(),    m->dt_s(),     m->n_steps(),
                      m->substeps(),     m->until_converged(), m->max_substeps(), m->tolerance(),
-                     get(m->input()),   m->write_fields()};
+                     get(m->input()),   m->write_fields(), m->repeatable()};
     }
     case w::Body_AdvanceResult: {
       const auto* m = e.body_as_AdvanceResult();

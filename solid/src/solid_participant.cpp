@@ -139,6 +139,49 @@ void SolidParticipant::apply_pressures(const protocol::Advance& request) {
   for (int i : connected_interfaces()) m.interfaces()[i].pressure_pa = p;
 }
 
+int SolidParticipant::insert_at_strength(std::uint64_t step) {
+  SolidModel& m = *built_.model;
+  int inserted = 0;
+  if (!scene_.insertion_enabled) return 0;
+  // One insertion pass per window: the facets at the largest ratio above strength; the next
+  // window's sub-steps relax them (the schedule's form of the insert-relax loop).
+  std::vector<FacetCandidate> over = facets_at_strength(m, 1.0, scene_.insertion.traction);
+  if (scene_.connected_insertion_only) {
+    std::set<int> crack_nodes;  // input numbering, as facets name their ends
+    for (int i : connected_interfaces())
+      for (int n : m.topology().facets()[m.interfaces()[i].facet].origin_nodes) crack_nodes.insert(n);
+    std::erase_if(over, [&](const FacetCandidate& c) {
+      const auto& ends = m.topology().facets()[c.facet].origin_nodes;
+      return !crack_nodes.count(ends[0]) && !crack_nodes.count(ends[1]);
+    });
+  }
+  if (!over.empty()) {
+    const double cut = over.front().ratio * (1.0 - scene_.insertion.simultaneous);
+    for (const FacetCandidate& c : over) {
+      if (c.ratio < cut) break;
+      m.insert_interface(c.facet);
+      inserted_.push_back(c.facet);
+      ++inserted;
+    }
+    try {
+      dr_->model_changed();
+    } catch (const std::invalid_argument&) {
+      // The new cohesive elements' penalty stiffness lowers the stable step (the stability
+      // matrix's stiff inclusions met it): the user needs the sub-step count, not the step.
+      const double stable = m.stable_time_step();
+      std::ostringstream os;
+      os << "after inserting " << inserted << " interface elements at step " << step
+         << " the stable DR step of the mesh fell to " << stable << " s, below dt / n_sc = " << dt_s_ << " s / "
+         << substeps_ << " = " << dr_step(dt_s_, substeps_) << " s (the cohesive elements' initial stiffness enters"
+         << " it); raise coupling.substeps to at least " << static_cast<long long>(std::ceil(dt_s_ / stable))
+         << " or lower run.dt_s";
+      throw std::runtime_error(os.str());
+    }
+    find_connected();
+  }
+  return inserted;
+}
+
 protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& request) {
   SolidModel& m = *built_.model;
   if (request.dt_s != dt_s_ || request.substeps != substeps_) {
@@ -150,10 +193,10 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
     substeps_ = request.substeps;
   }
   apply_pressures(request);
+  int inserted = request.repeatable ? insert_at_strength(request.step) : 0;
   const Eigen::VectorXd u_start = m.u;
   const std::uint64_t fixed_steps = static_cast<std::uint64_t>(request.n_steps) * request.substeps;
   RelaxationResult r;
-  int inserted = 0;
   if (request.until_converged) {
     r = dr_->run(fixed_steps);
     if (r.residual > request.tolerance && request.max_substeps > fixed_steps) {
@@ -165,44 +208,11 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
     r = dr_->run(fixed_steps);
   }
   m.commit();
-  if (scene_.insertion_enabled) {
-    // One insertion pass per window: the facets at the largest ratio above strength; the next
-    // window's sub-steps relax them (the schedule's form of the insert-relax loop).
-    std::vector<FacetCandidate> over = facets_at_strength(m, 1.0, scene_.insertion.traction);
-    if (scene_.connected_insertion_only) {
-      std::set<int> crack_nodes;  // input numbering, as facets name their ends
-      for (int i : connected_interfaces())
-        for (int n : m.topology().facets()[m.interfaces()[i].facet].origin_nodes) crack_nodes.insert(n);
-      std::erase_if(over, [&](const FacetCandidate& c) {
-        const auto& ends = m.topology().facets()[c.facet].origin_nodes;
-        return !crack_nodes.count(ends[0]) && !crack_nodes.count(ends[1]);
-      });
-    }
-    if (!over.empty()) {
-      const double cut = over.front().ratio * (1.0 - scene_.insertion.simultaneous);
-      for (const FacetCandidate& c : over) {
-        if (c.ratio < cut) break;
-        m.insert_interface(c.facet);
-        inserted_.push_back(c.facet);
-        ++inserted;
-      }
-      try {
-        dr_->model_changed();
-      } catch (const std::invalid_argument&) {
-        // The new cohesive elements' penalty stiffness lowers the stable step (the stability
-        // matrix's stiff inclusions met it): the user needs the sub-step count, not the step.
-        const double stable = m.stable_time_step();
-        std::ostringstream os;
-        os << "after inserting " << inserted << " interface elements at step " << request.step
-           << " the stable DR step of the mesh fell to " << stable << " s, below dt / n_sc = " << dt_s_ << " s / "
-           << substeps_ << " = " << dr_step(dt_s_, substeps_) << " s (the cohesive elements' initial stiffness enters"
-           << " it); raise coupling.substeps to at least " << static_cast<long long>(std::ceil(dt_s_ / stable))
-           << " or lower run.dt_s";
-        throw std::runtime_error(os.str());
-      }
-      find_connected();
-    }
-  }
+  // Under the explicit schemes the insertion pass follows the window's relaxation; a window an
+  // implicit scheme may repeat takes it from the window's start state instead (before the
+  // relaxation), so that every iteration of the window inserts the same facets and the answer
+  // stays a continuous function of the loads (docs/coupling.md, "topology").
+  if (!request.repeatable) inserted = insert_at_strength(request.step);
   double pressure = 0;
   int loaded = 0;
   for (const InterfaceElement& ie : m.interfaces())

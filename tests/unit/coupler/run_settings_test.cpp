@@ -50,6 +50,47 @@ TEST(RunSettings, UnknownSchemeIsNamed) {
   EXPECT_NE(msg.find("'coupling.scheme' = \"aitken\""), std::string::npos) << msg;
 }
 
+TEST(RunSettings, ReadsTheImplicitSchemesKeys) {
+  const auto s = read_run_settings(kBase + "[coupling]\nscheme = \"serial-implicit\"\nacceleration = \"aitken\"\n"
+                                           "initial_relaxation = 0.3\nmax_iterations = 12\nwalls_limit = 1e-5\n"
+                                           "loads_limit = 2e-5\nwindows_reused = 3\nmax_used_iterations = 40\n"
+                                           "filter = \"qr1\"\nfilter_limit = 1e-3\ndivergence_factor = 50\n"
+                                           "[solid]\nexecutable = \"s\"\n[fluid]\nexecutable = \"f\"\n",
+                                   "scene.toml");
+  EXPECT_TRUE(s.coupling.implicit());
+  EXPECT_EQ(s.coupling.acceleration.kind, "aitken");
+  EXPECT_EQ(s.coupling.acceleration.initial_relaxation, 0.3);
+  EXPECT_EQ(s.coupling.max_iterations, 12u);
+  EXPECT_EQ(s.coupling.walls_limit, 1e-5);
+  EXPECT_EQ(s.coupling.loads_limit, 2e-5);
+  EXPECT_EQ(s.coupling.acceleration.windows_reused, 3u);
+  EXPECT_EQ(s.coupling.acceleration.max_used_iterations, 40u);
+  EXPECT_EQ(s.coupling.acceleration.filter, "qr1");
+  EXPECT_EQ(s.coupling.acceleration.filter_limit, 1e-3);
+  EXPECT_EQ(s.coupling.divergence_factor, 50.0);
+  // Defaults: IQN-ILS with preCICE's starting values.
+  const auto d = read_run_settings(kBase + "[coupling]\nscheme = \"parallel-implicit\"\n[solid]\nexecutable = \"s\"\n", "x");
+  EXPECT_EQ(d.coupling.acceleration.kind, "iqn-ils");
+  EXPECT_EQ(d.coupling.acceleration.initial_relaxation, 0.1);
+  EXPECT_EQ(d.coupling.acceleration.filter, "qr2");
+}
+
+TEST(RunSettings, ImplicitKeysUnderAnExplicitSchemeAndBadValuesAreNamed) {
+  const std::string tail = "[solid]\nexecutable = \"s\"\n";
+  EXPECT_NE(error_of(kBase + "[coupling]\nacceleration = \"iqn-ils\"\n" + tail).find("'coupling.acceleration' is for the implicit schemes"),
+            std::string::npos);
+  EXPECT_NE(error_of(kBase + "[coupling]\nscheme = \"serial-implicit\"\nacceleration = \"broyden\"\n" + tail)
+                .find("'coupling.acceleration' = \"broyden\""),
+            std::string::npos);
+  EXPECT_NE(error_of(kBase + "[coupling]\nscheme = \"serial-implicit\"\nfilter = \"qr3\"\n" + tail).find("'coupling.filter' = \"qr3\""),
+            std::string::npos);
+  EXPECT_NE(error_of(kBase + "[coupling]\nscheme = \"parallel-implicit\"\nacceleration = \"aitken\"\n" + tail)
+                .find("does not converge under coupling.scheme = \"parallel-implicit\""),
+            std::string::npos);
+  EXPECT_NE(error_of(kBase + "[coupling]\nscheme = \"serial-implicit\"\nmax_iterations = 0\n" + tail).find("'coupling.max_iterations' = 0"),
+            std::string::npos);
+}
+
 TEST(RunSettings, AutoTimeStepNeedsAFluidAndOnlyTheWordAuto) {
   const std::string base = "[run]\nend_time_s = 1.0\n";
   const auto s = read_run_settings(base + "dt_s = \"auto\"\n[fluid]\nexecutable = \"f\"\n", "scene.toml");

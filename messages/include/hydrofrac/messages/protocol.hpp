@@ -110,6 +110,7 @@ struct Advance {
   double tolerance = 0;
   InterfaceData input;
   bool write_fields = false;  // a field snapshot at the end of this window
+  bool repeatable = false;    // an implicit scheme may Restore and repeat it (protocol.fbs)
 };
 
 struct AdvanceResult {

@@ -41,6 +41,9 @@ class SolidParticipant final : public protocol::Solver {
   void rebuild();
   void find_connected();  // recomputes connected_ after the topology changed
   void apply_pressures(const protocol::Advance& request);
+  // One insertion pass: the facets at the largest ratio above strength (within
+  // insertion.simultaneous of it); returns how many were inserted.
+  int insert_at_strength(std::uint64_t step);
   // The walls with each node's velocity over the last window, (u - u_start) / window_s (the
   // fluid's step sees that motion; the DR's instantaneous velocity rings after an insertion).
   // Without u_start (at Configure) the velocities are the model's.
