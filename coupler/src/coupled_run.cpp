@@ -23,6 +23,13 @@ namespace hydrofrac::coupler {
 
 namespace {
 
+// Six significant digits: std::to_string's fixed six decimals print a 5.8e-8 s step as 0.000000.
+std::string significant(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 void note(std::FILE* log, const std::string& text) {
   if (log) {
     std::fprintf(log, "[coupler] %s\n", text.c_str());
@@ -110,7 +117,7 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
     note(options.log, "scene '" + settings.scene_path + "': " +
                           (settings.schedule.dt_auto ? std::string("dt chosen by the fluid")
                                                      : std::to_string(settings.schedule.n_steps) + " fluid steps of " +
-                                                           std::to_string(settings.schedule.dt_s) + " s") +
+                                                           significant(settings.schedule.dt_s) + " s") +
                           ", window k = " +
                           std::to_string(settings.schedule.coupling_window) + ", n_sc = " +
                           std::to_string(settings.coupling.substeps) + ", endpoint " + session->endpoint());
@@ -166,7 +173,7 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
           throw protocol::PeerError("participant '" + remote->name() +
                                     "' was asked to choose the time step (run.dt_s = \"auto\") but answered none");
         set_step_count(settings);
-        note(options.log, "time step chosen by " + remote->name() + ": dt = " + std::to_string(settings.schedule.dt_s) +
+        note(options.log, "time step chosen by " + remote->name() + ": dt = " + significant(settings.schedule.dt_s) +
                               " s, " + std::to_string(settings.schedule.n_steps) + " steps");
       }
       note(options.log, "configured " + remote->name() + " (pid " + std::to_string(session->peer(p->role).pid) +
