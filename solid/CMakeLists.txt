@@ -12,6 +12,7 @@ add_library(hydrofrac_solid
   src/insertion.cpp
   src/interface_element.cpp
   src/linear_static_solve.cpp
+  src/newton_solver.cpp
   src/mesh.cpp
   src/ppr_law.cpp
   src/solid_model.cpp

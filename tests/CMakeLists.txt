@@ -46,6 +46,7 @@ gtest_discover_tests(hydrofrac_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP
 add_executable(hydrofrac_verification_tests
   verification/solid/ppr_law_test.cpp
   verification/solid/dynamic_relaxation_test.cpp
+  verification/solid/newton_solver_test.cpp
   verification/solid/sneddon_test.cpp
   verification/fluid/lattice_test.cpp)
 target_link_libraries(hydrofrac_verification_tests PRIVATE hydrofrac_solid hydrofrac_fluid hydrofrac_test_support

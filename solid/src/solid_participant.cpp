@@ -43,7 +43,7 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
   substeps_ = request.substeps;
   RelaxationSettings rs = scene_.relaxation;
   rs.dt_s = dr_step(dt_s_, substeps_);
-  const double stable = built_.model->stable_time_step();
+  const double stable = scene_.newton ? INFINITY : built_.model->stable_time_step();
   if (rs.dt_s > stable) {
     std::ostringstream os;
     os << "the DR step dt / n_sc = " << dt_s_ << " s / " << substeps_ << " = " << rs.dt_s
@@ -62,7 +62,7 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
     m.u = solve_linear_static(m);
     m.v.setZero();
   }
-  dr_ = std::make_unique<DynamicRelaxation>(*built_.model, rs);
+  make_solver(dt_s_, substeps_);
   fields_.reset();
   if (!request.fields_path.empty()) {
     fields_ = std::make_unique<SolidFields>(request.fields_path);
@@ -164,7 +164,7 @@ int SolidParticipant::insert_at_strength(std::uint64_t step) {
       ++inserted;
     }
     try {
-      dr_->model_changed();
+      solver_model_changed();
     } catch (const std::invalid_argument&) {
       // The new cohesive elements' penalty stiffness lowers the stable step (the stability
       // matrix's stiff inclusions met it): the user needs the sub-step count, not the step.
@@ -186,33 +186,39 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
   SolidModel& m = *built_.model;
   if (request.dt_s != dt_s_ || request.substeps != substeps_) {
     // A scheme may change the window; the DR step must stay stable.
-    RelaxationSettings rs = scene_.relaxation;
-    rs.dt_s = dr_step(request.dt_s, request.substeps);
-    dr_ = std::make_unique<DynamicRelaxation>(m, rs);
     dt_s_ = request.dt_s;
     substeps_ = request.substeps;
+    make_solver(dt_s_, substeps_);
   }
   apply_pressures(request);
   int inserted = request.repeatable ? insert_at_strength(request.step) : 0;
   const Eigen::VectorXd u_start = m.u;
-  const std::uint64_t fixed_steps = static_cast<std::uint64_t>(request.n_steps) * request.substeps;
-  RelaxationResult r;
-  if (request.until_converged) {
-    r = dr_->run(fixed_steps);
-    if (r.residual > request.tolerance && request.max_substeps > fixed_steps) {
-      const RelaxationResult more = dr_->run_until_converged(request.max_substeps - fixed_steps, request.tolerance);
-      r.iterations += more.iterations;
-      r.residual = more.residual;
-    }
-  } else {
-    r = dr_->run(fixed_steps);
-  }
+  RelaxationResult r = equilibrate(request);
   m.commit();
   // Under the explicit schemes the insertion pass follows the window's relaxation; a window an
   // implicit scheme may repeat takes it from the window's start state instead (before the
   // relaxation), so that every iteration of the window inserts the same facets and the answer
   // stays a continuous function of the loads (docs/coupling.md, "topology").
-  if (!request.repeatable) inserted = insert_at_strength(request.step);
+  if (!request.repeatable) {
+    inserted = insert_at_strength(request.step);
+    // The quasi-static solver runs the insert-relax loop inside the window (PHYSICS §2):
+    // re-equilibrate and insert again until nothing more breaks.
+    for (int pass = 1; newton_ && inserted > 0 && pass < scene_.insertion.max_passes; ++pass) {
+      const RelaxationResult again = equilibrate(request);
+      r.iterations += again.iterations;
+      r.residual = again.residual;
+      m.commit();
+      const int more = insert_at_strength(request.step);
+      if (more == 0) break;
+      inserted += more;
+    }
+    if (newton_ && inserted > 0) {
+      const RelaxationResult last = equilibrate(request);
+      r.iterations += last.iterations;
+      r.residual = last.residual;
+      m.commit();
+    }
+  }
   double pressure = 0;
   int loaded = 0;
   for (const InterfaceElement& ie : m.interfaces())
@@ -300,6 +306,8 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
                {"crack_groups", static_cast<double>(crack_groups_)},
                {"inserted", static_cast<double>(inserted)},
                {"dr_step_s", dr_ ? dr_->time_step() : 0.0},
+               {"newton_iterations", newton_ ? static_cast<double>(newton_->statistics().iterations) : 0.0},
+               {"newton_modified_tangents", newton_ ? static_cast<double>(newton_->statistics().modified_tangents) : 0.0},
                {"kinetic_energy_j_per_m", kinetic_j}};
   // Where the crack runs: its length on each fracture law (matrix, contacts, discontinuities,
   // minerals) next to that law's share of all interior facets.
@@ -338,9 +346,35 @@ void SolidParticipant::restore(std::uint32_t id) {
     m.interfaces()[i].pressure_pa = s.pressure[i];
   }
   published_ = s.published;
+  make_solver(dt_s_, substeps_);
+}
+
+void SolidParticipant::make_solver(double dt_s, std::uint32_t substeps) {
+  SolidModel& m = *built_.model;
+  if (scene_.newton) {
+    newton_ = std::make_unique<NewtonSolver>(m, scene_.newton_settings);
+    return;
+  }
   RelaxationSettings rs = scene_.relaxation;
-  rs.dt_s = dr_step(dt_s_, substeps_);
+  rs.dt_s = dr_step(dt_s, substeps);
   dr_ = std::make_unique<DynamicRelaxation>(m, rs);
+}
+
+void SolidParticipant::solver_model_changed() {
+  if (newton_) newton_->model_changed();
+  else dr_->model_changed();
+}
+
+RelaxationResult SolidParticipant::equilibrate(const protocol::Advance& request) {
+  if (newton_) return newton_->solve(scene_.newton_tolerance);
+  const std::uint64_t fixed_steps = static_cast<std::uint64_t>(request.n_steps) * request.substeps;
+  RelaxationResult r = dr_->run(fixed_steps);
+  if (request.until_converged && r.residual > request.tolerance && request.max_substeps > fixed_steps) {
+    const RelaxationResult more = dr_->run_until_converged(request.max_substeps - fixed_steps, request.tolerance);
+    r.iterations += more.iterations;
+    r.residual = more.residual;
+  }
+  return r;
 }
 
 }  // namespace hydrofrac::solid

@@ -179,6 +179,18 @@ SolidScene read_solid_scene(const SceneTable& s) {
     scene.relaxation.damping = damping == "adaptive" ? Damping::Adaptive : Damping::Fixed;
     scene.relaxation.damping_per_s = r->number_or("damping_per_s", 0.0, Bounds::at_least(0));
   }
+  const std::string solver = s.string_or("solver", "dynamic-relaxation");
+  if (solver != "dynamic-relaxation" && solver != "newton")
+    throw SceneError("scene '" + s.source() + "': key '" + s.full_key("solver") + "' = \"" + solver +
+                     "\" must be \"dynamic-relaxation\" or \"newton\"");
+  scene.newton = solver == "newton";
+  if (auto nw = s.optional_section("newton")) {
+    if (!scene.newton)
+      throw SceneError("scene '" + s.source() + "': [solid.newton] needs solid.solver = \"newton\"");
+    scene.newton_settings.max_iterations =
+        static_cast<std::uint32_t>(nw->integer_or("max_iterations", scene.newton_settings.max_iterations, {1, 1e6}));
+    scene.newton_tolerance = nw->number_or("tolerance", scene.newton_tolerance, Bounds::positive());
+  }
   if (auto ins = s.optional_section("insertion")) {
     scene.insertion_enabled = ins->boolean_or("enabled", true);
     scene.insertion.simultaneous = ins->number_or("simultaneous", scene.insertion.simultaneous, {0.0, 0.5});

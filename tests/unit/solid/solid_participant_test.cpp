@@ -181,6 +181,42 @@ TEST(SolidParticipant, AdvanceRestoreAdvanceIsBitForBitIdenticalThroughInsertion
   (void)ack;
 }
 
+TEST(SolidParticipant, NewtonSolverGivesDrsEquilibriaAndGrowsThroughSoftening) {
+  // notch_growth under rising pressure, once with DR relaxed to a tight tolerance every window
+  // and once with solid.solver = "newton". Before breakdown both are the same static states:
+  // equal to DR's tolerance. Past it the quasi-static solver runs the insert-relax loop to the
+  // end (pressure control: the crack runs, the opening jumps), through softening elements whose
+  // tangent is indefinite — every window still converged.
+  protocol::Configure dr_conf = configure_request(1e-3, 500), newton_conf = configure_request(1e-3, 500);
+  newton_conf.scene = "solver = \"newton\"\n" + newton_conf.scene;  // a top-level key: before the tables
+  SolidParticipant dr, newton;
+  dr.configure(dr_conf);
+  newton.configure(newton_conf);
+  double max_pre_breakdown_difference = 0, modified = 0;
+  bool grew = false;
+  for (std::uint64_t k = 0; k < 60; ++k) {
+    protocol::Advance a = step(k, 1e-3, 500);
+    a.until_converged = true;
+    a.max_substeps = 400000;
+    a.tolerance = 1e-7;
+    const auto rn = newton.advance(a);
+    EXPECT_LE(rn.diagnostics.residual, 1e-8) << "window " << k;
+    grew = grew || scalar(rn.diagnostics, "inserted") > 0;
+    modified = scalar(rn.diagnostics, "newton_modified_tangents");
+    if (grew) continue;  // DR's pseudo-dynamics grows at its own rate from here: compared before
+    const auto rd = dr.advance(a);
+    ASSERT_EQ(scalar(rd.diagnostics, "inserted"), 0.0) << "DR inserted before Newton at window " << k;
+    const double w = scalar(rd.diagnostics, "wellbore_opening_m");
+    if (w > 0) max_pre_breakdown_difference = std::max(max_pre_breakdown_difference,
+                                                       std::abs(scalar(rn.diagnostics, "wellbore_opening_m") - w) / w);
+  }
+  EXPECT_TRUE(grew) << "no growth within 60 windows";
+  EXPECT_GT(modified, 0.0) << "softening never made the tangent indefinite";
+  // DR stops at a relative residual of 1e-7; its opening is within a few times that of the
+  // equilibrium (the notch's lowest mode carries the error): 1e-5 is that with a margin.
+  EXPECT_LT(max_pre_breakdown_difference, 1e-5);
+}
+
 TEST(SolidParticipant, UnstableDrStepIsRefusedWithBothNumbers) {
   SolidParticipant solid;
   try {

@@ -97,6 +97,11 @@ class SolidModel {
   // An interface element with no cohesion (a pre-existing open crack, e.g. Sneddon's).
   int insert_open_crack(int facet);
 
+  // Tangent -d f_coh / d x of interface `i` at displacement `x` (8 x 8 over face 0 (a, b),
+  // face 1 (a, b), x and y each), by central differences of the cohesive forces with the
+  // accepted history — the history evaluate() uses. For the Newton solver.
+  Eigen::Matrix<double, 8, 8> interface_tangent(int i, const Eigen::VectorXd& x) const;
+
   std::uint64_t topology_version() const { return topology_->version(); }
   double contact_stiffness() const { return contact_stiffness_; }
   // Nodes of interface `i`: face 0 (a, b), face 1 (a, b).

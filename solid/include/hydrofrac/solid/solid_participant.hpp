@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "hydrofrac/messages/solver.hpp"
+#include "hydrofrac/solid/newton_solver.hpp"
 #include "hydrofrac/solid/solid_fields.hpp"
 #include "hydrofrac/solid/solid_scene.hpp"
 
@@ -53,7 +54,13 @@ class SolidParticipant final : public protocol::Solver {
 
   SolidScene scene_;
   BuiltModel built_;
-  std::unique_ptr<DynamicRelaxation> dr_;
+  std::unique_ptr<DynamicRelaxation> dr_;   // solid.solver = "dynamic-relaxation"
+  std::unique_ptr<NewtonSolver> newton_;    // solid.solver = "newton"
+  // The equilibrium solver's model changed (insertion); DR re-checks its stable step.
+  void solver_model_changed();
+  // Equilibrium for this window: the DR sub-steps of the schedule, or a Newton solve.
+  RelaxationResult equilibrate(const protocol::Advance& request);
+  void make_solver(double dt_s, std::uint32_t substeps);
   std::vector<int> inserted_;
   std::vector<int> connected_;
   std::vector<std::pair<int, int>> published_;  // (interface, side) of each published segment

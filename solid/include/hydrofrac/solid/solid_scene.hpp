@@ -10,6 +10,7 @@
 
 #include "hydrofrac/messages/scene_table.hpp"
 #include "hydrofrac/solid/dynamic_relaxation.hpp"
+#include "hydrofrac/solid/newton_solver.hpp"
 #include "hydrofrac/solid/facet_properties.hpp"
 #include "hydrofrac/solid/gmsh_mesh.hpp"
 #include "hydrofrac/solid/insertion.hpp"
@@ -34,6 +35,11 @@ struct SolidScene {
   Vec2 injection_point{0, 0};
   std::vector<Support> supports;
   RelaxationSettings relaxation;
+  // solid.solver: dynamic relaxation (the paper's, pseudo-dynamic sub-steps) or a quasi-static
+  // Newton solve per window ([solid.newton]: max_iterations, tolerance).
+  bool newton = false;
+  NewtonSettings newton_settings;
+  double newton_tolerance = 1e-8;  // relative residual
   bool insertion_enabled = true;
   InsertionSettings insertion;
   double initial_pressure_pa = 0;     // crack pressure while no fluid wets the walls ...

@@ -1,0 +1,64 @@
+#pragma once
+// Quasi-static equilibrium by Newton-Raphson (solid.solver = "newton"): the same mesh, T3
+// elements and cohesive laws as dynamic relaxation, solving r(u) = f_ext + f_coh + f_fluid -
+// f_int = 0 directly instead of through damped pseudo-dynamics:
+//
+//   J du = r,   J = K_bulk - d f_coh / du    (the PPR tangent and the contact penalty,
+//                                             SolidModel::interface_tangent)
+//
+// with a sparse LDL^T of the free dofs (Eigen's SimplicialLDLT), its symbolic analysis kept
+// until the topology changes, and a backtracking line search on |r|.
+//
+// Fallback where softening makes J indefinite (a non-positive pivot): each interface
+// element's tangent is replaced by its symmetric part with the negative eigenvalues set to
+// zero — a positive semi-definite modified tangent, so the step stays a descent direction and
+// the iteration converges (linearly) through softening; the count is reported.
+#include <Eigen/Core>
+#include <Eigen/SparseCholesky>
+#include <Eigen/SparseCore>
+#include <cstdint>
+#include <vector>
+
+#include "hydrofrac/solid/dynamic_relaxation.hpp"
+#include "hydrofrac/solid/solid_model.hpp"
+
+namespace hydrofrac::solid {
+
+struct NewtonSettings {
+  std::uint32_t max_iterations = 50;
+  std::uint32_t max_halvings = 8;  // line search: step 1, 1/2, ... 1/256
+};
+
+struct NewtonStatistics {
+  std::uint64_t iterations = 0, factorizations = 0, symbolic_analyses = 0, modified_tangents = 0;
+};
+
+class NewtonSolver {
+ public:
+  NewtonSolver(SolidModel& model, NewtonSettings settings = {});
+
+  // Iterates until the relative residual is at most `tolerance` or max_iterations; the model's
+  // u is the result (v is left at zero: a static solve has no velocity). Throws on a residual
+  // that is not finite.
+  RelaxationResult solve(double tolerance);
+  // The topology changed (insertion): the dof map and the symbolic analysis are redone.
+  void model_changed();
+  const NewtonStatistics& statistics() const { return stats_; }
+
+ private:
+  void assemble(bool modified);
+  bool factorize();
+
+  SolidModel& model_;
+  NewtonSettings settings_;
+  std::vector<int> free_;          // free dof -> model dof
+  std::vector<int> map_;           // model dof -> free dof or -1
+  std::vector<Eigen::Triplet<double>> bulk_;  // K_bulk over the free dofs
+  Eigen::SparseMatrix<double> J_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
+  bool analysed_ = false;
+  Forces forces_;
+  NewtonStatistics stats_;
+};
+
+}  // namespace hydrofrac::solid

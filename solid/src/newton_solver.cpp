@@ -1,0 +1,113 @@
+#include "hydrofrac/solid/newton_solver.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace hydrofrac::solid {
+
+NewtonSolver::NewtonSolver(SolidModel& model, NewtonSettings settings) : model_(model), settings_(settings) {
+  model_changed();
+}
+
+void NewtonSolver::model_changed() {
+  const int n = model_.dofs();
+  free_.clear();
+  map_.assign(n, -1);
+  for (int d = 0; d < n; ++d)
+    if (!model_.fixed[d]) map_[d] = static_cast<int>(free_.size()), free_.push_back(d);
+  // The bulk stiffness is linear: assembled once per topology.
+  const Eigen::SparseMatrix<double> K = model_.stiffness_matrix();
+  bulk_.clear();
+  bulk_.reserve(K.nonZeros());
+  for (int col = 0; col < K.outerSize(); ++col)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it)
+      if (map_[it.row()] >= 0 && map_[col] >= 0) bulk_.emplace_back(map_[it.row()], map_[col], it.value());
+  analysed_ = false;
+}
+
+void NewtonSolver::assemble(bool modified) {
+  std::vector<Eigen::Triplet<double>> entries = bulk_;
+  entries.reserve(bulk_.size() + 64 * model_.interfaces().size());
+  for (int i = 0; i < static_cast<int>(model_.interfaces().size()); ++i) {
+    Eigen::Matrix<double, 8, 8> k = model_.interface_tangent(i, model_.u);
+    if (modified) {
+      const Eigen::Matrix<double, 8, 8> sym = 0.5 * (k + k.transpose());
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>> eig(sym);
+      k = eig.eigenvectors() * eig.eigenvalues().cwiseMax(0.0).asDiagonal() * eig.eigenvectors().transpose();
+    }
+    const InterfaceNodes nodes = model_.interface_nodes(i);
+    const int ids[4] = {nodes.face0[0], nodes.face0[1], nodes.face1[0], nodes.face1[1]};
+    for (int a = 0; a < 8; ++a) {
+      const int ra = map_[2 * ids[a / 2] + a % 2];
+      if (ra < 0) continue;
+      for (int b = 0; b < 8; ++b) {
+        const int cb = map_[2 * ids[b / 2] + b % 2];
+        // Every entry, zeros included: the pattern must not depend on the state, so that one
+        // symbolic analysis serves until the topology changes.
+        if (cb >= 0) entries.emplace_back(ra, cb, k(a, b));
+      }
+    }
+  }
+  J_.resize(static_cast<Eigen::Index>(free_.size()), static_cast<Eigen::Index>(free_.size()));
+  J_.setFromTriplets(entries.begin(), entries.end());
+}
+
+bool NewtonSolver::factorize() {
+  if (!analysed_) {
+    ldlt_.analyzePattern(J_);
+    analysed_ = true;
+    ++stats_.symbolic_analyses;
+  }
+  ldlt_.factorize(J_);
+  ++stats_.factorizations;
+  return ldlt_.info() == Eigen::Success && ldlt_.vectorD().minCoeff() > 0;
+}
+
+RelaxationResult NewtonSolver::solve(double tolerance) {
+  RelaxationResult result;
+  const int nf = static_cast<int>(free_.size());
+  auto residual_free = [&](const Forces& f) {
+    Eigen::VectorXd r(nf);
+    for (int k = 0; k < nf; ++k) r[k] = f.residual[free_[k]];
+    return r;
+  };
+  model_.evaluate(model_.u, forces_);
+  for (std::uint32_t it = 0; it < settings_.max_iterations; ++it) {
+    if (forces_.relative_residual() <= tolerance) break;
+    assemble(false);
+    if (!factorize()) {
+      // Softening: the tangent is indefinite. Modified tangent (header).
+      ++stats_.modified_tangents;
+      assemble(true);
+      if (!factorize() && ldlt_.info() != Eigen::Success)
+        throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
+    }
+    const Eigen::VectorXd r = residual_free(forces_);
+    const Eigen::VectorXd du = ldlt_.solve(r);
+    if (!du.allFinite()) throw std::runtime_error("Newton solver: the linear solve gave a non-finite step");
+    // Backtracking on |r|: take the largest step 2^-j that reduces it.
+    const Eigen::VectorXd u0 = model_.u;
+    const double r0 = r.norm();
+    double alpha = 1.0;
+    for (std::uint32_t j = 0;; ++j) {
+      for (int k = 0; k < nf; ++k) model_.u[free_[k]] = u0[free_[k]] + alpha * du[k];
+      model_.evaluate(model_.u, forces_);
+      const double r1 = residual_free(forces_).norm();
+      if ((std::isfinite(r1) && r1 < (1.0 - 1e-4 * alpha) * r0) || j >= settings_.max_halvings) break;
+      alpha *= 0.5;
+    }
+    ++result.iterations;
+    ++stats_.iterations;
+  }
+  model_.v.setZero();
+  result.residual = forces_.relative_residual();
+  if (!std::isfinite(result.residual))
+    throw std::runtime_error("Newton solver: the residual is not finite after " + std::to_string(result.iterations) +
+                             " iterations; check the loads");
+  result.converged = result.residual <= tolerance;
+  return result;
+}
+
+}  // namespace hydrofrac::solid
