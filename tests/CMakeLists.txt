@@ -7,7 +7,8 @@ add_library(hydrofrac_test_support
   support/h5_reader.cpp
   support/lattice_flows.cpp
   support/sneddon_crack.cpp
-  support/kgd_comparison.cpp)
+  support/kgd_comparison.cpp
+  support/lefm_prenotch.cpp)
 target_include_directories(hydrofrac_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${HDF5_INCLUDE_DIRS})
 target_link_libraries(hydrofrac_test_support PUBLIC hydrofrac_solid hydrofrac_fluid tomlplusplus::tomlplusplus ${HDF5_C_LIBRARIES})
 target_compile_definitions(hydrofrac_test_support PUBLIC
@@ -67,7 +68,8 @@ add_executable(hydrofrac_integration_tests
   integration/separate_hosts_test.cpp
   integration/paper_scenes_test.cpp
   integration/stability_guards_test.cpp
-  integration/kgd_verification_test.cpp)
+  integration/kgd_verification_test.cpp
+  integration/lefm_prenotch_test.cpp)
 target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support cppzmq GTest::gtest_main)
 # The processes under test must be built before the tests run.
 add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir hydrofrac-incompressible-reservoir
@@ -83,7 +85,7 @@ target_link_libraries(hydrofrac-ladder-study PRIVATE hydrofrac_test_support)
 
 # Verification studies too long for the default test command (label study: `ctest -L study`;
 # scripts/test.sh leaves them out).
-add_executable(hydrofrac_study_tests study/kgd_verification_study.cpp)
+add_executable(hydrofrac_study_tests study/kgd_verification_study.cpp study/lefm_prenotch_study.cpp)
 target_link_libraries(hydrofrac_study_tests PRIVATE hydrofrac_test_support GTest::gtest_main)
-add_dependencies(hydrofrac_study_tests hydrofrac-coupler hydrofrac-solid hydrofrac-fluid)
+add_dependencies(hydrofrac_study_tests hydrofrac-coupler hydrofrac-solid hydrofrac-fluid hydrofrac-incompressible-reservoir)
 gtest_discover_tests(hydrofrac_study_tests PROPERTIES LABELS study DISCOVERY_TIMEOUT 30)

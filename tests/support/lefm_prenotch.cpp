@@ -1,0 +1,67 @@
+#include "support/lefm_prenotch.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <toml++/toml.h>
+
+#include "support/h5_reader.hpp"
+
+namespace hydrofrac::testing {
+
+LefmComparison compare_with_lefm(const std::string& result_file, const std::string& scene_text) {
+  const toml::table scene = toml::parse(scene_text);
+  const auto* material = scene["solid"]["material"][0].as_table();
+  const auto* fracture = scene["solid"]["fracture"][0].as_table();
+  const auto* notch = scene["solid"]["notch"][0].as_table();
+  if (!material || !fracture || !notch) throw std::invalid_argument("the scene has no material, fracture law or notch");
+  const double e = (*material)["youngs_modulus_pa"].value_or(0.0), nu = (*material)["poisson_ratio"].value_or(0.0);
+  const double phi = (*fracture)["phi_n_j_per_m2"].value_or(0.0);
+  const double from = (*notch)["from"][0].value_or(0.0), to = (*notch)["to"][0].value_or(0.0);
+  LefmComparison c;
+  c.e_prime_pa = e / (1 - nu * nu);
+  c.k_ic = std::sqrt(c.e_prime_pa * phi);
+  c.notch_half_length_m = 0.5 * std::abs(to - from);
+  const double a0 = c.notch_half_length_m;
+  c.breakdown_volume_m2 = 2 * std::sqrt(M_PI) * c.k_ic * std::pow(a0, 1.5) / c.e_prime_pa;
+
+  const H5Reader h5(result_file);
+  const auto volume = h5.column("history/fluid/volume_m2");
+  const auto pressure = h5.column("history/fluid/pressure_pa");
+  const auto volume_error = h5.column("history/fluid/volume_error");
+  const auto span = h5.column("history/solid/crack_span_m");
+  const auto iterations = h5.column("history/coupler/iterations");
+  c.windows = volume.size();
+  if (c.windows == 0) throw std::runtime_error(result_file + ": no windows");
+  std::vector<double> k_app;
+  double iteration_sum = 0;
+  for (std::size_t i = 0; i < c.windows; ++i) {
+    const double a = 0.5 * span[i];
+    c.max_volume_error = std::max(c.max_volume_error, std::abs(volume_error[i]));
+    iteration_sum += iterations[i];
+    if (a <= a0 * (1 + 1e-9)) {
+      if (!k_app.empty()) continue;  // growth has started: a pause is not "before breakdown"
+      c.compliance_drift = std::max(c.compliance_drift, std::abs((pressure[i] / volume[i]) / (pressure[0] / volume[0]) - 1));
+      c.pre_breakdown_error =
+          std::max(c.pre_breakdown_error, std::abs(pressure[i] / (c.e_prime_pa * volume[i] / (2 * M_PI * a0 * a0)) - 1));
+      continue;
+    }
+    if (k_app.empty()) c.growth_volume_ratio = volume[i] / c.breakdown_volume_m2;
+    k_app.push_back(pressure[i] * std::sqrt(M_PI * a) / c.k_ic);
+  }
+  c.mean_iterations = iteration_sum / static_cast<double>(c.windows);
+  c.growth_windows = k_app.size();
+  if (!k_app.empty()) {
+    // The first growth windows are the cohesive crack's transition from the notch: the mean
+    // is taken over the second half of the growth.
+    const std::size_t from_window = k_app.size() / 2;
+    double sum = 0;
+    for (std::size_t i = from_window; i < k_app.size(); ++i) sum += k_app[i];
+    c.k_app_mean = sum / static_cast<double>(k_app.size() - from_window);
+    for (std::size_t i = from_window; i < k_app.size(); ++i)
+      c.k_app_spread = std::max(c.k_app_spread, std::abs(k_app[i] / c.k_app_mean - 1));
+  }
+  return c;
+}
+
+}  // namespace hydrofrac::testing
