@@ -2,15 +2,22 @@
 // meshes of about 1e4 and 1e5 triangles; and the cost of one insertion check pass (facet
 // tractions and criterion over every facet). Prints a Markdown table (docs/performance.md).
 //
-// Usage: hydrofrac-bench-solid [max_triangles]   (default 1e5)
+// Then the same static solve by Newton against adaptive DR ("newton vs DR: <ratio>x").
+//
+// Usage: hydrofrac-bench-solid [max_triangles] [newton]   (default 1e5; "newton": only
+// adaptive DR and Newton, without the fixed-damping rows, which take 15 min at 1e5)
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "hydrofrac/solid/dynamic_relaxation.hpp"
 #include "hydrofrac/solid/insertion.hpp"
+#include "hydrofrac/solid/newton_solver.hpp"
 
 namespace {
 
@@ -55,18 +62,29 @@ Run relax(int triangles, Damping mode, double damping, double tolerance, std::ui
 
 int main(int argc, char** argv) {
   const int max_triangles = argc > 1 ? std::atoi(argv[1]) : 100000;
+  const bool newton_only = argc > 2 && std::string(argv[2]) == "newton";
   const double tolerance = 1e-4;
+  std::vector<std::pair<int, double>> dr_seconds;  // adaptive DR's time per size, for the Newton rows
   std::printf("| triangles | damping | c [1/s] | iterations to 1e-4 | time [s] | element updates / s |\n");
   std::printf("|---:|---|---:|---:|---:|---:|\n");
   for (int triangles : {10000, 100000}) {
     if (triangles > max_triangles) break;
     const std::uint64_t cap = 2000000;
     const Run adaptive = relax(triangles, Damping::Adaptive, 0, tolerance, cap);
+    if (newton_only) {
+      const int actual = plate(triangles)->mesh().triangle_count();
+      dr_seconds.emplace_back(triangles, adaptive.seconds);
+      std::printf("| %d | adaptive (Rayleigh quotient) | %.0f | %llu | %.2f | %.3g |\n", actual, adaptive.damping,
+                  static_cast<unsigned long long>(adaptive.iterations), adaptive.seconds,
+                  adaptive.iterations * static_cast<double>(actual) / adaptive.seconds);
+      continue;
+    }
     // The best constant damping is the one adaptive damping settles on (2 omega_min).
     const Run best_fixed = relax(triangles, Damping::Fixed, adaptive.damping, tolerance, cap);
     // The naive estimate converges so slowly that it is capped at 10x the adaptive count.
     const Run naive_fixed = relax(triangles, Damping::Fixed, 0, tolerance, 10 * adaptive.iterations);
     const int actual = plate(triangles)->mesh().triangle_count();
+    dr_seconds.emplace_back(triangles, adaptive.seconds);
     for (auto [name, r] : {std::pair{"adaptive (Rayleigh quotient)", adaptive},
                            std::pair{"fixed at adaptive's final c", best_fixed},
                            std::pair{"fixed, estimated at iteration 10", naive_fixed}})
@@ -75,6 +93,24 @@ int main(int argc, char** argv) {
                   r.iterations * static_cast<double>(actual) / r.seconds);
     std::fflush(stdout);
   }
+  // The same static solve by Newton (solid.solver = "newton"), to the same residual: one
+  // sparse LDL^T of the linear problem (plus a check step), against adaptive DR above.
+  std::printf("\n| triangles | solver | iterations | factorisations | time [s] | residual |\n|---:|---|---:|---:|---:|---:|\n");
+  std::vector<std::pair<int, double>> ratios;
+  for (auto [triangles, dr_s] : dr_seconds) {
+    auto model = plate(triangles);
+    const auto start = Clock::now();
+    NewtonSolver newton(*model);
+    const RelaxationResult r = newton.solve(tolerance);
+    const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+    std::printf("| %d | Newton (SimplicialLDLT) | %llu | %llu | %.3f | %.2g |\n", model->mesh().triangle_count(),
+                static_cast<unsigned long long>(r.iterations),
+                static_cast<unsigned long long>(newton.statistics().factorizations), seconds, r.residual);
+    ratios.emplace_back(model->mesh().triangle_count(), dr_s / seconds);
+  }
+  for (auto [triangles, ratio] : ratios) std::printf("newton vs DR: %.1fx at %d triangles\n", ratio, triangles);
+  std::fflush(stdout);
+
   std::printf("\n| triangles | facets | insertion check pass [ms] | facets / s |\n|---:|---:|---:|---:|\n");
   for (int triangles : {10000, 100000}) {
     if (triangles > max_triangles) break;
