@@ -20,6 +20,9 @@ add_library(hydrofrac_solid
   src/topology.cpp)
 target_include_directories(hydrofrac_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(hydrofrac_solid PUBLIC Eigen3::Eigen PRIVATE ${GMSH_LIBRARY})
+# The bulk force loop runs over triangle colours on all cores (OMP_NUM_THREADS picks the count;
+# the forces do not depend on it, bit for bit: solid_model.hpp).
+target_link_libraries(hydrofrac_solid PRIVATE OpenMP::OpenMP_CXX)
 
 # The solid as a protocol participant: scene reading, the Solver implementation, the process.
 add_library(hydrofrac_solid_participant src/solid_scene.cpp src/solid_participant.cpp src/solid_fields.cpp)

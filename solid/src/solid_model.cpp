@@ -54,6 +54,30 @@ SolidModel::SolidModel(Mesh mesh, std::vector<ElasticMaterial> materials, std::v
   u = v = f_ext = Eigen::VectorXd::Zero(dofs());
   fixed.assign(dofs(), 0);
   update_masses();
+  colour_triangles();
+}
+
+void SolidModel::colour_triangles() {
+  std::vector<std::uint64_t> used(mesh_.node_count(), 0);  // colours at each node, as bits
+  std::vector<int> colour(mesh_.triangle_count());
+  int colours = 0;
+  for (int t = 0; t < mesh_.triangle_count(); ++t) {
+    const Triangle& tri = mesh_.triangles[t];
+    const std::uint64_t taken = used[tri[0]] | used[tri[1]] | used[tri[2]];
+    if (~taken == 0)
+      throw std::invalid_argument("mesh: more than 64 triangles meet around a node of triangle " + std::to_string(t) +
+                                  "; the solid's thread colouring cannot handle such a fan");
+    const int c = __builtin_ctzll(~taken);
+    colour[t] = c;
+    for (int k = 0; k < 3; ++k) used[tri[k]] |= std::uint64_t{1} << c;
+    colours = std::max(colours, c + 1);
+  }
+  colour_start_.assign(colours + 1, 0);
+  for (int t = 0; t < mesh_.triangle_count(); ++t) ++colour_start_[colour[t] + 1];
+  for (int c = 0; c < colours; ++c) colour_start_[c + 1] += colour_start_[c];
+  colour_order_.assign(mesh_.triangle_count(), 0);
+  std::vector<int> next(colour_start_.begin(), colour_start_.end() - 1);
+  for (int t = 0; t < mesh_.triangle_count(); ++t) colour_order_[next[colour[t]]++] = t;
 }
 
 void SolidModel::update_masses() {
@@ -87,24 +111,30 @@ void SolidModel::evaluate(const Eigen::VectorXd& x, Forces& out) {
   // six gradients, stress, then the forces on the three nodes.
   double* f = out.internal.data();
   const double* xu = x.data();
-  for (int t = 0; t < mesh_.triangle_count(); ++t) {
-    const Triangle& tri = mesh_.triangles[t];
-    const std::array<double, 6>& g = gradients_[t];  // dN/dx (0..2), dN/dy (3..5)
-    const Eigen::Matrix3d& D = elasticity_[mesh_.material[t]];
-    double exx = 0, eyy = 0, gxy = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double ux = xu[2 * tri[k]], uy = xu[2 * tri[k] + 1];
-      exx += g[k] * ux;
-      eyy += g[3 + k] * uy;
-      gxy += g[3 + k] * ux + g[k] * uy;
-    }
-    const double a = elements_[t].area_m2;
-    const double sxx = a * (D(0, 0) * exx + D(0, 1) * eyy + D(0, 2) * gxy);
-    const double syy = a * (D(1, 0) * exx + D(1, 1) * eyy + D(1, 2) * gxy);
-    const double sxy = a * (D(2, 0) * exx + D(2, 1) * eyy + D(2, 2) * gxy);
-    for (int k = 0; k < 3; ++k) {
-      f[2 * tri[k]] += g[k] * sxx + g[3 + k] * sxy;
-      f[2 * tri[k] + 1] += g[3 + k] * syy + g[k] * sxy;
+  for (std::size_t colour = 0; colour + 1 < colour_start_.size(); ++colour) {
+    const int begin = colour_start_[colour], end = colour_start_[colour + 1];
+    // No two triangles of a colour share a node: the writes below never race.
+#pragma omp parallel for schedule(static) if (end - begin > 4096)
+    for (int k = begin; k < end; ++k) {
+      const int t = colour_order_[k];
+      const Triangle& tri = mesh_.triangles[t];
+      const std::array<double, 6>& g = gradients_[t];  // dN/dx (0..2), dN/dy (3..5)
+      const Eigen::Matrix3d& D = elasticity_[mesh_.material[t]];
+      double exx = 0, eyy = 0, gxy = 0;
+      for (int n = 0; n < 3; ++n) {
+        const double ux = xu[2 * tri[n]], uy = xu[2 * tri[n] + 1];
+        exx += g[n] * ux;
+        eyy += g[3 + n] * uy;
+        gxy += g[3 + n] * ux + g[n] * uy;
+      }
+      const double a = elements_[t].area_m2;
+      const double sxx = a * (D(0, 0) * exx + D(0, 1) * eyy + D(0, 2) * gxy);
+      const double syy = a * (D(1, 0) * exx + D(1, 1) * eyy + D(1, 2) * gxy);
+      const double sxy = a * (D(2, 0) * exx + D(2, 1) * eyy + D(2, 2) * gxy);
+      for (int n = 0; n < 3; ++n) {
+        f[2 * tri[n]] += g[n] * sxx + g[3 + n] * sxy;
+        f[2 * tri[n] + 1] += g[3 + n] * syy + g[n] * sxy;
+      }
     }
   }
   out.residual -= out.internal;
@@ -128,17 +158,26 @@ void SolidModel::evaluate(const Eigen::VectorXd& x, Forces& out) {
     }
   }
   out.residual += fluid;
-  double applied2 = 0, internal2 = 0;
-  for (int d = 0; d < n; ++d) {
-    if (fixed[d]) {
-      out.residual[d] = 0;
-      continue;
+  // The norms in a fixed number of chunks, summed in order: the same bits on any thread count.
+  constexpr int kChunks = 64;
+  std::array<double, kChunks> applied2{}, internal2{};
+#pragma omp parallel for schedule(static) if (n > 32768)
+  for (int c = 0; c < kChunks; ++c) {
+    const int begin = static_cast<int>(static_cast<long long>(n) * c / kChunks);
+    const int end = static_cast<int>(static_cast<long long>(n) * (c + 1) / kChunks);
+    for (int d = begin; d < end; ++d) {
+      if (fixed[d]) {
+        out.residual[d] = 0;
+        continue;
+      }
+      applied2[c] += (f_ext[d] + fluid[d]) * (f_ext[d] + fluid[d]);
+      internal2[c] += out.internal[d] * out.internal[d];
     }
-    applied2 += (f_ext[d] + fluid[d]) * (f_ext[d] + fluid[d]);
-    internal2 += out.internal[d] * out.internal[d];
   }
-  out.applied_norm = std::sqrt(applied2);
-  out.internal_norm = std::sqrt(internal2);
+  double a2 = 0, i2 = 0;
+  for (int c = 0; c < kChunks; ++c) a2 += applied2[c], i2 += internal2[c];
+  out.applied_norm = std::sqrt(a2);
+  out.internal_norm = std::sqrt(i2);
 }
 
 Eigen::Matrix<double, 8, 8> SolidModel::interface_tangent(int i, const Eigen::VectorXd& x) const {

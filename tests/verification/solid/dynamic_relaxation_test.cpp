@@ -7,6 +7,8 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/SparseCholesky>
+#include <cstring>
+#include <omp.h>
 #include <sstream>
 
 #include "support/solid_fixtures.hpp"
@@ -91,6 +93,24 @@ TEST(DynamicRelaxation, FixedSubstepCountIsHonoured) {
   auto model = loaded_plate(8, 4);
   DynamicRelaxation dr(*model, {});
   EXPECT_EQ(dr.run(37).iterations, 37u);
+}
+
+TEST(DynamicRelaxation, IsTheSameBitForBitOnOneAndTwoThreads) {
+  // Large enough (8e4 triangles) that every parallel loop runs threaded: the colour-ordered
+  // bulk loop and the chunked norms add in an order that does not depend on the thread count.
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    auto model = loaded_plate(200, 200);
+    RelaxationSettings s;
+    DynamicRelaxation dr(*model, s);
+    const RelaxationResult r = dr.run(200);
+    omp_set_num_threads(1);
+    return std::make_pair(model->u, r.residual);
+  };
+  const auto one = run(1), two = run(2);
+  ASSERT_EQ(one.first.size(), two.first.size());
+  EXPECT_EQ(std::memcmp(one.first.data(), two.first.data(), sizeof(double) * one.first.size()), 0);
+  EXPECT_EQ(std::memcmp(&one.second, &two.second, sizeof(double)), 0);
 }
 
 }  // namespace

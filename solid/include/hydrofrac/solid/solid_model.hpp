@@ -122,6 +122,14 @@ class SolidModel {
   // The bulk kernel's data, per triangle: shape-function gradients (dN/dx x3, dN/dy x3) times
   // the area, 6 doubles. B is mostly zeros; the kernel uses only these (see evaluate()).
   std::vector<std::array<double, 6>> gradients_;
+  // Triangles grouped by colour, no two of one colour sharing a node (greedy, in triangle
+  // order), so that the bulk loop runs on all cores without write conflicts and adds each
+  // node's contributions in colour order whatever the thread count: the forces are the same
+  // bit for bit on 1 or n threads. Node duplication only removes sharing: the colouring stays
+  // valid through insertions.
+  std::vector<int> colour_order_;   // triangle ids, colour by colour
+  std::vector<int> colour_start_;   // colour c is colour_order_[colour_start_[c] .. colour_start_[c + 1])
+  void colour_triangles();
   Eigen::VectorXd fluid_;  // scratch: fluid nodal forces of the last evaluate()
   std::vector<InterfaceElement> interfaces_;
   SolidSettings settings_;
