@@ -30,20 +30,27 @@ double DynamicRelaxation::estimate_damping(const Forces& f) const {
   // Rayleigh quotient of the current shape: omega_min^2 ~ u.K u / u.M u = u.f_int / u.M u
   // (exact for the lowest mode, an upper bound otherwise); critical damping c = 2 omega.
   // Plain loops: one pass, no temporary (and GCC 12 warns falsely inside Eigen's AVX-512 dot).
-  // In a fixed number of chunks summed in order: the same bits on any thread count.
+  // On a large model in a fixed number of chunks summed in order (the same bits on any
+  // thread count), on a small one in one pass (a parallel region costs microseconds).
   const Eigen::VectorXd& u = model_.u;
   const Eigen::VectorXd& m = model_.mass();
-  constexpr int kChunks = 64;
-  std::array<double, kChunks> nums{}, dens{};
   const Eigen::Index n = u.size();
-#pragma omp parallel for schedule(static) if (n > 32768)
-  for (int c = 0; c < kChunks; ++c)
-    for (Eigen::Index d = n * c / kChunks; d < n * (c + 1) / kChunks; ++d) {
-      nums[c] += u[d] * f.internal[d];
-      dens[c] += u[d] * m[d] * u[d];
-    }
   double num = 0, den = 0;
-  for (int c = 0; c < kChunks; ++c) num += nums[c], den += dens[c];
+  auto range = [&](Eigen::Index begin, Eigen::Index end, double& nu, double& de) {
+    for (Eigen::Index d = begin; d < end; ++d) {
+      nu += u[d] * f.internal[d];
+      de += u[d] * m[d] * u[d];
+    }
+  };
+  if (n <= 20000) {
+    range(0, n, num, den);
+  } else {
+    constexpr int kChunks = 64;
+    std::array<double, kChunks> nums{}, dens{};
+#pragma omp parallel for schedule(static)
+    for (int c = 0; c < kChunks; ++c) range(n * c / kChunks, n * (c + 1) / kChunks, nums[c], dens[c]);
+    for (int c = 0; c < kChunks; ++c) num += nums[c], den += dens[c];
+  }
   if (!(num > 0) || !(den > 0)) return damping_;
   // c h < 2 keeps the update a contraction of the velocity.
   return std::min(2.0 * std::sqrt(num / den), 1.9 / dt_);
@@ -69,14 +76,19 @@ RelaxationResult DynamicRelaxation::iterate(std::uint64_t max_steps, bool stop_a
     const double c = damping_;
     // eq. 1 by central differences; masses are lumped, so each dof is independent.
     const int dofs = model_.dofs();
-#pragma omp parallel for schedule(static) if (dofs > 32768)
-    for (int d = 0; d < dofs; ++d) {
+    auto update = [&](int d) {
       if (model_.fixed[d]) {
         model_.v[d] = 0;
-        continue;
+        return;
       }
       model_.v[d] = ((2 - c * h) * model_.v[d] + 2 * h * forces_.residual[d] / m[d]) / (2 + c * h);
       model_.u[d] += h * model_.v[d];
+    };
+    if (dofs > 20000) {
+#pragma omp parallel for schedule(static)
+      for (int d = 0; d < dofs; ++d) update(d);
+    } else {
+      for (int d = 0; d < dofs; ++d) update(d);
     }
     model_.evaluate(model_.u, forces_);
     ++result.iterations;

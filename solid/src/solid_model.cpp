@@ -7,6 +7,14 @@
 
 namespace hydrofrac::solid {
 
+namespace {
+// Below these sizes the loops run serially in their natural order (a parallel region costs
+// microseconds even on one thread, and triangle order keeps each node's writes close): the
+// choice depends on the model's size, never on the thread count.
+constexpr int kParallelTriangles = 20000;
+constexpr int kParallelDofs = 20000;
+}  // namespace
+
 double Forces::relative_residual() const {
   const double scale = std::max(applied_norm, internal_norm);
   return scale > 0 ? residual.norm() / scale : 0.0;
@@ -111,30 +119,35 @@ void SolidModel::evaluate(const Eigen::VectorXd& x, Forces& out) {
   // six gradients, stress, then the forces on the three nodes.
   double* f = out.internal.data();
   const double* xu = x.data();
-  for (std::size_t colour = 0; colour + 1 < colour_start_.size(); ++colour) {
-    const int begin = colour_start_[colour], end = colour_start_[colour + 1];
-    // No two triangles of a colour share a node: the writes below never race.
-#pragma omp parallel for schedule(static) if (end - begin > 4096)
-    for (int k = begin; k < end; ++k) {
-      const int t = colour_order_[k];
-      const Triangle& tri = mesh_.triangles[t];
-      const std::array<double, 6>& g = gradients_[t];  // dN/dx (0..2), dN/dy (3..5)
-      const Eigen::Matrix3d& D = elasticity_[mesh_.material[t]];
-      double exx = 0, eyy = 0, gxy = 0;
-      for (int n = 0; n < 3; ++n) {
-        const double ux = xu[2 * tri[n]], uy = xu[2 * tri[n] + 1];
-        exx += g[n] * ux;
-        eyy += g[3 + n] * uy;
-        gxy += g[3 + n] * ux + g[n] * uy;
-      }
-      const double a = elements_[t].area_m2;
-      const double sxx = a * (D(0, 0) * exx + D(0, 1) * eyy + D(0, 2) * gxy);
-      const double syy = a * (D(1, 0) * exx + D(1, 1) * eyy + D(1, 2) * gxy);
-      const double sxy = a * (D(2, 0) * exx + D(2, 1) * eyy + D(2, 2) * gxy);
-      for (int n = 0; n < 3; ++n) {
-        f[2 * tri[n]] += g[n] * sxx + g[3 + n] * sxy;
-        f[2 * tri[n] + 1] += g[3 + n] * syy + g[n] * sxy;
-      }
+  auto triangle = [&](int t) {
+    const Triangle& tri = mesh_.triangles[t];
+    const std::array<double, 6>& g = gradients_[t];  // dN/dx (0..2), dN/dy (3..5)
+    const Eigen::Matrix3d& D = elasticity_[mesh_.material[t]];
+    double exx = 0, eyy = 0, gxy = 0;
+    for (int n = 0; n < 3; ++n) {
+      const double ux = xu[2 * tri[n]], uy = xu[2 * tri[n] + 1];
+      exx += g[n] * ux;
+      eyy += g[3 + n] * uy;
+      gxy += g[3 + n] * ux + g[n] * uy;
+    }
+    const double a = elements_[t].area_m2;
+    const double sxx = a * (D(0, 0) * exx + D(0, 1) * eyy + D(0, 2) * gxy);
+    const double syy = a * (D(1, 0) * exx + D(1, 1) * eyy + D(1, 2) * gxy);
+    const double sxy = a * (D(2, 0) * exx + D(2, 1) * eyy + D(2, 2) * gxy);
+    for (int n = 0; n < 3; ++n) {
+      f[2 * tri[n]] += g[n] * sxx + g[3 + n] * sxy;
+      f[2 * tri[n] + 1] += g[3 + n] * syy + g[n] * sxy;
+    }
+  };
+  if (mesh_.triangle_count() <= kParallelTriangles) {
+    for (int t = 0; t < mesh_.triangle_count(); ++t) triangle(t);
+  } else {
+    // Colour by colour: no two triangles of a colour share a node, so the writes never race,
+    // and each node's contributions add in colour order on any thread count.
+    for (std::size_t colour = 0; colour + 1 < colour_start_.size(); ++colour) {
+      const int begin = colour_start_[colour], end = colour_start_[colour + 1];
+#pragma omp parallel for schedule(static)
+      for (int k = begin; k < end; ++k) triangle(colour_order_[k]);
     }
   }
   out.residual -= out.internal;
@@ -158,24 +171,30 @@ void SolidModel::evaluate(const Eigen::VectorXd& x, Forces& out) {
     }
   }
   out.residual += fluid;
-  // The norms in a fixed number of chunks, summed in order: the same bits on any thread count.
-  constexpr int kChunks = 64;
-  std::array<double, kChunks> applied2{}, internal2{};
-#pragma omp parallel for schedule(static) if (n > 32768)
-  for (int c = 0; c < kChunks; ++c) {
-    const int begin = static_cast<int>(static_cast<long long>(n) * c / kChunks);
-    const int end = static_cast<int>(static_cast<long long>(n) * (c + 1) / kChunks);
+  // The norms: on a large model in a fixed number of chunks summed in order (the same bits
+  // on any thread count), on a small one in one pass.
+  double a2 = 0, i2 = 0;
+  auto range = [&](int begin, int end, double& applied, double& internal) {
     for (int d = begin; d < end; ++d) {
       if (fixed[d]) {
         out.residual[d] = 0;
         continue;
       }
-      applied2[c] += (f_ext[d] + fluid[d]) * (f_ext[d] + fluid[d]);
-      internal2[c] += out.internal[d] * out.internal[d];
+      applied += (f_ext[d] + fluid[d]) * (f_ext[d] + fluid[d]);
+      internal += out.internal[d] * out.internal[d];
     }
+  };
+  if (n <= kParallelDofs) {
+    range(0, n, a2, i2);
+  } else {
+    constexpr int kChunks = 64;
+    std::array<double, kChunks> applied2{}, internal2{};
+#pragma omp parallel for schedule(static)
+    for (int c = 0; c < kChunks; ++c)
+      range(static_cast<int>(static_cast<long long>(n) * c / kChunks),
+            static_cast<int>(static_cast<long long>(n) * (c + 1) / kChunks), applied2[c], internal2[c]);
+    for (int c = 0; c < kChunks; ++c) a2 += applied2[c], i2 += internal2[c];
   }
-  double a2 = 0, i2 = 0;
-  for (int c = 0; c < kChunks; ++c) a2 += applied2[c], i2 += internal2[c];
   out.applied_norm = std::sqrt(a2);
   out.internal_norm = std::sqrt(i2);
 }

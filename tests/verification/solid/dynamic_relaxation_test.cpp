@@ -96,8 +96,9 @@ TEST(DynamicRelaxation, FixedSubstepCountIsHonoured) {
 }
 
 TEST(DynamicRelaxation, IsTheSameBitForBitOnOneAndTwoThreads) {
-  // Large enough (8e4 triangles) that every parallel loop runs threaded: the colour-ordered
-  // bulk loop and the chunked norms add in an order that does not depend on the thread count.
+  // Large enough (8e4 triangles, above the 2e4 where threading starts) that every parallel
+  // loop runs threaded: the colour-ordered bulk loop and the chunked norms add in an order
+  // that does not depend on the thread count.
   auto run = [](int threads) {
     omp_set_num_threads(threads);
     auto model = loaded_plate(200, 200);
