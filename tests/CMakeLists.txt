@@ -60,6 +60,7 @@ add_executable(hydrofrac_integration_tests
   integration/reference_run.cpp
   integration/coupled_reference_test.cpp
   integration/implicit_coupling_test.cpp
+  integration/rogue_frames_test.cpp
   integration/peer_failure_test.cpp
   integration/solid_scenes_test.cpp
   integration/fluid_scenes_test.cpp

@@ -135,6 +135,7 @@ RunSettings read_run_settings(const std::string& scene_text, const std::string& 
                                           Bounds::at_least(2 * tr.heartbeat_interval_s));
     tr.connect_timeout_s = t->number_or("connect_timeout_s", tr.connect_timeout_s, Bounds::positive());
     tr.reply_timeout_s = t->number_or("reply_timeout_s", tr.reply_timeout_s, Bounds::positive());
+    tr.max_message_bytes = t->integer_or("max_message_bytes", tr.max_message_bytes, {1024, 4e12});
   }
 
   if (auto solid = scene.optional_section("solid")) s.participants.push_back(read_participant(*solid, protocol::Role::Solid));

@@ -1,6 +1,7 @@
 #include "hydrofrac/coupler/session.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <sstream>
 
 #include "hydrofrac/messages/codec.hpp"
@@ -27,7 +28,18 @@ std::string describe(const PeerInfo& p) {
 
 }  // namespace
 
-Session::Session(const TransportSettings& settings) : settings_(settings), channel_(settings.endpoint) {}
+Session::Session(const TransportSettings& settings)
+    : settings_(settings), channel_(settings.endpoint, settings.max_message_bytes) {}
+
+void Session::drop(const protocol::RawIncoming& raw, const std::string& why) {
+  // Never ends a run: a stranger on the port (or a forged Hello) is logged with its source.
+  const char* address = zmq_msg_gets(const_cast<zmq_msg_t*>(raw.frame.handle()), "Peer-Address");
+  ++dropped_;
+  if (dropped_ <= kDropLogLimit)
+    std::fprintf(stderr, "[coupler] dropped a frame of %zu bytes from %s: %s%s\n", raw.frame.size(),
+                 address ? (std::string("address ") + address).c_str() : "a local (ipc) connection", why.c_str(),
+                 dropped_ == kDropLogLimit ? " (further drops are counted, not logged)" : "");
+}
 
 PeerInfo* Session::by_routing_id(const std::string& id) {
   for (auto& [role, p] : peers_)
@@ -52,9 +64,15 @@ void Session::register_hello(const std::string& routing_id, const protocol::Hell
   }
   auto [it, fresh] = peers_.try_emplace(hello.role);
   PeerInfo& p = it->second;
-  if (!fresh && p.name != hello.name) {
+  // A Hello for a connection slot that is taken (the role's command connection, or its
+  // heartbeat connection) from another connection: a second participant or a forgery. It is
+  // told so and dropped; the registered participant goes on undisturbed.
+  const bool taken = hello.heartbeat_channel ? (!p.heartbeat_id.empty() && p.heartbeat_id != routing_id)
+                                             : (!p.main_id.empty() && p.main_id != routing_id);
+  if (!fresh && (taken || p.name != hello.name)) {
     channel_.send(routing_id, protocol::Message{0, protocol::Error{
         "a " + std::string(protocol::to_string(hello.role)) + " participant ('" + p.name + "') is already connected", 0}});
+    rejected_hello_ = true;
     return;
   }
   p.name = hello.name;
@@ -64,8 +82,6 @@ void Session::register_hello(const std::string& routing_id, const protocol::Hell
   if (hello.heartbeat_channel) {
     p.heartbeat_id = routing_id;
   } else {
-    if (!p.main_id.empty() && p.main_id != routing_id)
-      throw PeerError(describe(p) + " said Hello twice on different connections");
     p.main_id = routing_id;
     p.capabilities = hello.capabilities;
   }
@@ -132,11 +148,21 @@ std::optional<Session::Received> Session::handle(const protocol::RawIncoming& ra
   try {
     message = protocol::decode(raw.bytes());
   } catch (const protocol::ProtocolError& e) {
-    throw PeerError("bad message from " + (from ? describe(*from) : std::string("an unregistered connection")) +
-                    " " + context + ": " + e.what());
+    // A registered participant that sends garbage is broken: the run stops. Anyone else is
+    // a stranger on the port: dropped.
+    if (!from) {
+      drop(raw, std::string("not a hydrofrac message (") + e.what() + ")");
+      return std::nullopt;
+    }
+    throw PeerError("bad message from " + describe(*from) + " " + context + ": " + e.what());
   }
   if (auto* hello = std::get_if<protocol::Hello>(&message.body)) {
+    rejected_hello_ = false;
     register_hello(raw.peer, *hello);
+    if (rejected_hello_) {
+      drop(raw, "a Hello for the " + std::string(protocol::to_string(hello->role)) + " role, which is taken");
+      return std::nullopt;
+    }
     if (!hello->heartbeat_channel)
       if (auto it = peers_.find(hello->role); it != peers_.end() && it->second.main_id == raw.peer) {
         // ZeroMQ's "Peer-Address" property: the source IP of a tcp connection.
@@ -145,9 +171,10 @@ std::optional<Session::Received> Session::handle(const protocol::RawIncoming& ra
       }
     return std::nullopt;
   }
-  if (from == nullptr)
-    throw PeerError("received " + std::string(protocol::body_name(message.body)) +
-                    " from a connection that never said Hello " + context);
+  if (from == nullptr) {
+    drop(raw, std::string(protocol::body_name(message.body)) + " from a connection that never said Hello");
+    return std::nullopt;
+  }
   from->last_seen = Clock::now();
   if (std::holds_alternative<protocol::Heartbeat>(message.body)) return std::nullopt;
   if (auto* err = std::get_if<protocol::Error>(&message.body))

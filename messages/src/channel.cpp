@@ -11,8 +11,10 @@ namespace {
 constexpr int kLingerMs = 500;
 }  // namespace
 
-RouterChannel::RouterChannel(const std::string& endpoint) : context_(1), socket_(context_, zmq::socket_type::router) {
+RouterChannel::RouterChannel(const std::string& endpoint, std::int64_t max_message_bytes)
+    : context_(1), socket_(context_, zmq::socket_type::router) {
   socket_.set(zmq::sockopt::linger, kLingerMs);
+  if (max_message_bytes > 0) socket_.set(zmq::sockopt::maxmsgsize, max_message_bytes);
   // A send to a routing id that is not connected fails instead of being dropped silently:
   // that is how a vanished peer is noticed on send.
   socket_.set(zmq::sockopt::router_mandatory, 1);

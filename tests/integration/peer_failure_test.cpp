@@ -154,11 +154,15 @@ TEST(PeerFailure, ParticipantThatNeverConnectsTimesOut) {
   EXPECT_EQ(h5.string_attribute("status"), "failed");
 }
 
-TEST(PeerFailure, CorruptedBufferIsRejectedWithTheReason) {
+TEST(PeerFailure, CorruptedBufferFromAStrangerIsDroppedWithTheReason) {
+  // A stranger's frame never ends a run (rogue_frames_test.cpp checks a running one): it is
+  // dropped and logged with the verifier's reason, and the coupler goes on waiting for its
+  // participants — here until its connect timeout, which is what then stops it.
   const std::string dir = scratch_dir("corrupted");
   const std::string endpoint = "ipc://" + dir + "/c.sock";
   SceneOptions o;
   o.endpoint = endpoint;
+  o.connect_timeout_s = 3;
   Subprocess coupler({bin("hydrofrac-coupler"), write_reference_scene(dir, o), "--external"}, dir + "/coupler.log");
   ASSERT_TRUE(wait_for_output(coupler, "waiting for the solid", 10)) << coupler.output();
   zmq::context_t ctx;
@@ -169,10 +173,13 @@ TEST(PeerFailure, CorruptedBufferIsRejectedWithTheReason) {
   std::string garbage("\x44\x00\x00\x00\x40\x00\x00\x00HFRC", 12);
   garbage += std::string(60, '\xee');
   rogue.send(zmq::buffer(garbage), zmq::send_flags::none);
+  ASSERT_TRUE(wait_for_output(coupler, "fails FlatBuffers verification", 5)) << coupler.output();
+  EXPECT_NE(coupler.output().find("dropped a frame of 72 bytes from address "), std::string::npos)
+      << coupler.output();
   const auto code = coupler.wait_for(10);
   ASSERT_TRUE(code.has_value()) << coupler.output();
   EXPECT_NE(*code, 0);
-  EXPECT_NE(coupler.output().find("fails FlatBuffers verification"), std::string::npos) << coupler.output();
+  EXPECT_NE(coupler.output().find("within 3 s (transport.connect_timeout_s)"), std::string::npos) << coupler.output();
 }
 
 TEST(PeerFailure, MissingExecutableIsNamed) {

@@ -56,6 +56,9 @@ struct TransportSettings {
   double heartbeat_timeout_s = 2.0;     // silence after which a peer is declared dead
   double connect_timeout_s = 20.0;      // all participants must have said Hello by then
   double reply_timeout_s = 600.0;       // longest a live peer may take for one answer
+  // ZMQ_MAXMSGSIZE of the coupler's socket: a larger frame disconnects its sender unread.
+  // 256 MiB holds the wall mesh of ~5e6 nodes (48 bytes each with its segment) with room.
+  std::int64_t max_message_bytes = std::int64_t{256} << 20;
 };
 
 struct ParticipantSpec {

@@ -75,6 +75,11 @@ class Session {
   // Its connections' late messages (a heartbeat sent while it was exiting) are dropped.
   void forget(protocol::Role role);
 
+  // Frames dropped so far: from connections that never said Hello, undecodable ones from
+  // strangers, Hellos for a taken role (each logged with its source, the first kDropLogLimit).
+  std::uint64_t dropped_frames() const { return dropped_; }
+  static constexpr std::uint64_t kDropLogLimit = 20;
+
   // Best effort, never throws: tells every peer that the run stops.
   void broadcast_error(const std::string& message, std::uint64_t step);
 
@@ -104,6 +109,9 @@ class Session {
   std::map<protocol::Role, std::uint64_t> awaited_seq_;  // sent and not yet answered, per peer
   Clock::time_point last_reply_time_{};
   void register_hello(const std::string& routing_id, const protocol::Hello& hello);
+  void drop(const protocol::RawIncoming& raw, const std::string& why);
+  std::uint64_t dropped_ = 0;
+  bool rejected_hello_ = false;  // set by register_hello for the Hello it just refused
   void send_heartbeats();
   PeerInfo* by_routing_id(const std::string& id);
 

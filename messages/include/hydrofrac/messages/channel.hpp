@@ -32,7 +32,9 @@ struct RawIncoming {
 class RouterChannel {
  public:
   // Binds `endpoint`; "tcp://127.0.0.1:*" picks a free port. Throws TransportError.
-  explicit RouterChannel(const std::string& endpoint);
+  // `max_message_bytes` > 0 sets ZMQ_MAXMSGSIZE: a peer that sends a larger frame is
+  // disconnected by ZeroMQ before the frame is read (nothing is allocated for it).
+  explicit RouterChannel(const std::string& endpoint, std::int64_t max_message_bytes = 0);
   RouterChannel(const RouterChannel&) = delete;
   RouterChannel& operator=(const RouterChannel&) = delete;
 
