@@ -6,6 +6,7 @@ add_library(hydrofrac_coupler
   src/process_launcher.cpp
   src/session.cpp
   src/participant.cpp
+  src/topology_order.cpp
   src/coupling_scheme.cpp
   src/serial_explicit_scheme.cpp
   src/parallel_explicit_scheme.cpp

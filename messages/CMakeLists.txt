@@ -19,6 +19,7 @@ add_custom_target(hydrofrac_schemas DEPENDS ${generated_headers})
 add_library(hydrofrac_messages
   src/allocator_tuning.cpp
   src/codec.cpp
+  src/message_validation.cpp
   src/channel.cpp
   src/participant_runtime.cpp
   src/scene_table.cpp

@@ -18,6 +18,7 @@ target_compile_definitions(hydrofrac_test_support PUBLIC
 
 add_executable(hydrofrac_unit_tests
   unit/messages/codec_test.cpp
+  unit/messages/message_validation_test.cpp
   unit/messages/scene_table_test.cpp
   unit/messages/wall_geometry_test.cpp
   unit/coupler/run_settings_test.cpp

@@ -26,7 +26,9 @@ protocol::AdvanceResult RemoteParticipant::advance(const protocol::Advance& requ
   const auto start = Clock::now();
   auto reply = session_.request(role_, request, request.step);
   last_round_trip_s_ = since(start);
-  return std::get<protocol::AdvanceResult>(std::move(reply.body));
+  auto result = std::get<protocol::AdvanceResult>(std::move(reply.body));
+  topology_.check(result, name_, step_);
+  return result;
 }
 
 void RemoteParticipant::start_advance(const protocol::Advance& request) {
@@ -38,11 +40,20 @@ void RemoteParticipant::start_advance(const protocol::Advance& request) {
 protocol::AdvanceResult RemoteParticipant::finish_advance() {
   auto reply = session_.await_reply(role_, started_seq_, "Advance", step_);
   last_round_trip_s_ = std::chrono::duration<double>(session_.last_reply_time() - started_at_).count();
-  return std::get<protocol::AdvanceResult>(std::move(reply.body));
+  auto result = std::get<protocol::AdvanceResult>(std::move(reply.body));
+  topology_.check(result, name_, step_);
+  return result;
 }
 
-void RemoteParticipant::checkpoint(std::uint32_t id) { ack(protocol::Checkpoint{id}, step_); }
-void RemoteParticipant::restore(std::uint32_t id) { ack(protocol::Restore{id}, step_); }
+void RemoteParticipant::checkpoint(std::uint32_t id) {
+  ack(protocol::Checkpoint{id}, step_);
+  topology_.checkpoint(id);
+}
+
+void RemoteParticipant::restore(std::uint32_t id) {
+  ack(protocol::Restore{id}, step_);
+  topology_.restore(id);
+}
 void RemoteParticipant::finalize(const std::string& reason) { ack(protocol::Finalize{reason}, step_); }
 
 protocol::AdvanceResult InProcessParticipant::advance(const protocol::Advance& request) {

@@ -1,4 +1,5 @@
 #include "hydrofrac/messages/codec.hpp"
+#include "hydrofrac/messages/message_validation.hpp"
 
 #include <flatbuffers/flatbuffers.h>
 
@@ -283,7 +284,9 @@ Message decode(std::span<const std::uint8_t> bytes) {
   if (env->protocol_version() != kProtocolVersion)
     throw ProtocolError("peer speaks protocol version " + std::to_string(env->protocol_version()) +
                         ", this build speaks version " + std::to_string(kProtocolVersion));
-  return Message{env->seq(), get_body(*env)};
+  Message message{env->seq(), get_body(*env)};
+  validate(message);  // the meaning, now that the layout is known to be safe
+  return message;
 }
 
 }  // namespace hydrofrac::protocol

@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "hydrofrac/coupler/topology_order.hpp"
 #include "hydrofrac/messages/protocol.hpp"
 #include "hydrofrac/messages/solver.hpp"
 
@@ -60,6 +61,7 @@ class RemoteParticipant final : public Participant {
  private:
   std::uint64_t started_seq_ = 0;
   std::chrono::steady_clock::time_point started_at_{};
+  TopologyOrder topology_;
   template <class T>
   protocol::Ack ack(const T& body, std::uint64_t step);
   Session& session_;

@@ -33,7 +33,8 @@ class Encoder {
 std::vector<std::uint8_t> encode(const Message& message);
 
 // Verifies `bytes` with the FlatBuffers verifier, checks the file identifier and the protocol
-// version, and converts. Throws ProtocolError (never reads an unverified buffer).
+// version, converts, and checks the meaning (message_validation.hpp). Throws ProtocolError
+// (never reads an unverified buffer, never returns a message that breaks a rule).
 Message decode(std::span<const std::uint8_t> bytes);
 
 }  // namespace hydrofrac::protocol
