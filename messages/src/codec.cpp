@@ -153,6 +153,12 @@ InterfaceData get(const w::InterfaceData* d) {
     WallLoads& loads = out.wall_loads.emplace();
     loads.topology_version = l->topology_version();
     copy_structs(l->segments(), loads.segments);
+    // A bool copied as a byte may hold any value from the wire, and reading it as bool would
+    // be undefined (found by the decoder fuzzer: a wetted byte of 17): taken again through the
+    // accessor, which maps any non-zero byte to true.
+    if (l->segments())
+      for (flatbuffers::uoffset_t i = 0; i < l->segments()->size(); ++i)
+        loads.segments[i].wetted = l->segments()->Get(i)->wetted();
     copy_structs(l->nodal_forces(), loads.nodal_forces);
   }
   return out;

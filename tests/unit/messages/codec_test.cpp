@@ -4,6 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <random>
 
 #include "hydrofrac/messages/errors.hpp"
@@ -209,6 +214,53 @@ TEST(Codec, RandomCorruptionIsRejectedOrDecodedButNeverReadOutOfBounds) {
     }
   }
   EXPECT_GT(rejected, trials / 10);
+}
+
+}  // namespace
+}  // namespace hydrofrac::protocol
+
+// Inputs the fuzzers found (tests/fuzz/regressions/<harness>/, scripts/fuzz.sh): each must be
+// refused with a ProtocolError or decode to a message whose bools hold a valid value (reading
+// a bool byte of 17 is undefined: the first finding, an AdvanceResult whose segment load had
+// wetted = 17). Under the sanitize preset the same inputs run with ASan and UBSan.
+namespace hydrofrac::protocol {
+namespace {
+
+std::vector<std::filesystem::path> regression_inputs(const std::string& harness) {
+  std::vector<std::filesystem::path> out;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(HYDROFRAC_SOURCE_DIR) + "/tests/fuzz/regressions/" + harness))
+    out.push_back(e.path());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool canonical(bool b) {
+  unsigned char raw;
+  std::memcpy(&raw, &b, 1);
+  return raw <= 1;
+}
+
+TEST(Codec, FuzzerFindingsDecodeSafely) {
+  const auto inputs = regression_inputs("decode");
+  ASSERT_FALSE(inputs.empty());
+  for (const auto& path : inputs) {
+    std::ifstream in(path, std::ios::binary);
+    const std::vector<char> raw((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::vector<std::uint8_t> bytes(raw.begin(), raw.end());
+    try {
+      const Message m = decode(bytes);
+      auto check = [&](const InterfaceData& d) {
+        if (d.wall_loads)
+          for (const SegmentLoad& s : d.wall_loads->segments) EXPECT_TRUE(canonical(s.wetted)) << path;
+      };
+      if (const auto* r = std::get_if<AdvanceResult>(&m.body)) check(r->output);
+      if (const auto* a = std::get_if<Advance>(&m.body)) check(a->input);
+      if (const auto* k = std::get_if<Ack>(&m.body)) check(k->output);
+      Encoder e;
+      (void)e.encode(m);
+    } catch (const ProtocolError&) {
+    }
+  }
 }
 
 }  // namespace
