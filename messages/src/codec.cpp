@@ -154,11 +154,14 @@ InterfaceData get(const w::InterfaceData* d) {
     loads.topology_version = l->topology_version();
     copy_structs(l->segments(), loads.segments);
     // A bool copied as a byte may hold any value from the wire, and reading it as bool would
-    // be undefined (found by the decoder fuzzer: a wetted byte of 17): taken again through the
-    // accessor, which maps any non-zero byte to true.
-    if (l->segments())
+    // be undefined (found by the decoder fuzzer: a wetted byte of 17): the byte is read again
+    // as a byte — from the raw vector, which need not be aligned (the fuzzer's second finding:
+    // a struct accessor on a misaligned vector) — and any non-zero value is true.
+    if (l->segments()) {
+      const std::uint8_t* raw = l->segments()->Data();
       for (flatbuffers::uoffset_t i = 0; i < l->segments()->size(); ++i)
-        loads.segments[i].wetted = l->segments()->Get(i)->wetted();
+        loads.segments[i].wetted = raw[i * sizeof(w::SegmentLoad) + offsetof(SegmentLoad, wetted)] != 0;
+    }
     copy_structs(l->nodal_forces(), loads.nodal_forces);
   }
   return out;
