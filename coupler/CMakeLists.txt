@@ -30,3 +30,6 @@ target_link_libraries(hydrofrac_coupler PUBLIC hydrofrac_messages hydrofrac_outp
 
 add_executable(hydrofrac-coupler src/main.cpp)
 target_link_libraries(hydrofrac-coupler PRIVATE hydrofrac_coupler CLI11::CLI11)
+
+add_executable(hydrofrac-keygen src/keygen_main.cpp)
+target_link_libraries(hydrofrac-keygen PRIVATE hydrofrac_messages CLI11::CLI11)

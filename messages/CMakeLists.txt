@@ -21,6 +21,7 @@ add_library(hydrofrac_messages
   src/codec.cpp
   src/message_validation.cpp
   src/channel.cpp
+  src/curve_keys.cpp
   src/participant_runtime.cpp
   src/scene_table.cpp
   src/wall_geometry.cpp)

@@ -62,6 +62,7 @@ add_executable(hydrofrac_integration_tests
   integration/coupled_reference_test.cpp
   integration/implicit_coupling_test.cpp
   integration/rogue_frames_test.cpp
+  integration/curve_test.cpp
   integration/peer_failure_test.cpp
   integration/solid_scenes_test.cpp
   integration/fluid_scenes_test.cpp
@@ -74,7 +75,7 @@ add_executable(hydrofrac_integration_tests
   integration/lefm_prenotch_test.cpp)
 target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support cppzmq GTest::gtest_main)
 # The processes under test must be built before the tests run.
-add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir hydrofrac-incompressible-reservoir
+add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-keygen hydrofrac-compliant-slot hydrofrac-compressible-reservoir hydrofrac-incompressible-reservoir
   hydrofrac-solid hydrofrac-fluid)
 target_compile_definitions(hydrofrac_integration_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # TIMEOUT: the reduced kgd_verification takes 90 s alone and about twice that beside other tests.

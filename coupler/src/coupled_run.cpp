@@ -17,6 +17,7 @@
 #include "hydrofrac/coupler/run_file.hpp"
 #include "hydrofrac/coupler/session.hpp"
 #include "hydrofrac/coupler/wall_snapshots.hpp"
+#include "hydrofrac/messages/curve_keys.hpp"
 #include "hydrofrac/messages/errors.hpp"
 
 namespace hydrofrac::coupler {
@@ -97,9 +98,29 @@ class HistoryRow {
 
 }  // namespace
 
+bool is_loopback_endpoint(const std::string& endpoint) {
+  if (endpoint.rfind("ipc://", 0) == 0 || endpoint.rfind("inproc://", 0) == 0) return true;
+  if (endpoint.rfind("tcp://", 0) != 0) return false;
+  std::string host = endpoint.substr(6);
+  host = host.substr(host.find(';') == std::string::npos ? 0 : host.find(';') + 1);  // source;destination
+  if (!host.empty() && host[0] == '[') host = host.substr(1, host.find(']') - 1);      // [::1]:port
+  else host = host.substr(0, host.rfind(':'));
+  return host.rfind("127.", 0) == 0 || host == "localhost" || host == "::1";
+}
+
 RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
   using Clock = std::chrono::steady_clock;
   if (!options.endpoint_override.empty()) settings.transport.endpoint = options.endpoint_override;
+  if (!settings.transport.curve && !options.insecure && !is_loopback_endpoint(settings.transport.endpoint))
+    throw protocol::SceneError(
+        "the coupler would listen on " + settings.transport.endpoint +
+        ", which other machines can reach, without authentication: anyone there could join the run. Set "
+        "[transport] curve = true with keys from hydrofrac-keygen (README, \"Running the solvers on other machines\"), "
+        "or pass --insecure to accept any peer");
+  if (settings.transport.curve && !options.external && settings.transport.participant_key_dir.empty())
+    throw protocol::SceneError("transport.curve = true: the coupler starts the participants itself, so it needs "
+                               "transport.participant_key_dir (the folder with their <role>.key files), or run with "
+                               "--external and start them with --curve-key and --coupler-key");
   if (!options.output_override.empty()) settings.output_path = options.output_override;
 
   RunFile file(settings.output_path, settings.scene_text);
@@ -128,10 +149,17 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
       const std::string role(protocol::to_string(p.role));
       std::vector<std::string> args{"--connect", session->endpoint(), "--name", role, "--timeout",
                                     std::to_string(settings.transport.heartbeat_timeout_s)};
+      if (settings.transport.curve && !settings.transport.participant_key_dir.empty())
+        args.insert(args.end(), {"--curve-key", settings.transport.participant_key_dir + "/" + role + ".key",
+                                 "--coupler-key", protocol::read_curve_key_file(settings.transport.secret_key_file).public_z85});
       args.insert(args.end(), p.extra_args.begin(), p.extra_args.end());
       if (options.external) {
         note(options.log, "waiting for the " + role + " participant: start  " + p.executable + " --connect " +
-                              session->endpoint() + " --name " + role);
+                              session->endpoint() + " --name " + role +
+                              (settings.transport.curve
+                                   ? " --curve-key " + role + ".key --coupler-key " +
+                                         protocol::read_curve_key_file(settings.transport.secret_key_file).public_z85
+                                   : std::string()));
       } else {
         launcher.start(role, p.executable, args);
       }

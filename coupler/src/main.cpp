@@ -19,6 +19,8 @@ int main(int argc, char** argv) {
   app.add_flag("--external", options.external,
                "do not start participants; wait for them to connect (runs across machines)");
   app.add_flag("-q,--quiet", quiet, "no progress output");
+  app.add_flag("--insecure", options.insecure,
+               "allow binding an address other machines can reach without CURVE (any peer may join)");
   CLI11_PARSE(app, argc, argv);
   if (quiet) options.log = nullptr;
   hydrofrac::protocol::keep_large_buffers_in_heap();

@@ -136,6 +136,16 @@ RunSettings read_run_settings(const std::string& scene_text, const std::string& 
     tr.connect_timeout_s = t->number_or("connect_timeout_s", tr.connect_timeout_s, Bounds::positive());
     tr.reply_timeout_s = t->number_or("reply_timeout_s", tr.reply_timeout_s, Bounds::positive());
     tr.max_message_bytes = t->integer_or("max_message_bytes", tr.max_message_bytes, {1024, 4e12});
+    tr.curve = t->boolean_or("curve", false);
+    if (tr.curve) {
+      tr.secret_key_file = t->string("secret_key_file");
+      tr.authorized_keys_file = t->string("authorized_keys_file");
+      tr.participant_key_dir = t->string_or("participant_key_dir", "");
+    } else {
+      for (const char* k : {"secret_key_file", "authorized_keys_file", "participant_key_dir"})
+        if (t->has(k))
+          throw SceneError("scene '" + source + "': key 'transport." + k + "' needs transport.curve = true");
+    }
   }
 
   if (auto solid = scene.optional_section("solid")) s.participants.push_back(read_participant(*solid, protocol::Role::Solid));

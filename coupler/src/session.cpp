@@ -28,8 +28,16 @@ std::string describe(const PeerInfo& p) {
 
 }  // namespace
 
+namespace {
+std::optional<protocol::CurveServerOptions> curve_options(const TransportSettings& s) {
+  if (!s.curve) return std::nullopt;
+  return protocol::CurveServerOptions{protocol::read_curve_key_file(s.secret_key_file),
+                                      protocol::read_authorized_keys(s.authorized_keys_file)};
+}
+}  // namespace
+
 Session::Session(const TransportSettings& settings)
-    : settings_(settings), channel_(settings.endpoint, settings.max_message_bytes) {}
+    : settings_(settings), channel_(settings.endpoint, settings.max_message_bytes, curve_options(settings)) {}
 
 void Session::drop(const protocol::RawIncoming& raw, const std::string& why) {
   // Never ends a run: a stranger on the port (or a forged Hello) is logged with its source.

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -38,15 +39,19 @@ Hello make_hello(const Solver& solver, const std::string& name, bool heartbeat_c
 class HeartbeatThread {
  public:
   HeartbeatThread(zmq::context_t& context, const std::string& endpoint, Hello hello,
-                  double interval_s)
+                  double interval_s, std::optional<CurveClientOptions> curve, int send_timeout_ms)
       : interval_s_(interval_s) {
-    thread_ = std::thread([this, &context, endpoint, hello = std::move(hello)] {
-      DealerChannel channel(context, endpoint);
-      channel.send(Message{0, hello});
-      std::unique_lock lock(mutex_);
-      while (!stop_) {
-        channel.send(Message{0, Heartbeat{hello.name}});
-        wake_.wait_for(lock, millis(interval_s_.load()), [this] { return stop_; });
+    thread_ = std::thread([this, &context, endpoint, hello = std::move(hello), curve = std::move(curve), send_timeout_ms] {
+      try {
+        DealerChannel channel(context, endpoint, curve, send_timeout_ms);
+        channel.send(Message{0, hello});
+        std::unique_lock lock(mutex_);
+        while (!stop_) {
+          channel.send(Message{0, Heartbeat{hello.name}});
+          wake_.wait_for(lock, millis(interval_s_.load()), [this] { return stop_; });
+        }
+      } catch (const std::exception&) {
+        // The command connection meets the same failure and reports it; this thread just ends.
       }
     });
   }
@@ -72,11 +77,19 @@ class HeartbeatThread {
 
 int run_participant(Solver& solver, const ParticipantOptions& options) {
   const std::string name = options.name.empty() ? std::string(to_string(solver.role())) : options.name;
+  std::optional<CurveClientOptions> curve;
+  if (options.curve_key_file.empty() != options.coupler_public_key.empty())
+    throw TransportError("participant '" + name + "': CURVE needs both --curve-key and --coupler-key");
+  if (!options.curve_key_file.empty())
+    curve = CurveClientOptions{read_curve_key_file(options.curve_key_file), read_curve_public_key(options.coupler_public_key)};
   zmq::context_t context(1);
-  DealerChannel channel(context, options.endpoint);
+  // Sends give up after the peer timeout: a coupler that never accepts the connection ends
+  // this process with a message instead of a hang.
+  const int send_timeout_ms = static_cast<int>(std::min(options.peer_timeout_s, 1e6) * 1000.0);
+  DealerChannel channel(context, options.endpoint, curve, send_timeout_ms);
   channel.send(Message{0, make_hello(solver, name, false)});
   HeartbeatThread heartbeat(context, options.endpoint, make_hello(solver, name, true),
-                            options.heartbeat_interval_s);
+                            options.heartbeat_interval_s, curve, send_timeout_ms);
 
   double peer_timeout_s = options.peer_timeout_s;
   std::uint64_t step = 0;
@@ -139,6 +152,9 @@ int participant_main(int argc, char** argv, const std::string& description,
   app.add_option("--name", options.name, "participant name (default: the role)");
   app.add_option("--timeout", options.peer_timeout_s, "seconds of silence from the coupler before giving up")
       ->check(CLI::PositiveNumber);
+  app.add_option("--curve-key", options.curve_key_file,
+                 "this participant's CURVE key file (hydrofrac-keygen), for a coupler with transport.curve = true");
+  app.add_option("--coupler-key", options.coupler_public_key, "the coupler's public key: its .pub file or the key");
   CLI11_PARSE(app, argc, argv);
   keep_large_buffers_in_heap();
   try {

@@ -19,6 +19,7 @@ std::string write_reference_scene(const std::string& dir, const SceneOptions& o)
     << "[coupling]\nsubsteps = " << o.substeps << "\nresidual_tolerance = " << o.residual_tolerance << "\n" << o.coupling_extra << "\n"
     << "[transport]\nendpoint = \"" << o.endpoint << "\"\nheartbeat_interval_s = " << o.heartbeat_interval_s
     << "\nheartbeat_timeout_s = " << o.heartbeat_timeout_s << "\nconnect_timeout_s = " << o.connect_timeout_s << "\n"
+    << o.transport_extra << "\n"
     << "[solid]\nexecutable = \"" << o.solid_executable << "\"\nlength_m = 1.0\nopening_m = 1e-3\n"
     << "compliance_m_per_pa = 5e-10\nrelaxation = " << o.relaxation << "\nwall_nodes = 21\n";
   if (o.with_fluid)

@@ -24,6 +24,7 @@ struct SceneOptions {
   std::string fluid_extra;  // appended to the [fluid] section
   bool with_fluid = true;
   std::string coupling_extra;  // appended to the [coupling] section
+  std::string transport_extra;  // appended to the [transport] section
 };
 
 // Writes <dir>/scene.toml (result file <dir>/run.h5) and returns its path.

@@ -16,7 +16,12 @@ struct RunOptions {
   std::string endpoint_override;  // replaces transport.endpoint
   std::string output_override;    // replaces run.output
   std::FILE* log = stderr;        // progress and notices; nullptr for silence
+  // Bind a non-loopback tcp address without CURVE: any peer that reaches it may join.
+  bool insecure = false;
 };
+
+// True for ipc:// and for tcp:// on a loopback host (127.x.x.x, localhost, ::1).
+bool is_loopback_endpoint(const std::string& endpoint);
 
 struct RunSummary {
   std::string output_path;

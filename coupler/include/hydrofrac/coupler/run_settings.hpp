@@ -59,6 +59,11 @@ struct TransportSettings {
   // ZMQ_MAXMSGSIZE of the coupler's socket: a larger frame disconnects its sender unread.
   // 256 MiB holds the wall mesh of ~5e6 nodes (48 bytes each with its segment) with room.
   std::int64_t max_message_bytes = std::int64_t{256} << 20;
+  // CURVE authentication (DESIGN §13; keys from hydrofrac-keygen): the coupler's key file, the
+  // authorized-keys file ("<name> <public key>" per participant), and for the participants
+  // the coupler starts itself the folder with their <role>.key files.
+  bool curve = false;
+  std::string secret_key_file, authorized_keys_file, participant_key_dir;
 };
 
 struct ParticipantSpec {

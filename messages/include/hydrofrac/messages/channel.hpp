@@ -7,9 +7,13 @@
 // Channels move bytes and decode nothing themselves: RouterChannel hands back the raw frame
 // with the routing id of the connection it came from, so the caller can name the peer in
 // any decoding error. Every receive takes a timeout; nothing here blocks forever.
+#include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <optional>
+#include <thread>
 #include <span>
 #include <string>
 #include <vector>
@@ -17,6 +21,7 @@
 #include <zmq.hpp>
 
 #include "hydrofrac/messages/codec.hpp"
+#include "hydrofrac/messages/curve_keys.hpp"
 #include "hydrofrac/messages/protocol.hpp"
 
 namespace hydrofrac::protocol {
@@ -29,12 +34,44 @@ struct RawIncoming {
   }
 };
 
+// CURVE on the coupler's side: its key pair, and who may join (name -> public key).
+struct CurveServerOptions {
+  CurveKeyPair keys;
+  std::map<std::string, std::string> authorized;
+};
+
+// CURVE on a participant's side: its key pair and the coupler's public key.
+struct CurveClientOptions {
+  CurveKeyPair keys;
+  std::string server_public_z85;
+};
+
+// ZeroMQ's authentication protocol (ZAP, RFC 27) for the coupler's socket: a thread on the
+// socket's context answers each CURVE handshake, accepting only the listed public keys, and
+// logs every refusal with the peer's address.
+class ZapHandler {
+ public:
+  ZapHandler(zmq::context_t& context, std::map<std::string, std::string> authorized);
+  ~ZapHandler();
+  ZapHandler(const ZapHandler&) = delete;
+  ZapHandler& operator=(const ZapHandler&) = delete;
+
+ private:
+  void serve(zmq::socket_t& socket);
+  std::map<std::string, std::string> by_key_;  // public key -> name
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
 class RouterChannel {
  public:
   // Binds `endpoint`; "tcp://127.0.0.1:*" picks a free port. Throws TransportError.
   // `max_message_bytes` > 0 sets ZMQ_MAXMSGSIZE: a peer that sends a larger frame is
   // disconnected by ZeroMQ before the frame is read (nothing is allocated for it).
-  explicit RouterChannel(const std::string& endpoint, std::int64_t max_message_bytes = 0);
+  // With `curve`, only peers whose public key is listed complete the handshake; the others
+  // (and plaintext peers) never get a message through.
+  explicit RouterChannel(const std::string& endpoint, std::int64_t max_message_bytes = 0,
+                         const std::optional<CurveServerOptions>& curve = std::nullopt);
   RouterChannel(const RouterChannel&) = delete;
   RouterChannel& operator=(const RouterChannel&) = delete;
 
@@ -50,6 +87,7 @@ class RouterChannel {
 
  private:
   zmq::context_t context_;
+  std::unique_ptr<ZapHandler> zap_;  // before socket_: it must answer the socket's handshakes
   zmq::socket_t socket_;
   std::string endpoint_;
   Encoder encoder_;
@@ -58,7 +96,10 @@ class RouterChannel {
 class DealerChannel {
  public:
   // Connects (ZeroMQ connects in the background; the first send is queued until it is up).
-  DealerChannel(zmq::context_t& context, const std::string& endpoint);
+  // A send that cannot be delivered within `send_timeout_ms` (no connection comes up) throws
+  // TransportError.
+  DealerChannel(zmq::context_t& context, const std::string& endpoint,
+                const std::optional<CurveClientOptions>& curve = std::nullopt, int send_timeout_ms = 30000);
 
   void send(const Message& message);
   // Next decoded message, or nullopt after `timeout`. Throws ProtocolError on a bad buffer.
@@ -67,6 +108,7 @@ class DealerChannel {
  private:
   zmq::socket_t socket_;
   Encoder encoder_;
+  int send_timeout_ms_;
 };
 
 }  // namespace hydrofrac::protocol

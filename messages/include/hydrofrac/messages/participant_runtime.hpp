@@ -14,13 +14,18 @@ struct ParticipantOptions {
   std::string name;            // unique per run; defaults to the role
   double peer_timeout_s = 30;  // silence from the coupler after which this process gives up
   double heartbeat_interval_s = 0.25;  // until Configure says otherwise
+  // CURVE (DESIGN §13): this participant's key file (hydrofrac-keygen) and the coupler's
+  // public key (its .pub file or the key itself); both or neither.
+  std::string curve_key_file;
+  std::string coupler_public_key;
 };
 
 // Serves `solver` until Finalize (returns 0) or a failure (reports it to the coupler, prints
 // it, returns 1).
 int run_participant(Solver& solver, const ParticipantOptions& options);
 
-// The whole main() of a participant executable: parses --connect/--name/--timeout, builds
+// The whole main() of a participant executable: parses --connect/--name/--timeout and
+// --curve-key/--coupler-key, builds
 // the solver with `make`, runs it, and turns every exception into a message and exit code.
 int participant_main(int argc, char** argv, const std::string& description,
                      const std::function<std::unique_ptr<Solver>()>& make);
