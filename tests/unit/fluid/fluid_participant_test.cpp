@@ -227,17 +227,21 @@ TEST(FluidParticipant, AutoTimeStepMeetsTheCompressibilityTargetAndTheMachLimit)
   FluidParticipant fluid;
   const protocol::Ack ack =
       fluid.configure({scene() + "[auto_dt]\nexpected_pressure_pa = 0.5\ntarget_compressibility = 0.01\n", 0, 0.0, 1, 1, 0.1, 5});
+  // Checked against the formulas, not against the participant's own units (DESIGN §6):
+  // K = rho dx^2 / (3 dt^2) with rho 1000, dx 2e-5 m, and the step the Ack announced.
   const double dt = scalar(ack.diagnostics, "dt_s");
-  EXPECT_EQ(fluid.units().dt_s, dt);
-  EXPECT_NEAR(0.5 / fluid.units().bulk_modulus_pa(), 0.01, 1e-12);
+  EXPECT_EQ(fluid.units().dt_s, dt);  // the lattice runs the step it announced
+  EXPECT_NEAR(0.5 / (1000 * 4e-10 / (3 * dt * dt)), 0.01, 1e-12);
   // Speed: with a fast expected flow the Mach limit binds instead.
   FluidParticipant fast;
   const protocol::Ack a2 = fast.configure({scene() + "[auto_dt]\nexpected_pressure_pa = 0.5\n"
                                            "expected_velocity_m_per_s = 0.1\nmax_mach = 0.05\n",
                                            0, 0.0, 1, 1, 0.1, 5});
-  EXPECT_LT(scalar(a2.diagnostics, "dt_s"), dt);
-  EXPECT_NEAR(0.1 / fast.units().sound_speed_m_per_s(), 0.05, 1e-12);
-  EXPECT_NEAR(scalar(a2.diagnostics, "tau"), fast.units().tau(), 1e-15);
+  const double dt_fast = scalar(a2.diagnostics, "dt_s");
+  EXPECT_LT(dt_fast, dt);
+  // c_s = dx / (dt sqrt 3): 0.1 m/s at Mach 0.05; tau* = 3 nu dt / dx^2 + 1/2 with nu = 1e-6.
+  EXPECT_NEAR(0.1 / (2e-5 / (dt_fast * std::sqrt(3.0))), 0.05, 1e-12);
+  EXPECT_NEAR(scalar(a2.diagnostics, "tau"), 3 * 1e-6 * dt_fast / 4e-10 + 0.5, 1e-12);
 }
 
 TEST(FluidGuards, AutoTimeStepWithoutItsTableIsNamed) {
@@ -320,13 +324,17 @@ TEST(FluidGuards, LargeMassBalanceErrorAndFewCellsAcrossWarnWithTheirNumbers) {
 TEST(FluidGuards, MachAboveTheLimitStopsTheRunWithTheNumber) {
   FluidParticipant fluid;
   const double dt = 4e-5;
-  fluid.configure({scene(1e-4), 0, dt, 1, 1, 0.1, 5});  // 1e5 x the gentle rate
+  // 1e4 x the gentle rate: Mach passes the limit within the first windows, before anything
+  // blows up (at 1e5 x the lattice is non-finite within the first window of 50 steps).
+  fluid.configure({scene(1e-5), 0, dt, 1, 1, 0.1, 5});
   try {
     for (int k = 0; k < 2000; k += 50) fluid.advance(window(k, dt, 50));
     FAIL() << "no guard fired";
   } catch (const std::runtime_error& e) {
     const std::string msg = e.what();
-    EXPECT_TRUE(msg.find("Mach number") != std::string::npos || msg.find("non-finite") != std::string::npos) << msg;
+    // The Mach guard must fire before anything blows up: a "non-finite" stop would mean it
+    // came too late.
+    EXPECT_NE(msg.find("Mach number"), std::string::npos) << msg;
     EXPECT_NE(msg.find("lower run.dt_s"), std::string::npos) << msg;
   }
 }
