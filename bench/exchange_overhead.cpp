@@ -16,6 +16,8 @@
 
 #include <zmq.hpp>
 
+#include "hydrofrac/messages/curve_keys.hpp"
+
 #include "hydrofrac/coupler/participant.hpp"
 #include "hydrofrac/coupler/session.hpp"
 #include "hydrofrac/messages/allocator_tuning.hpp"
@@ -75,6 +77,7 @@ double protocol_round_trip(const std::string& endpoint, std::size_t nodes, int r
   coupler::RemoteParticipant fluid(session, protocol::Role::Fluid);
   fluid.configure(protocol::Configure{"", 0, 1, 1, 1, 0.5, 10});
   protocol::Advance a;
+  a.dt_s = 1e-4;  // a valid window (decoded messages are checked: message_validation.hpp)
   a.input.wall_mesh = ring(nodes);
   *bytes = protocol::encode(protocol::Message{1, a}).size();
   std::vector<double> samples;
@@ -89,15 +92,27 @@ double protocol_round_trip(const std::string& endpoint, std::size_t nodes, int r
   return median(samples);
 }
 
-// Median seconds per bare ROUTER/DEALER echo of `bytes` bytes.
-double bare_round_trip(const std::string& endpoint, std::size_t bytes, int reps) {
+// Median seconds per bare ROUTER/DEALER echo of `bytes` bytes; with `curve`, both ends
+// encrypt (CURVE, fresh key pairs; the handshake is outside the timed loop).
+double bare_round_trip(const std::string& endpoint, std::size_t bytes, int reps, bool curve = false) {
   zmq::context_t ctx;
   zmq::socket_t router(ctx, zmq::socket_type::router);
+  const protocol::CurveKeyPair server = curve ? protocol::generate_curve_key_pair() : protocol::CurveKeyPair{};
+  const protocol::CurveKeyPair client = curve ? protocol::generate_curve_key_pair() : protocol::CurveKeyPair{};
+  if (curve) {
+    router.set(zmq::sockopt::curve_server, 1);
+    router.set(zmq::sockopt::curve_secretkey, server.secret_z85);
+  }
   router.bind(endpoint);
   const std::string bound = router.get(zmq::sockopt::last_endpoint);
   std::thread echo([&] {
     zmq::context_t c2;
     zmq::socket_t dealer(c2, zmq::socket_type::dealer);
+    if (curve) {
+      dealer.set(zmq::sockopt::curve_serverkey, server.public_z85);
+      dealer.set(zmq::sockopt::curve_publickey, client.public_z85);
+      dealer.set(zmq::sockopt::curve_secretkey, client.secret_z85);
+    }
     dealer.connect(bound);
     dealer.send(zmq::str_buffer("hi"), zmq::send_flags::none);
     for (int r = 0; r < reps + 3; ++r) {
@@ -144,6 +159,17 @@ int main(int argc, char** argv) {
                   proto * 1e6, proto / bare, 2.0 * bytes / proto / 1e6);
       std::fflush(stdout);
     }
+  }
+  // CURVE (transport.curve = true) against plaintext, the same bare echo over tcp.
+  std::printf("\n| payload bytes | plaintext round trip [us] | CURVE round trip [us] | CURVE extra [us] | ratio |\n");
+  std::printf("|---:|---:|---:|---:|---:|\n");
+  for (std::size_t bytes : {std::size_t{4} << 10, std::size_t{64} << 10, std::size_t{1} << 20, std::size_t{8} << 20}) {
+    const int n = bytes >= (std::size_t{1} << 20) ? std::max(5, reps / 10) : reps;
+    const double plain = bare_round_trip("tcp://127.0.0.1:*", bytes, n);
+    const double secure = bare_round_trip("tcp://127.0.0.1:*", bytes, n, true);
+    std::printf("| %zu | %.1f | %.1f | %.1f | %.2f |\n", bytes, plain * 1e6, secure * 1e6, (secure - plain) * 1e6,
+                secure / plain);
+    std::fflush(stdout);
   }
   return 0;
 }

@@ -2,7 +2,8 @@
 
 #include <cmath>
 #include <sstream>
-#include <unordered_set>
+#include <algorithm>
+#include <vector>
 
 #include "hydrofrac/messages/errors.hpp"
 
@@ -27,39 +28,75 @@ class Check {
     return os.str();
   }
 
+  // Field names are built only on a failure: the checks run on every message (1e5 nodes in
+  // well under a millisecond).
+  void finite_at(const std::string& at, const char* array, std::size_t i, const char* field, double v) const {
+    if (!std::isfinite(v)) fail(at + "." + array + "[" + std::to_string(i) + "]." + field, number(v), "must be finite");
+  }
+
   void walls(const WallMesh& m, const std::string& at) const {
-    std::unordered_set<std::uint32_t> ids;
-    ids.reserve(m.nodes.size());
+    std::uint32_t max_id = 0;
     for (std::size_t i = 0; i < m.nodes.size(); ++i) {
       const WallNode& n = m.nodes[i];
-      const std::string node = at + ".nodes[" + std::to_string(i) + "]";
-      finite(node + ".x", n.x);
-      finite(node + ".y", n.y);
-      finite(node + ".vx", n.vx);
-      finite(node + ".vy", n.vy);
-      if (!ids.insert(n.id).second) fail(node + ".id", std::to_string(n.id), "the id repeats an earlier node's");
+      if (!(std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.vx) && std::isfinite(n.vy))) {
+        finite_at(at, "nodes", i, "x", n.x);
+        finite_at(at, "nodes", i, "y", n.y);
+        finite_at(at, "nodes", i, "vx", n.vx);
+        finite_at(at, "nodes", i, "vy", n.vy);
+      }
+      max_id = std::max(max_id, n.id);
     }
+    // Ids: a bitmap when they are dense (the solid numbers its nodes), sorted otherwise.
+    const bool dense = max_id < 16 * m.nodes.size() + 1024;
+    std::vector<std::uint64_t> seen;
+    std::vector<std::uint32_t> sorted;
+    if (dense) {
+      seen.assign(max_id / 64 + 1, 0);
+      for (std::size_t i = 0; i < m.nodes.size(); ++i) {
+        const std::uint32_t id = m.nodes[i].id;
+        std::uint64_t& word = seen[id / 64];
+        const std::uint64_t bit = std::uint64_t{1} << (id % 64);
+        if (word & bit) fail(at + ".nodes[" + std::to_string(i) + "].id", std::to_string(id), "the id repeats an earlier node's");
+        word |= bit;
+      }
+    } else {
+      sorted.reserve(m.nodes.size());
+      for (const WallNode& n : m.nodes) sorted.push_back(n.id);
+      std::sort(sorted.begin(), sorted.end());
+      const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
+      if (dup != sorted.end()) {
+        for (std::size_t i = 0; i < m.nodes.size(); ++i)
+          if (m.nodes[i].id == *dup && std::count_if(m.nodes.begin(), m.nodes.begin() + static_cast<long>(i),
+                                                     [&](const WallNode& o) { return o.id == *dup; }) > 0)
+            fail(at + ".nodes[" + std::to_string(i) + "].id", std::to_string(*dup), "the id repeats an earlier node's");
+      }
+    }
+    auto known = [&](std::uint32_t id) {
+      if (dense) return id <= max_id && (seen[id / 64] >> (id % 64) & 1) != 0;
+      return std::binary_search(sorted.begin(), sorted.end(), id);
+    };
     for (std::size_t s = 0; s < m.segments.size(); ++s) {
       const WallSegment& seg = m.segments[s];
+      if (known(seg.n1) && known(seg.n2) && seg.n1 != seg.n2) continue;
       const std::string segment = at + ".segments[" + std::to_string(s) + "]";
-      if (!ids.count(seg.n1)) fail(segment + ".n1", std::to_string(seg.n1), "names no node of the wall mesh");
-      if (!ids.count(seg.n2)) fail(segment + ".n2", std::to_string(seg.n2), "names no node of the wall mesh");
-      if (seg.n1 == seg.n2) fail(segment + ".n2", std::to_string(seg.n2), "equals n1 (a segment needs two nodes)");
+      if (!known(seg.n1)) fail(segment + ".n1", std::to_string(seg.n1), "names no node of the wall mesh");
+      if (!known(seg.n2)) fail(segment + ".n2", std::to_string(seg.n2), "names no node of the wall mesh");
+      fail(segment + ".n2", std::to_string(seg.n2), "equals n1 (a segment needs two nodes)");
     }
     for (std::size_t p = 0; p < m.injection_points.size(); ++p) {
-      finite(at + ".injection_points[" + std::to_string(p) + "].x", m.injection_points[p].x);
-      finite(at + ".injection_points[" + std::to_string(p) + "].y", m.injection_points[p].y);
+      finite_at(at, "injection_points", p, "x", m.injection_points[p].x);
+      finite_at(at, "injection_points", p, "y", m.injection_points[p].y);
     }
   }
 
   void loads(const WallLoads& l, const std::string& at) const {
     for (std::size_t s = 0; s < l.segments.size(); ++s) {
-      finite(at + ".segments[" + std::to_string(s) + "].pressure_pa", l.segments[s].pressure_pa);
-      finite(at + ".segments[" + std::to_string(s) + "].shear_pa", l.segments[s].shear_pa);
+      finite_at(at, "segments", s, "pressure_pa", l.segments[s].pressure_pa);
+      finite_at(at, "segments", s, "shear_pa", l.segments[s].shear_pa);
     }
     for (std::size_t f = 0; f < l.nodal_forces.size(); ++f) {
-      finite(at + ".nodal_forces[" + std::to_string(f) + "].fx", l.nodal_forces[f].fx);
-      finite(at + ".nodal_forces[" + std::to_string(f) + "].fy", l.nodal_forces[f].fy);
+      finite_at(at, "nodal_forces", f, "fx", l.nodal_forces[f].fx);
+      finite_at(at, "nodal_forces", f, "fy", l.nodal_forces[f].fy);
     }
   }
 
