@@ -63,6 +63,7 @@ add_executable(hydrofrac_integration_tests
   integration/implicit_coupling_test.cpp
   integration/rogue_frames_test.cpp
   integration/curve_test.cpp
+  integration/determinism_test.cpp
   integration/peer_failure_test.cpp
   integration/solid_scenes_test.cpp
   integration/fluid_scenes_test.cpp
