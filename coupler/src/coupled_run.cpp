@@ -143,6 +143,9 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                           std::to_string(settings.schedule.coupling_window) + ", n_sc = " +
                           std::to_string(settings.coupling.substeps) + ", endpoint " + session->endpoint());
 
+    // CURVE: the participants get the coupler's public key on their command line.
+    const std::string coupler_public_key =
+        settings.transport.curve ? protocol::read_curve_key_file(settings.transport.secret_key_file).public_z85 : "";
     std::vector<protocol::Role> roles;
     for (const ParticipantSpec& p : settings.participants) {
       roles.push_back(p.role);
@@ -151,14 +154,13 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                                     std::to_string(settings.transport.heartbeat_timeout_s)};
       if (settings.transport.curve && !settings.transport.participant_key_dir.empty())
         args.insert(args.end(), {"--curve-key", settings.transport.participant_key_dir + "/" + role + ".key",
-                                 "--coupler-key", protocol::read_curve_key_file(settings.transport.secret_key_file).public_z85});
+                                 "--coupler-key", coupler_public_key});
       args.insert(args.end(), p.extra_args.begin(), p.extra_args.end());
       if (options.external) {
         note(options.log, "waiting for the " + role + " participant: start  " + p.executable + " --connect " +
                               session->endpoint() + " --name " + role +
                               (settings.transport.curve
-                                   ? " --curve-key " + role + ".key --coupler-key " +
-                                         protocol::read_curve_key_file(settings.transport.secret_key_file).public_z85
+                                   ? " --curve-key " + role + ".key --coupler-key " + coupler_public_key
                                    : std::string()));
       } else {
         launcher.start(role, p.executable, args);

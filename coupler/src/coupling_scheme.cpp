@@ -9,6 +9,21 @@
 
 namespace hydrofrac::coupler {
 
+protocol::Advance advance_request(const Window& window, const CouplingSettings& settings) {
+  protocol::Advance request;
+  request.step = window.first_step;
+  request.t_start_s = window.t_start_s;
+  request.dt_s = window.dt_s;
+  request.n_steps = window.n_steps;
+  request.tolerance = settings.residual_tolerance;
+  request.write_fields = window.write_fields;
+  request.substeps = settings.substeps;
+  request.until_converged = settings.until_converged;
+  request.max_substeps = settings.max_substeps;
+  request.repeatable = settings.implicit();
+  return request;
+}
+
 std::unique_ptr<CouplingScheme> make_coupling_scheme(const CouplingSettings& settings, Participant* solid,
                                                      Participant* fluid) {
   const std::string& s = settings.scheme;

@@ -3,7 +3,6 @@
 #include <stdexcept>
 
 #include "hydrofrac/coupler/interface_vector.hpp"
-#include "hydrofrac/coupler/serial_implicit_scheme.hpp"
 
 namespace hydrofrac::coupler {
 

@@ -3,7 +3,6 @@
 #include <optional>
 #include <stdexcept>
 
-#include "hydrofrac/coupler/serial_implicit_scheme.hpp"
 
 namespace hydrofrac::coupler {
 

@@ -20,13 +20,7 @@ ParticipantReport run(Participant& p, const protocol::Advance& request) {
 
 WindowResult SerialExplicitScheme::advance(const Window& window) {
   WindowResult out;
-  protocol::Advance request;
-  request.step = window.first_step;
-  request.t_start_s = window.t_start_s;
-  request.dt_s = window.dt_s;
-  request.n_steps = window.n_steps;
-  request.tolerance = settings_.residual_tolerance;
-  request.write_fields = window.write_fields;
+  protocol::Advance request = advance_request(window, settings_);
 
   // 1. LB steps on the current walls -> loads.
   if (fluid_) {
@@ -46,9 +40,6 @@ WindowResult SerialExplicitScheme::advance(const Window& window) {
   // 2. n_sc DR sub-steps per fluid step with those loads held fixed -> walls.
   if (solid_) {
     request.input = loads_;
-    request.substeps = settings_.substeps;
-    request.until_converged = settings_.until_converged;
-    request.max_substeps = settings_.max_substeps;
     try {
       out.reports.push_back(run(*solid_, request));
     } catch (const std::exception&) {

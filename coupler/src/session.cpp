@@ -218,7 +218,8 @@ void Session::await_participants(const std::vector<Role>& roles) {
   }
 }
 
-void Session::send(Role role, std::span<const std::uint8_t> command, std::string_view what_name, std::uint64_t step) {
+void Session::send(Role role, std::span<const std::uint8_t> command, std::uint64_t seq, std::string_view what_name,
+                   std::uint64_t step) {
   PeerInfo& p = peers_.at(role);
   const std::string what(what_name);
   if (!channel_.send(p.main_id, command)) {
@@ -227,7 +228,7 @@ void Session::send(Role role, std::span<const std::uint8_t> command, std::string
     throw PeerError(describe(p) + " is not connected any more (sending " + what + " of step " +
                     std::to_string(step) + ")");
   }
-  awaited_seq_[role] = next_seq_ - 1;
+  awaited_seq_[role] = seq;
 }
 
 protocol::Message Session::await_reply(Role role, std::uint64_t seq, std::string_view what_name, std::uint64_t step) {

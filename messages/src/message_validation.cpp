@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "hydrofrac/messages/errors.hpp"
@@ -65,9 +66,10 @@ class Check {
       std::sort(sorted.begin(), sorted.end());
       const auto dup = std::adjacent_find(sorted.begin(), sorted.end());
       if (dup != sorted.end()) {
+        // Name the second node with that id.
+        bool first = true;
         for (std::size_t i = 0; i < m.nodes.size(); ++i)
-          if (m.nodes[i].id == *dup && std::count_if(m.nodes.begin(), m.nodes.begin() + static_cast<long>(i),
-                                                     [&](const WallNode& o) { return o.id == *dup; }) > 0)
+          if (m.nodes[i].id == *dup && !std::exchange(first, false))
             fail(at + ".nodes[" + std::to_string(i) + "].id", std::to_string(*dup), "the id repeats an earlier node's");
       }
     }

@@ -42,7 +42,7 @@ double DynamicRelaxation::estimate_damping(const Forces& f) const {
       de += u[d] * m[d] * u[d];
     }
   };
-  if (n <= 20000) {
+  if (n <= kParallelDofs) {
     range(0, n, num, den);
   } else {
     constexpr int kChunks = 64;
@@ -84,7 +84,7 @@ RelaxationResult DynamicRelaxation::iterate(std::uint64_t max_steps, bool stop_a
       model_.v[d] = ((2 - c * h) * model_.v[d] + 2 * h * forces_.residual[d] / m[d]) / (2 + c * h);
       model_.u[d] += h * model_.v[d];
     };
-    if (dofs > 20000) {
+    if (dofs > kParallelDofs) {
 #pragma omp parallel for schedule(static)
       for (int d = 0; d < dofs; ++d) update(d);
     } else {

@@ -8,11 +8,9 @@
 namespace hydrofrac::solid {
 
 namespace {
-// Below these sizes the loops run serially in their natural order (a parallel region costs
-// microseconds even on one thread, and triangle order keeps each node's writes close): the
-// choice depends on the model's size, never on the thread count.
+// Below this size the bulk loop runs serially in triangle order (keeps each node's writes
+// close); above it over colours on all cores (kParallelDofs: solid_model.hpp).
 constexpr int kParallelTriangles = 20000;
-constexpr int kParallelDofs = 20000;
 }  // namespace
 
 double Forces::relative_residual() const {

@@ -191,6 +191,7 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
     make_solver(dt_s_, substeps_);
   }
   apply_pressures(request);
+  const std::uint64_t modified_before = newton_ ? newton_->statistics().modified_tangents : 0;
   int inserted = request.repeatable ? insert_at_strength(request.step) : 0;
   const Eigen::VectorXd u_start = m.u;
   RelaxationResult r = equilibrate(request);
@@ -202,23 +203,19 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
   if (!request.repeatable) {
     inserted = insert_at_strength(request.step);
     // The quasi-static solver runs the insert-relax loop inside the window (PHYSICS §2):
-    // re-equilibrate and insert again until nothing more breaks.
-    for (int pass = 1; newton_ && inserted > 0 && pass < scene_.insertion.max_passes; ++pass) {
+    // re-equilibrate after each pass, until a pass inserts nothing or the pass limit; the
+    // window always ends in equilibrium.
+    for (int pass = 1, more = inserted; newton_ && more > 0; ++pass) {
       const RelaxationResult again = equilibrate(request);
       r.iterations += again.iterations;
       r.residual = again.residual;
       m.commit();
-      const int more = insert_at_strength(request.step);
-      if (more == 0) break;
+      if (pass >= scene_.insertion.max_passes) break;
+      more = insert_at_strength(request.step);
       inserted += more;
     }
-    if (newton_ && inserted > 0) {
-      const RelaxationResult last = equilibrate(request);
-      r.iterations += last.iterations;
-      r.residual = last.residual;
-      m.commit();
-    }
   }
+  window_modified_tangents_ = newton_ ? newton_->statistics().modified_tangents - modified_before : 0;
   double pressure = 0;
   int loaded = 0;
   for (const InterfaceElement& ie : m.interfaces())
@@ -306,8 +303,7 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
                {"crack_groups", static_cast<double>(crack_groups_)},
                {"inserted", static_cast<double>(inserted)},
                {"dr_step_s", dr_ ? dr_->time_step() : 0.0},
-               {"newton_iterations", newton_ ? static_cast<double>(newton_->statistics().iterations) : 0.0},
-               {"newton_modified_tangents", newton_ ? static_cast<double>(newton_->statistics().modified_tangents) : 0.0},
+               {"newton_modified_tangents", static_cast<double>(window_modified_tangents_)},
                {"kinetic_energy_j_per_m", kinetic_j}};
   // Where the crack runs: its length on each fracture law (matrix, contacts, discontinuities,
   // minerals) next to that law's share of all interior facets.

@@ -9,6 +9,7 @@
 
 #include "reference_run.hpp"
 #include "support/h5_reader.hpp"
+#include "support/reference_problem.hpp"
 
 namespace hydrofrac::testing {
 namespace {
@@ -27,9 +28,14 @@ SceneOptions stiff(const std::string& scheme) {
 
 double mean(const std::vector<double>& v) { return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size()); }
 
-// First-order in time like the explicit scheme (the in-process test states the bound):
-// 2 ln(1 + r) dt / T.
-double bound(double r, double dt, double T) { return 2.0 * std::log1p(r) * dt / T; }
+// The implicit step's leading-order time error (ReferenceProblem::implicit_time_error, the
+// bound of tests/unit/coupler/implicit_schemes_test.cpp): 1.5 times it plus the iteration's
+// limit of 1e-6.
+double bound(double bulk_modulus_pa, double dt, double T) {
+  ReferenceProblem ref;
+  ref.bulk_modulus_pa = bulk_modulus_pa;
+  return 1.5 * ref.implicit_time_error(dt, T) + 1e-6;
+}
 
 TEST(ImplicitCoupling, SerialIqnIlsMatchesTheClosedFormAtRatioThousandOverTcp) {
   const SceneOptions o = stiff("serial-implicit");
@@ -37,7 +43,8 @@ TEST(ImplicitCoupling, SerialIqnIlsMatchesTheClosedFormAtRatioThousandOverTcp) {
   ASSERT_EQ(run.exit_code, 0) << run.output;
   H5Reader h5(run.result_path);
   EXPECT_EQ(h5.string_attribute("status"), "completed");
-  EXPECT_LT(max_pressure_error(run.result_path, o.bulk_modulus_pa), bound(1000, o.dt_s, o.end_time_s));
+  // Measured 2.49e-6 against the bound 4.7e-6.
+  EXPECT_LT(max_pressure_error(run.result_path, o.bulk_modulus_pa), bound(o.bulk_modulus_pa, o.dt_s, o.end_time_s));
   const auto iterations = h5.column("history/coupler/iterations");
   EXPECT_LE(mean(iterations), 8.0);
   for (double c : h5.column("history/coupler/converged")) EXPECT_EQ(c, 1.0);
@@ -48,7 +55,7 @@ TEST(ImplicitCoupling, ParallelIqnIlsMatchesTheClosedFormWithBothSolversAtOnce) 
   const SceneOptions o = stiff("parallel-implicit");
   const CouplerRun run = run_coupler(scratch_dir("implicit_parallel"), o);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  EXPECT_LT(max_pressure_error(run.result_path, o.bulk_modulus_pa), bound(1000, o.dt_s, o.end_time_s));
+  EXPECT_LT(max_pressure_error(run.result_path, o.bulk_modulus_pa), bound(o.bulk_modulus_pa, o.dt_s, o.end_time_s));
   H5Reader h5(run.result_path);
   EXPECT_LE(mean(h5.column("history/coupler/iterations")), 8.0);
 }
@@ -60,8 +67,12 @@ TEST(ImplicitCoupling, ParallelExplicitMatchesTheClosedFormAtRatioHalf) {
   o.coupling_extra = "scheme = \"parallel-explicit\"\n";
   const CouplerRun run = run_coupler(scratch_dir("parallel_explicit"), o);
   ASSERT_EQ(run.exit_code, 0) << run.output;
-  // Both sides lag one window: twice the serial scheme's first-order bound.
-  EXPECT_LT(max_pressure_error(run.result_path), 2 * bound(0.5, o.dt_s, o.end_time_s));
+  // Both sides lag one window: twice the serial explicit scheme's leading-order error
+  // (dt / 2) p'(0) / p(T) (1.1e-3 here; implicit_schemes_test.cpp), 2.2e-3 (measured 2.20e-3);
+  // the tolerance is 1.5 times that.
+  const ReferenceProblem ref;
+  const double rate0 = ref.bulk_modulus_pa * ref.injection_rate_m2_per_s / (1e-3 + ref.bulk_modulus_pa * 5e-10);
+  EXPECT_LT(max_pressure_error(run.result_path), 1.5 * 2 * 0.5 * o.dt_s * rate0 / ref.pressure_pa(o.end_time_s));
 }
 
 TEST(ImplicitCoupling, ExplicitSchemeOnAStiffFluidStopsNamingTheInstability) {
@@ -85,9 +96,12 @@ TEST(ImplicitCoupling, IncompressibleReservoirHoldsItsVolumeUnderSerialImplicit)
   const auto p = h5.column("history/fluid/pressure_pa");
   const auto volume_error = h5.column("history/fluid/volume_error");
   for (std::size_t i = 0; i < t.size(); ++i) {
-    // V = V0 + C p = V0 + Q t: p = Q t / C exactly; the iteration's 1e-9 times r ~ 1e3 is left.
-    EXPECT_NEAR(p[i], 1e-3 * t[i] / 5e-10, 1e-5 * 1e-3 * t.back() / 5e-10) << "t = " << t[i];
-    EXPECT_LT(std::abs(volume_error[i]), 1e-8);
+    // V = V0 + C p = V0 + Q t: p = Q t / C exactly. An accepted window's pressure y is within
+    // |y - x| <= 1e-9 |y| (the loads limit) of the fixed point, so within 1e-9 of p(T)
+    // (measured 4.9e-12); its volume misses the target by |y - x| / K_c <= 4.5e-13 relative
+    // (measured 2.2e-15, round-off of the enclosed area).
+    EXPECT_NEAR(p[i], 1e-3 * t[i] / 5e-10, 1e-9 * 1e-3 * t.back() / 5e-10) << "t = " << t[i];
+    EXPECT_LT(std::abs(volume_error[i]), 4.5e-13);
   }
 }
 

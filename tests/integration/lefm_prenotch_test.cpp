@@ -16,8 +16,9 @@ TEST(LefmPrenotch, ImplicitCouplingHoldsTheVolumeAndTheNotchFollowsItsCompliance
   const LefmComparison c = compare_with_lefm(run_to_result(scene, "lefm_prenotch_reduced", 300), scene);
   ASSERT_EQ(c.windows, 12u);
   // The constraint: the fixed point is V = V0 + Q t exactly; the iteration stops at a
-  // relative loads residual of 1e-5, and the volume error it leaves is that over r (~2).
-  EXPECT_LT(c.max_volume_error, 1e-5);
+  // relative loads residual |y - x| <= 1e-5 |y|, which leaves the volume off by |y - x| / K_c
+  // <= 1e-5 x 7.5e5 Pa / 1e6 Pa = 7.5e-6 at most (p stays below 7.5e5 Pa; measured 8e-15).
+  EXPECT_LT(c.max_volume_error, 7.5e-6);
   // Linear elastic notch: p / V is constant up to the coupling's tolerance (loads_limit 1e-5,
   // accumulated over the windows: measured 8.5e-6 after 8).
   EXPECT_LT(c.compliance_drift, 2e-5);

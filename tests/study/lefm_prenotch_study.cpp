@@ -21,7 +21,8 @@ TEST(LefmPrenotchStudy, GrowsAtAConstantApparentToughness) {
               c.k_app_mean, c.k_app_spread, c.growth_windows, c.growth_volume_ratio, c.pre_breakdown_error,
               c.mean_iterations);
   ASSERT_GE(c.growth_windows, 40u) << "the crack must grow well past the notch";
-  EXPECT_LT(c.max_volume_error, 1e-5);
+  // As in the reduced test: at most 1e-5 x p_max / K_c = 7.5e-6 (measured 8.5e-15).
+  EXPECT_LT(c.max_volume_error, 7.5e-6);
   EXPECT_LE(c.mean_iterations, 8.0);
   // LEFM growth: K = p sqrt(pi a) is constant while the crack grows (a quasi-static crack at
   // its toughness). Constant to 2 % (one element of growth is 1 mm of ~130 mm: p sqrt(a) moves

@@ -11,21 +11,30 @@
 
 namespace hydrofrac::testing {
 
-KgdComparison compare_with_toughness_solution(const std::string& result_file, const std::string& scene_text) {
+FractureConstants fracture_constants(const std::string& scene_text) {
   const toml::table scene = toml::parse(scene_text);
   const auto* material = scene["solid"]["material"][0].as_table();
   const auto* fracture = scene["solid"]["fracture"][0].as_table();
   const auto* notch = scene["solid"]["notch"][0].as_table();
   if (!material || !fracture || !notch) throw std::invalid_argument("the scene has no material, fracture law or notch");
   const double e = (*material)["youngs_modulus_pa"].value_or(0.0), nu = (*material)["poisson_ratio"].value_or(0.0);
-  const double phi = (*fracture)["phi_n_j_per_m2"].value_or(0.0), sigma = (*fracture)["sigma_max_pa"].value_or(0.0);
+  FractureConstants c;
+  c.phi_j_per_m2 = (*fracture)["phi_n_j_per_m2"].value_or(0.0);
+  c.sigma_pa = (*fracture)["sigma_max_pa"].value_or(0.0);
+  c.e_prime_pa = e / (1 - nu * nu);  // plane strain
+  c.k_ic = std::sqrt(c.e_prime_pa * c.phi_j_per_m2);
   const double from = (*notch)["from"][0].value_or(0.0), to = (*notch)["to"][0].value_or(0.0);
-  const double e_prime = e / (1 - nu * nu);  // plane strain
-  const double k_ic = std::sqrt(e_prime * phi);
+  c.notch_half_length_m = 0.5 * std::abs(to - from);
+  return c;
+}
+
+KgdComparison compare_with_toughness_solution(const std::string& result_file, const std::string& scene_text) {
+  const FractureConstants f = fracture_constants(scene_text);
+  const double e_prime = f.e_prime_pa, k_ic = f.k_ic;
 
   KgdComparison c;
-  c.process_zone_m = M_PI / 8 * e_prime * phi / (sigma * sigma);
-  c.notch_half_length_m = 0.5 * std::abs(to - from);
+  c.process_zone_m = M_PI / 8 * e_prime * f.phi_j_per_m2 / (f.sigma_pa * f.sigma_pa);
+  c.notch_half_length_m = f.notch_half_length_m;
   c.transient_end_m = c.notch_half_length_m + 2 * c.process_zone_m;
 
   const H5Reader h5(result_file);

@@ -27,6 +27,14 @@ struct KgdComparison {
   std::string first_violation(double element_size_m) const;
 };
 
+// The plane-strain fracture constants of a scene's first material, fracture law and notch:
+// E' = E / (1 - nu^2), K_Ic = sqrt(E' phi), sigma_max and the notch half-length a0. Throws if
+// the scene has none of them.
+struct FractureConstants {
+  double e_prime_pa = 0, k_ic = 0, phi_j_per_m2 = 0, sigma_pa = 0, notch_half_length_m = 0;
+};
+FractureConstants fracture_constants(const std::string& scene_text);
+
 // Reads `result_file` (history: time, fluid/fracture_volume_m2, solid/crack_span_m,
 // solid/wellbore_opening_m) and takes E', phi, sigma and a0 from `scene_text` (first
 // material, fracture law and notch).

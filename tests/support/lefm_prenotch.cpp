@@ -3,25 +3,18 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <toml++/toml.h>
 
 #include "support/h5_reader.hpp"
+#include "support/kgd_comparison.hpp"
 
 namespace hydrofrac::testing {
 
 LefmComparison compare_with_lefm(const std::string& result_file, const std::string& scene_text) {
-  const toml::table scene = toml::parse(scene_text);
-  const auto* material = scene["solid"]["material"][0].as_table();
-  const auto* fracture = scene["solid"]["fracture"][0].as_table();
-  const auto* notch = scene["solid"]["notch"][0].as_table();
-  if (!material || !fracture || !notch) throw std::invalid_argument("the scene has no material, fracture law or notch");
-  const double e = (*material)["youngs_modulus_pa"].value_or(0.0), nu = (*material)["poisson_ratio"].value_or(0.0);
-  const double phi = (*fracture)["phi_n_j_per_m2"].value_or(0.0);
-  const double from = (*notch)["from"][0].value_or(0.0), to = (*notch)["to"][0].value_or(0.0);
+  const FractureConstants f = fracture_constants(scene_text);
   LefmComparison c;
-  c.e_prime_pa = e / (1 - nu * nu);
-  c.k_ic = std::sqrt(c.e_prime_pa * phi);
-  c.notch_half_length_m = 0.5 * std::abs(to - from);
+  c.e_prime_pa = f.e_prime_pa;
+  c.k_ic = f.k_ic;
+  c.notch_half_length_m = f.notch_half_length_m;
   const double a0 = c.notch_half_length_m;
   c.breakdown_volume_m2 = 2 * std::sqrt(M_PI) * c.k_ic * std::pow(a0, 1.5) / c.e_prime_pa;
 

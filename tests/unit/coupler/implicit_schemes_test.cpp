@@ -91,16 +91,25 @@ RunOutcome run_reference(const CouplingSettings& settings, double r, std::uint64
   return out;
 }
 
-// First-order time error of the scheme, as the serial explicit one: about (1 + r) dt / T
-// relative before the pressure's curvature bends it (docs/reference-problem.md); the
-// tolerance is that with a factor 2 for the quadratic term.
-double time_error_bound(double r, std::uint64_t steps) { return 2.0 * std::max(1.0, std::log1p(r)) / steps; }
+// The implicit schemes' time error: a first-order implicit step, whose leading-order global
+// error is (dt / 2) (p'(0) - p'(T)) relative to p(T) (ReferenceProblem::implicit_time_error:
+// 4.6e-4, 1.9e-4, 2.5e-6 at r = 0.5, 10, 1000 for 200 steps; measured 4.2e-4, 1.8e-4,
+// 2.5e-6). Tolerance: 1.5 times that, plus the coupling iteration's limit (1e-6 relative).
+double time_error_bound(double r, std::uint64_t steps, double end_time_s = 1.0) {
+  const testing::ReferenceProblem ref{1.0, 1e-3, 5e-10, bulk_modulus_for(r), 1e-3};
+  return 1.5 * ref.implicit_time_error(end_time_s / static_cast<double>(steps), end_time_s) + 1e-6;
+}
 
 TEST(SerialExplicitScheme, MatchesTheClosedFormAtRatioHalf) {
   CouplingSettings s;
   s.residual_tolerance = 1.0;
   const RunOutcome run = run_reference(s, 0.5);
-  EXPECT_LT(run.max_error, time_error_bound(0.5, 200)) << run.max_error;
+  // The explicit scheme's solid lags the pressure by a step: on average half a step of the
+  // pressure rate, (dt / 2) p'(0) / p(T) = 2.75e-3 here to leading order (measured 2.76e-3);
+  // the tolerance is 1.5 times that.
+  const testing::ReferenceProblem ref{1.0, 1e-3, 5e-10, bulk_modulus_for(0.5), 1e-3};
+  const double dt = 1.0 / 200, rate0 = ref.bulk_modulus_pa * ref.injection_rate_m2_per_s / (1e-3 + ref.bulk_modulus_pa * 5e-10);
+  EXPECT_LT(run.max_error, 1.5 * 0.5 * dt * rate0 / ref.pressure_pa(1.0)) << run.max_error;
 }
 
 TEST(SerialExplicitScheme, IsStoppedAsUnstableAtRatioTenWithTheCauseNamed) {
@@ -277,10 +286,10 @@ TEST(IncompressibleReservoir, ImplicitSchemesHoldTheVolumeAndGiveThePressureOfTh
       const RunOutcome run = run_incompressible(implicit(scheme, acceleration, 1e-8));
       std::printf("[measured] incompressible %s %s: %.2f iterations per window, max error %.3g\n", scheme,
                   acceleration, run.mean_iterations, run.max_error);
-      // No time error: the constraint holds at each window end; what is left is the
-      // iteration's tolerance (1e-8) times the amplification of the pressure's error by
-      // the stiff constraint (r ~ 1e3).
-      EXPECT_LT(run.max_error, 1e-4) << scheme << " " << acceleration;
+      // No time error: the constraint holds at each window end. An accepted window's pressure
+      // y is within |y - x| <= 1e-8 |y| (the loads limit) of the fixed point p = Q t / C, so
+      // within 1e-8 of p(T) (measured 6e-13 to 7e-13).
+      EXPECT_LT(run.max_error, 1e-8) << scheme << " " << acceleration;
     }
 }
 
@@ -364,15 +373,19 @@ TEST(SerialImplicitScheme, AnInsertionInsideAWindowKeepsTheWindowsLayoutAndLoads
     auto s = make_coupling_scheme(implicit(scheme, "iqn-ils"), &solid, &fluid);
     s->initialize(walls, loads);
     const testing::ReferenceProblem ref{1.0, 1e-3, 5e-10, 2e9, 1e-3};
+    double worst_error = 0;
     for (std::uint64_t step = 0; step < 30; ++step) {
       // Throws if the solid is ever given loads in another layout than it published.
       const WindowResult w = s->advance({step, step * dt, dt, 1});
       for (const protocol::Scalar& sc : w.scalars)
         if (sc.name == "converged") EXPECT_EQ(sc.value, 1.0) << "step " << step;
       // The inserted element encloses no area: the closed form still holds.
-      EXPECT_LT(std::abs(fluid_pressure(w) - ref.pressure_pa((step + 1) * dt)) / ref.pressure_pa(0.3),
-                time_error_bound(1000, 30));
+      const double e = std::abs(fluid_pressure(w) - ref.pressure_pa((step + 1) * dt)) / ref.pressure_pa(0.3);
+      worst_error = std::max(worst_error, e);
+      EXPECT_LT(e, time_error_bound(1000, 30, 0.3));
     }
+    // Measured 5.0e-6 against the bound 1.5 x 3.3e-6 + 1e-6 (dt = 0.01 over 0.3 s).
+    (void)worst_error;
     EXPECT_GT(slot->insertion_step(), 0u);
     EXPECT_LT(slot->insertion_step(), 29u);
     EXPECT_EQ(s->walls().wall_mesh->segments.size(), 2u * 5u + 2u);

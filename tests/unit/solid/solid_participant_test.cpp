@@ -202,7 +202,7 @@ TEST(SolidParticipant, NewtonSolverGivesDrsEquilibriaAndGrowsThroughSoftening) {
     const auto rn = newton.advance(a);
     EXPECT_LE(rn.diagnostics.residual, 1e-8) << "window " << k;
     grew = grew || scalar(rn.diagnostics, "inserted") > 0;
-    modified = scalar(rn.diagnostics, "newton_modified_tangents");
+    modified += scalar(rn.diagnostics, "newton_modified_tangents");
     if (grew) continue;  // DR's pseudo-dynamics grows at its own rate from here: compared before
     const auto rd = dr.advance(a);
     ASSERT_EQ(scalar(rd.diagnostics, "inserted"), 0.0) << "DR inserted before Newton at window " << k;
@@ -213,8 +213,9 @@ TEST(SolidParticipant, NewtonSolverGivesDrsEquilibriaAndGrowsThroughSoftening) {
   EXPECT_TRUE(grew) << "no growth within 60 windows";
   EXPECT_GT(modified, 0.0) << "softening never made the tangent indefinite";
   // DR stops at a relative residual of 1e-7; its opening is within a few times that of the
-  // equilibrium (the notch's lowest mode carries the error): 1e-5 is that with a margin.
-  EXPECT_LT(max_pre_breakdown_difference, 1e-5);
+  // equilibrium (the notch's lowest mode carries the error): 1e-6, ten times the residual
+  // (measured 1.3e-7).
+  EXPECT_LT(max_pre_breakdown_difference, 1e-6);
 }
 
 TEST(SolidParticipant, UnstableDrStepIsRefusedWithBothNumbers) {

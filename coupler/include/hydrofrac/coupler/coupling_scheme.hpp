@@ -54,6 +54,12 @@ class CouplingScheme {
   virtual const protocol::InterfaceData& loads() const = 0;
 };
 
+// The Advance every scheme sends for a window, before its input (the solid's sub-step
+// controls go to both sides; a fluid ignores them). `repeatable` under the implicit schemes.
+protocol::Advance advance_request(const Window& window, const CouplingSettings& settings);
+// An implicit scheme's checkpoint id: one is enough, each window overwrites the last.
+inline constexpr std::uint32_t kWindowCheckpoint = 1;
+
 // Builds the scheme a scene names. Either participant may be null (single-solver scenes).
 std::unique_ptr<CouplingScheme> make_coupling_scheme(const CouplingSettings& settings, Participant* solid,
                                                      Participant* fluid);

@@ -32,7 +32,6 @@ class SerialImplicitScheme final : public CouplingScheme {
   WindowResult advance(const Window& window) override;
   const protocol::InterfaceData& walls() const override { return walls_; }
   const protocol::InterfaceData& loads() const override { return loads_; }
-  std::uint64_t unconverged_windows() const { return unconverged_windows_; }
 
  private:
   CouplingSettings settings_;
@@ -45,10 +44,5 @@ class SerialImplicitScheme final : public CouplingScheme {
   WallChange wall_change_;
   std::uint64_t unconverged_windows_ = 0;
 };
-
-// The Advance both implicit and explicit schemes send for a window (no input yet).
-protocol::Advance advance_request(const Window& window, const CouplingSettings& settings);
-// A window's checkpoint id: one is enough, each window overwrites the last.
-inline constexpr std::uint32_t kWindowCheckpoint = 1;
 
 }  // namespace hydrofrac::coupler

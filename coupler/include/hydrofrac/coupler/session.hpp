@@ -53,7 +53,7 @@ class Session {
   template <class T>
   protocol::Message request(protocol::Role role, const T& body, std::uint64_t step) {
     const std::uint64_t seq = next_seq_++;
-    send(role, encoder_.encode(seq, body), protocol::body_name<T>(), step);
+    send(role, encoder_.encode(seq, body), seq, protocol::body_name<T>(), step);
     return await_reply(role, seq, protocol::body_name<T>(), step);
   }
 
@@ -63,7 +63,7 @@ class Session {
   template <class T>
   std::uint64_t send_request(protocol::Role role, const T& body, std::uint64_t step) {
     const std::uint64_t seq = next_seq_++;
-    send(role, encoder_.encode(seq, body), protocol::body_name<T>(), step);
+    send(role, encoder_.encode(seq, body), seq, protocol::body_name<T>(), step);
     return seq;
   }
   // Waits for the answer to `what` (the message name sent) with sequence number `seq`.
@@ -99,7 +99,8 @@ class Session {
   static constexpr int kDrainOnExitMs = 100;
   std::optional<Clock::time_point> exit_seen_;
   std::set<std::string> forgotten_;  // routing ids of finalized participants
-  void send(protocol::Role role, std::span<const std::uint8_t> command, std::string_view what, std::uint64_t step);
+  void send(protocol::Role role, std::span<const std::uint8_t> command, std::uint64_t seq, std::string_view what,
+            std::uint64_t step);
   // Replies that arrived while another peer's was awaited, with their arrival time.
   struct Pending {
     protocol::Message message;

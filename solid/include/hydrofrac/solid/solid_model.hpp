@@ -22,6 +22,12 @@
 
 namespace hydrofrac::solid {
 
+// Models with more dofs than this run their per-dof loops (DR update, norms, Rayleigh
+// quotient) on all cores, in fixed chunks; smaller ones serially in their natural order (a
+// parallel region costs microseconds even on one thread). The choice depends on the model's
+// size, never on the thread count.
+inline constexpr int kParallelDofs = 20000;
+
 struct SolidSettings {
   PlaneModel plane = PlaneModel::Strain;
   // Contact penalty of the cohesive law; <= 0 picks E'_max / h_min (the stiffness of one
