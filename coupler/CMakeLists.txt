@@ -23,6 +23,7 @@ add_library(hydrofrac_coupler
   src/convergence_monitor.cpp
   src/run_file.cpp
   src/wall_snapshots.cpp
+  src/restart_points.cpp
   src/progress_meter.cpp
   src/coupled_run.cpp)
 target_include_directories(hydrofrac_coupler PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include ${HDF5_INCLUDE_DIRS})

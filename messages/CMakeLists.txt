@@ -24,11 +24,12 @@ add_library(hydrofrac_messages
   src/curve_keys.cpp
   src/participant_runtime.cpp
   src/scene_table.cpp
+  src/state_file.cpp
   src/wall_geometry.cpp)
 add_dependencies(hydrofrac_messages hydrofrac_schemas)
 target_include_directories(hydrofrac_messages
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${generated_dir})
 target_link_libraries(hydrofrac_messages
-  PUBLIC cppzmq tomlplusplus::tomlplusplus
+  PUBLIC cppzmq tomlplusplus::tomlplusplus Eigen3::Eigen
   PRIVATE flatbuffers::flatbuffers CLI11::CLI11 Threads::Threads)

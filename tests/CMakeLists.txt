@@ -21,6 +21,7 @@ add_executable(hydrofrac_unit_tests
   unit/messages/message_validation_test.cpp
   unit/messages/scene_table_test.cpp
   unit/messages/wall_geometry_test.cpp
+  unit/messages/state_file_test.cpp
   unit/coupler/run_settings_test.cpp
   unit/coupler/serial_explicit_scheme_test.cpp
   unit/coupler/implicit_schemes_test.cpp
@@ -64,6 +65,7 @@ add_executable(hydrofrac_integration_tests
   integration/rogue_frames_test.cpp
   integration/curve_test.cpp
   integration/determinism_test.cpp
+  integration/restart_test.cpp
   integration/peer_failure_test.cpp
   integration/solid_scenes_test.cpp
   integration/fluid_scenes_test.cpp

@@ -51,4 +51,28 @@ void ConvergenceMonitor::check(const ParticipantReport& report, const Window& wi
                  unconverged_ == 3 ? " (further warnings suppressed; the count is in the result file)" : "");
 }
 
+
+void ConvergenceMonitor::save(protocol::StateWriter& w) const {
+  w.put_integer("monitor/unconverged", static_cast<std::int64_t>(unconverged_));
+  w.put("monitor/max_residual", max_residual_);
+  std::string names;
+  for (const auto& [name, recent] : recent_) {
+    names += name + "\n";
+    w.put_integers("monitor/recent/" + name, std::vector<std::int64_t>(recent.begin(), recent.end()));
+  }
+  w.put_text("monitor/participants", names);
+}
+
+void ConvergenceMonitor::load(const protocol::StateReader& r) {
+  unconverged_ = static_cast<std::uint64_t>(r.integer("monitor/unconverged"));
+  max_residual_ = r.scalar("monitor/max_residual");
+  recent_.clear();
+  const std::string names = r.text("monitor/participants");
+  for (std::size_t at = 0, end; (end = names.find('\n', at)) != std::string::npos; at = end + 1) {
+    const std::string name = names.substr(at, end - at);
+    auto& recent = recent_[name];
+    for (std::int64_t v : r.integers("monitor/recent/" + name)) recent.push_back(v != 0);
+  }
+}
+
 }  // namespace hydrofrac::coupler

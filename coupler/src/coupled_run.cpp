@@ -14,6 +14,7 @@
 #include "hydrofrac/coupler/participant.hpp"
 #include "hydrofrac/coupler/process_launcher.hpp"
 #include "hydrofrac/coupler/progress_meter.hpp"
+#include "hydrofrac/coupler/restart_points.hpp"
 #include "hydrofrac/coupler/run_file.hpp"
 #include "hydrofrac/coupler/session.hpp"
 #include "hydrofrac/coupler/wall_snapshots.hpp"
@@ -29,6 +30,13 @@ std::string significant(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
+}
+
+std::vector<std::string> split_lines(const std::string& text) {
+  std::vector<std::string> lines;
+  for (std::size_t at = 0, end; (end = text.find('\n', at)) != std::string::npos; at = end + 1)
+    lines.push_back(text.substr(at, end - at));
+  return lines;
 }
 
 void note(std::FILE* log, const std::string& text) {
@@ -50,8 +58,13 @@ class HistoryRow {
       for (const char* n : {"residual", "substeps", "compute_s", "comm_wait_s"}) names_.push_back(p + n);
       for (const protocol::Scalar& s : r.result.diagnostics.scalars) names_.push_back(p + s.name);
     }
-    for (std::size_t i = 0; i < names_.size(); ++i) index_[names_[i]] = i;
+    index();
     return names_;
+  }
+  // The columns of a run continued from a restart point.
+  void resume(std::vector<std::string> names) {
+    names_ = std::move(names);
+    index();
   }
 
   // Fills the row; a scalar a participant stops sending is recorded as NaN (and said once).
@@ -90,6 +103,10 @@ class HistoryRow {
     row_[it->second] = v;
     return true;
   }
+  void index() {
+    index_.clear();
+    for (std::size_t i = 0; i < names_.size(); ++i) index_[names_[i]] = i;
+  }
   std::vector<std::string> names_;
   std::map<std::string, std::size_t> index_;
   std::vector<double> row_;
@@ -123,12 +140,28 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                                "--external and start them with --curve-key and --coupler-key");
   if (!options.output_override.empty()) settings.output_path = options.output_override;
 
-  RunFile file(settings.output_path, settings.scene_text);
+  // Continuing a stopped run: its last complete restart point, checked against this scene.
+  const bool resuming = !options.restart_from.empty();
+  if (resuming) settings.output_path = options.restart_from;
+  RestartPoints restarts(settings.output_path);
+  std::optional<protocol::StateReader> point;
+  if (resuming) {
+    point.emplace(restarts.last());
+    if (point->text("run/scene") != settings.scene_text)
+      throw protocol::SceneError("the scene '" + settings.scene_path + "' differs from the one the run in '" +
+                                 settings.output_path + "' was started with (its /scene): a restart continues the same run");
+  }
+  std::unique_ptr<RunFile> file_owner =
+      resuming ? std::make_unique<RunFile>(settings.output_path,
+                                           RunFile::Resume{split_lines(point->text("run/columns")),
+                                                           static_cast<hsize_t>(point->integer("run/rows"))})
+               : std::make_unique<RunFile>(settings.output_path, settings.scene_text);
+  RunFile& file = *file_owner;
   file.set_attribute("scene_path", settings.scene_path);
   file.set_attribute("scheme", settings.coupling.scheme);
   RunSummary summary;
   summary.output_path = settings.output_path;
-  std::uint64_t step = 0;
+  std::uint64_t step = resuming ? static_cast<std::uint64_t>(point->integer("run/step")) : 0;
 
   // Declared before the session so that children are stopped after the session is gone.
   ProcessLauncher launcher;
@@ -168,6 +201,15 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
     }
     session->set_probe([&launcher](const std::string& context) { launcher.check(context); });
     session->await_participants(roles);
+    if (settings.restart_interval_s > 0 || resuming)
+      for (protocol::Role role : roles) {
+        const auto& caps = session->peer(role).capabilities;
+        if (std::find(caps.begin(), caps.end(), "restart") == caps.end())
+          throw protocol::SceneError("the " + std::string(protocol::to_string(role)) + " participant ('" +
+                                     settings.find(role)->executable +
+                                     "') cannot write restart files: remove run.restart_interval_s, or use a solver "
+                                     "that can (docs/reliability.md, \"Restart\")");
+      }
 
     std::map<protocol::Role, std::unique_ptr<Participant>> participants;
     protocol::InterfaceData initial[2];
@@ -190,8 +232,12 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
         // Beside the result file: <stem>.<role>.h5 (on the participant's machine when it runs
         // elsewhere), with its own XDMF.
         const std::filesystem::path out(file.path());
+        // A continued run writes its fields to new files (<stem>.<role>.from-<step>.h5): the
+        // stopped run's stay as they were.
+        const std::string from = resuming ? ".from-" + std::to_string(step) : "";
         configure.fields_path =
-            (out.parent_path() / (out.stem().string() + "." + std::string(protocol::to_string(p->role)) + ".h5")).string();
+            (out.parent_path() / (out.stem().string() + "." + std::string(protocol::to_string(p->role)) + from + ".h5"))
+                .string();
         file.set_attribute(std::string(protocol::to_string(p->role)) + "_fields", configure.fields_path);
       }
       const protocol::Ack ack = remote->configure(configure);
@@ -212,12 +258,30 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                             ")");
       participants[p->role] = std::move(remote);
     }
+    if (resuming) {
+      if (settings.schedule.dt_s != point->scalar("run/dt_s"))
+        throw protocol::SceneError("the time step " + significant(settings.schedule.dt_s) + " s differs from the " +
+                                   significant(point->scalar("run/dt_s")) + " s of the run being continued");
+      const auto files = restarts.participant_files(*point);
+      for (auto& [role, p] : participants) {
+        auto it = files.find(role);
+        if (it == files.end())
+          throw std::runtime_error("the restart point " + restarts.coupler_path() + " has no file for the " +
+                                   p->name() + " participant");
+        p->read_restart(it->second);
+      }
+      restarts.continue_after(*point);
+      file.set_attribute("restarted_at_step", static_cast<double>(step));
+      note(options.log, "continuing from the restart point at step " + std::to_string(step) + " (t = " +
+                            significant(static_cast<double>(step) * settings.schedule.dt_s) + " s)");
+    }
     file.set_attribute("dt_s", settings.schedule.dt_s);
     file.set_attribute("substeps", static_cast<double>(settings.coupling.substeps));
     file.set_attribute("coupling_window", static_cast<double>(settings.schedule.coupling_window));
     auto get = [&](protocol::Role r) { return participants.count(r) ? participants[r].get() : nullptr; };
     auto scheme = make_coupling_scheme(settings.coupling, get(protocol::Role::Solid), get(protocol::Role::Fluid));
     scheme->initialize(initial[0], initial[1]);
+    if (resuming) scheme->load(*point);
 
     // Crack snapshots at output intervals, the first from the initial walls.
     std::optional<WallSnapshots> snapshots;
@@ -230,13 +294,51 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
       const auto& loads = scheme->loads().wall_loads;
       snapshots->write(t, step, *walls, loads ? &*loads : nullptr);
     };
-    snapshot(0.0);
-
     ConvergenceMonitor monitor(settings.coupling);
     ProgressMeter progress(settings.schedule.n_steps, settings.progress_interval_s, options.log);
     HistoryRow history;
-    const auto loop_start = Clock::now();
     const double dt = settings.schedule.dt_s;
+    double next_restart_s = settings.restart_interval_s;
+    if (resuming) {
+      if (point->has("snapshots/time_s")) snapshots.emplace(file.handle(), file.path(), *point);
+      next_snapshot_s = point->scalar("run/next_snapshot_s");
+      next_restart_s = point->scalar("run/next_restart_s");
+      monitor.load(*point);
+      history.resume(file.columns());
+      summary.windows = static_cast<std::uint64_t>(point->integer("run/windows"));
+      summary.comm_s = point->scalar("run/comm_s");
+      point.reset();
+    } else {
+      snapshot(0.0);
+    }
+
+    // A restart point after this window: every participant's state, then the coupler's.
+    auto write_restart_point = [&] {
+      std::map<protocol::Role, std::string> files;
+      for (auto& [role, p] : participants) {
+        files[role] = restarts.participant_path(role, step);
+        p->write_restart(files[role]);
+      }
+      file.flush();
+      protocol::StateWriter w;
+      w.put_text("run/scene", settings.scene_text);
+      w.put_integer("run/step", static_cast<std::int64_t>(step));
+      w.put_integer("run/windows", static_cast<std::int64_t>(summary.windows));
+      w.put_integer("run/rows", static_cast<std::int64_t>(file.rows()));
+      w.put("run/dt_s", dt);
+      w.put("run/next_snapshot_s", next_snapshot_s);
+      w.put("run/next_restart_s", next_restart_s);
+      w.put("run/comm_s", summary.comm_s);
+      std::string columns;
+      for (const std::string& c : file.columns()) columns += c + "\n";
+      w.put_text("run/columns", columns);
+      scheme->save(w);
+      monitor.save(w);
+      if (snapshots) snapshots->save(w);
+      restarts.commit(w, files);
+    };
+
+    const auto loop_start = Clock::now();
     while (step < settings.schedule.n_steps) {
       const auto n = static_cast<std::uint32_t>(
           std::min<std::uint64_t>(settings.schedule.coupling_window, settings.schedule.n_steps - step));
@@ -259,6 +361,11 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                                    options.log));
       progress.update(step, static_cast<double>(step) * dt);
       if (output_due) snapshot(static_cast<double>(step) * dt);
+      if (settings.restart_interval_s > 0 && step < settings.schedule.n_steps &&
+          static_cast<double>(step) * dt >= next_restart_s - 0.5 * dt) {
+        next_restart_s = static_cast<double>(step) * dt + settings.restart_interval_s;
+        write_restart_point();
+      }
     }
     summary.steps = step;
     summary.unconverged = monitor.unconverged();

@@ -1,5 +1,6 @@
 #include "hydrofrac/coupler/coupling_iteration.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -26,6 +27,27 @@ double WallChange::relative(const protocol::WallMesh& now, const protocol::WallM
   }
   if (change == 0) return 0.0;
   return displacement > 0 ? std::sqrt(change / displacement) : std::numeric_limits<double>::infinity();
+}
+
+// In node-id order, so that the file does not depend on the hash table's.
+void WallChange::save(protocol::StateWriter& w, const std::string& key) const {
+  std::vector<std::pair<std::uint32_t, std::pair<double, double>>> sorted(first_.begin(), first_.end());
+  std::sort(sorted.begin(), sorted.end());
+  std::vector<std::int64_t> ids;
+  std::vector<double> xy;
+  for (const auto& [id, p] : sorted) ids.push_back(id), xy.insert(xy.end(), {p.first, p.second});
+  w.put_integers(key + "/ids", ids);
+  w.put(key + "/xy", xy);
+}
+
+void WallChange::load(const protocol::StateReader& r, const std::string& key) {
+  const std::vector<std::int64_t> ids = r.integers(key + "/ids");
+  const std::vector<double> xy = r.doubles(key + "/xy");
+  if (xy.size() != 2 * ids.size())
+    throw std::runtime_error("the state file '" + r.path() + "': " + key + " has " + std::to_string(ids.size()) +
+                             " nodes and " + std::to_string(xy.size()) + " coordinates");
+  first_.clear();
+  for (std::size_t i = 0; i < ids.size(); ++i) first_.emplace(static_cast<std::uint32_t>(ids[i]), std::make_pair(xy[2 * i], xy[2 * i + 1]));
 }
 
 double relative_pressure_change(const Eigen::VectorXd& y, const Eigen::VectorXd& x) {

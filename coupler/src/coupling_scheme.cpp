@@ -35,4 +35,32 @@ std::unique_ptr<CouplingScheme> make_coupling_scheme(const CouplingSettings& set
   throw std::invalid_argument("unknown coupling scheme '" + s + "' (known: " + kKnownSchemes + ")");
 }
 
+
+void save_accepted(protocol::StateWriter& w, std::string_view scheme, const protocol::InterfaceData& walls,
+                   const protocol::InterfaceData& loads) {
+  w.put_text("scheme/name", std::string(scheme));
+  w.put_interface("scheme/walls", walls);
+  w.put_interface("scheme/loads", loads);
+}
+
+void load_accepted(const protocol::StateReader& r, std::string_view scheme, protocol::InterfaceData& walls,
+                   protocol::InterfaceData& loads) {
+  const std::string saved = r.text("scheme/name");
+  if (saved != scheme)
+    throw std::runtime_error("the restart file '" + r.path() + "' was written under coupling.scheme = \"" + saved +
+                             "\", this run uses \"" + std::string(scheme) + "\"");
+  walls = r.interface_data("scheme/walls");
+  loads = r.interface_data("scheme/loads");
+}
+
+void save_walls(protocol::StateWriter& w, const std::string& key, const std::optional<protocol::WallMesh>& walls) {
+  protocol::InterfaceData d;
+  d.wall_mesh = walls;
+  w.put_interface(key, d);
+}
+
+std::optional<protocol::WallMesh> load_walls(const protocol::StateReader& r, const std::string& key) {
+  return r.interface_data(key).wall_mesh;
+}
+
 }  // namespace hydrofrac::coupler

@@ -54,4 +54,21 @@ void ExplicitStabilityWatch::participant_failed(std::uint64_t step, double t_s) 
   throw ConvergenceError(explain(step, t_s) + ". Then a participant failed: " + what);
 }
 
+
+void ExplicitStabilityWatch::save(protocol::StateWriter& w, const std::string& key) const {
+  w.put(key + "/numbers", std::vector<double>{have_mean_ ? 1.0 : 0.0, have_change_ ? 1.0 : 0.0, mean_pa_, change_pa_,
+                                              static_cast<double>(growing_), static_cast<double>(since_growth_)});
+}
+
+void ExplicitStabilityWatch::load(const protocol::StateReader& r, const std::string& key) {
+  const std::vector<double> v = r.doubles(key + "/numbers");
+  if (v.size() != 6) throw std::runtime_error("the state file '" + r.path() + "': " + key + " is not a stability watch");
+  have_mean_ = v[0] != 0;
+  have_change_ = v[1] != 0;
+  mean_pa_ = v[2];
+  change_pa_ = v[3];
+  growing_ = static_cast<int>(v[4]);
+  since_growth_ = static_cast<int>(v[5]);
+}
+
 }  // namespace hydrofrac::coupler

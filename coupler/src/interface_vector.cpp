@@ -113,4 +113,16 @@ Eigen::VectorXd remap(const Eigen::VectorXd& values, const InterfaceLayout& from
   return out;
 }
 
+void save_layout(protocol::StateWriter& w, const std::string& key, const InterfaceLayout& layout) {
+  w.put_integers(key + "/keys", std::vector<std::int64_t>(layout.keys.begin(), layout.keys.end()));
+  w.put_integer(key + "/width", layout.width);
+}
+
+InterfaceLayout load_layout(const protocol::StateReader& r, const std::string& key) {
+  InterfaceLayout layout;
+  for (std::int64_t k : r.integers(key + "/keys")) layout.keys.push_back(static_cast<std::uint64_t>(k));
+  layout.width = static_cast<int>(r.integer(key + "/width"));
+  return layout;
+}
+
 }  // namespace hydrofrac::coupler

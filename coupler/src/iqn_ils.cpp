@@ -28,6 +28,49 @@ void IqnIls::end_window() {
   previous_hx_.reset();
 }
 
+// Between windows only the reused blocks are kept (this window's columns and the last
+// residual are cleared by end_window).
+void IqnIls::save(protocol::StateWriter& w, const std::string& prefix) const {
+  std::vector<std::int64_t> sizes;
+  std::vector<double> dr, dhx;
+  for (const Block& b : reused_) {
+    sizes.push_back(static_cast<std::int64_t>(b.size()));
+    for (const Column& c : b) {
+      sizes.push_back(c.dr.size());
+      dr.insert(dr.end(), c.dr.data(), c.dr.data() + c.dr.size());
+      dhx.insert(dhx.end(), c.dhx.data(), c.dhx.data() + c.dhx.size());
+    }
+  }
+  w.put_integers(prefix + "reused_sizes", sizes);
+  w.put(prefix + "reused_dr", dr);
+  w.put(prefix + "reused_dhx", dhx);
+}
+
+void IqnIls::load(const protocol::StateReader& r, const std::string& prefix) {
+  const std::vector<std::int64_t> sizes = r.integers(prefix + "reused_sizes");
+  const std::vector<double> dr = r.doubles(prefix + "reused_dr"), dhx = r.doubles(prefix + "reused_dhx");
+  reused_.clear();
+  current_.clear();
+  previous_residual_.reset();
+  previous_hx_.reset();
+  std::size_t at = 0, offset = 0;
+  auto bad = [&] { return std::runtime_error("the state file '" + r.path() + "': IQN-ILS columns do not add up"); };
+  while (at < sizes.size()) {
+    const std::int64_t columns = sizes[at++];
+    Block b;
+    for (std::int64_t j = 0; j < columns; ++j) {
+      if (at >= sizes.size()) throw bad();
+      const auto n = static_cast<std::size_t>(sizes[at++]);
+      if (offset + n > dr.size() || offset + n > dhx.size()) throw bad();
+      b.push_back({Eigen::Map<const Eigen::VectorXd>(dr.data() + offset, static_cast<Eigen::Index>(n)),
+                   Eigen::Map<const Eigen::VectorXd>(dhx.data() + offset, static_cast<Eigen::Index>(n))});
+      offset += n;
+    }
+    reused_.push_back(std::move(b));
+  }
+  if (offset != dr.size()) throw bad();
+}
+
 std::size_t IqnIls::stored_columns() const {
   std::size_t n = current_.size();
   for (const Block& b : reused_) n += b.size();

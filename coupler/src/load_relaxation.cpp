@@ -29,4 +29,24 @@ protocol::WallLoads LoadRelaxation::apply(const protocol::WallMesh& walls, const
   return out;
 }
 
+
+void LoadRelaxation::save(protocol::StateWriter& w, const std::string& key) const {
+  std::vector<std::int64_t> keys;
+  std::vector<double> values;
+  for (const auto& [k, p] : relaxed_pa_) keys.insert(keys.end(), {k.first, k.second}), values.push_back(p);
+  w.put_integers(key + "/keys", keys);
+  w.put(key + "/pressure_pa", values);
+}
+
+void LoadRelaxation::load(const protocol::StateReader& r, const std::string& key) {
+  const std::vector<std::int64_t> keys = r.integers(key + "/keys");
+  const std::vector<double> values = r.doubles(key + "/pressure_pa");
+  if (keys.size() != 2 * values.size())
+    throw std::runtime_error("the state file '" + r.path() + "': " + key + " has " + std::to_string(values.size()) +
+                             " pressures for " + std::to_string(keys.size() / 2) + " segments");
+  relaxed_pa_.clear();
+  for (std::size_t i = 0; i < values.size(); ++i)
+    relaxed_pa_[{static_cast<std::uint32_t>(keys[2 * i]), static_cast<std::uint8_t>(keys[2 * i + 1])}] = values[i];
+}
+
 }  // namespace hydrofrac::coupler

@@ -21,6 +21,8 @@ int main(int argc, char** argv) {
   app.add_flag("-q,--quiet", quiet, "no progress output");
   app.add_flag("--insecure", options.insecure,
                "allow binding an address other machines can reach without CURVE (any peer may join)");
+  app.add_option("--restart", options.restart_from,
+                 "continue the run whose result file this is from its last restart point (run.restart_interval_s)");
   CLI11_PARSE(app, argc, argv);
   if (quiet) options.log = nullptr;
   hydrofrac::protocol::keep_large_buffers_in_heap();

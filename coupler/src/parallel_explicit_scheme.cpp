@@ -56,4 +56,15 @@ WindowResult ParallelExplicitScheme::advance(const Window& window) {
   return out;
 }
 
+
+void ParallelExplicitScheme::save(protocol::StateWriter& w) const {
+  save_accepted(w, name(), walls_, loads_);
+  save_walls(w, "scheme/fluid_walls", fluid_walls_);
+}
+
+void ParallelExplicitScheme::load(const protocol::StateReader& r) {
+  load_accepted(r, name(), walls_, loads_);
+  fluid_walls_ = load_walls(r, "scheme/fluid_walls");
+}
+
 }  // namespace hydrofrac::coupler

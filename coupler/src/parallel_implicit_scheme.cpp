@@ -137,4 +137,25 @@ WindowResult ParallelImplicitScheme::advance(const Window& window) {
   }
 }
 
+
+void ParallelImplicitScheme::save(protocol::StateWriter& w) const {
+  save_accepted(w, name(), walls_, loads_);
+  save_walls(w, "scheme/fluid_walls", fluid_walls_);
+  acceleration_->save(w, "scheme/acceleration/");
+  save_layout(w, "scheme/node_layout", nodes_);
+  save_layout(w, "scheme/segment_layout", segments_);
+  wall_change_.save(w, "scheme/wall_change");
+  w.put_integer("scheme/unconverged_windows", static_cast<std::int64_t>(unconverged_windows_));
+}
+
+void ParallelImplicitScheme::load(const protocol::StateReader& r) {
+  load_accepted(r, name(), walls_, loads_);
+  fluid_walls_ = load_walls(r, "scheme/fluid_walls");
+  acceleration_->load(r, "scheme/acceleration/");
+  nodes_ = load_layout(r, "scheme/node_layout");
+  segments_ = load_layout(r, "scheme/segment_layout");
+  wall_change_.load(r, "scheme/wall_change");
+  unconverged_windows_ = static_cast<std::uint64_t>(r.integer("scheme/unconverged_windows"));
+}
+
 }  // namespace hydrofrac::coupler

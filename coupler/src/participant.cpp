@@ -46,14 +46,20 @@ protocol::AdvanceResult RemoteParticipant::finish_advance() {
 }
 
 void RemoteParticipant::checkpoint(std::uint32_t id) {
-  ack(protocol::Checkpoint{id}, step_);
+  ack(protocol::Checkpoint{id, {}}, step_);
   topology_.checkpoint(id);
 }
 
 void RemoteParticipant::restore(std::uint32_t id) {
-  ack(protocol::Restore{id}, step_);
+  ack(protocol::Restore{id, {}}, step_);
   topology_.restore(id);
 }
+
+void RemoteParticipant::write_restart(const std::string& path) { ack(protocol::Checkpoint{0, path}, step_); }
+
+// A restarted participant's topology order starts from the version it reports next.
+void RemoteParticipant::read_restart(const std::string& path) { ack(protocol::Restore{0, path}, step_); }
+
 void RemoteParticipant::finalize(const std::string& reason) { ack(protocol::Finalize{reason}, step_); }
 
 protocol::AdvanceResult InProcessParticipant::advance(const protocol::Advance& request) {

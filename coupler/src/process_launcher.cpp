@@ -5,6 +5,7 @@
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <linux/close_range.h>
 
 #include <cerrno>
 #include <chrono>
@@ -74,6 +75,10 @@ void ProcessLauncher::start(const std::string& label, const std::string& program
     ::close(fds[0]);
     ::prctl(PR_SET_PDEATHSIG, SIGTERM);
     if (::getppid() != parent) ::_exit(127);  // the coupler died before prctl
+    // The participant inherits none of the coupler's files: an open result file would keep
+    // its HDF5 lock after the coupler died, and a restart could not reopen it.
+    if (::close_range(3, ~0U, CLOSE_RANGE_CLOEXEC) != 0)
+      for (int fd = 3; fd < 4096; ++fd) ::fcntl(fd, F_SETFD, FD_CLOEXEC);
     ::execvpe(argv[0], argv.data(), envp.data());
     const int err = errno;
     (void)!::write(fds[1], &err, sizeof err);

@@ -60,6 +60,40 @@ RunFile::RunFile(const std::string& path, const std::string& scene_text, double 
   set_attribute("status", "running");
 }
 
+RunFile::RunFile(const std::string& path, const Resume& resume, double flush_interval_s)
+    : path_(path), flush_interval_s_(flush_interval_s), last_flush_(std::chrono::steady_clock::now()) {
+  file_ = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0)
+    throw std::runtime_error("cannot open the result file '" + path + "' to continue the run (is it an HDF5 file "
+                             "written by hydrofrac-coupler, and writable?)");
+  columns_ = resume.columns;
+  hid_t history = H5Gopen2(file_, "history", H5P_DEFAULT);
+  if (history < 0) throw std::runtime_error("the result file '" + path + "' has no /history group");
+  for (const std::string& name : columns_) {
+    hid_t ds = H5Dopen2(history, name.c_str(), H5P_DEFAULT);
+    if (ds < 0) {
+      H5Gclose(history);
+      throw std::runtime_error("the result file '" + path + "' has no history column '" + name +
+                               "' that its restart point lists");
+    }
+    hid_t space = H5Dget_space(ds);
+    hsize_t rows = 0;
+    H5Sget_simple_extent_dims(space, &rows, nullptr);
+    H5Sclose(space);
+    if (rows < resume.rows) {
+      H5Dclose(ds);
+      H5Gclose(history);
+      throw std::runtime_error("the result file '" + path + "' holds " + std::to_string(rows) + " rows of '" + name +
+                               "', fewer than the " + std::to_string(resume.rows) + " its restart point was written after");
+    }
+    check(H5Dset_extent(ds, &resume.rows), "cutting history column '" + name + "' back to the restart point");
+    datasets_.push_back(ds);
+  }
+  H5Gclose(history);
+  rows_written_ = resume.rows;
+  set_attribute("status", "running");
+}
+
 void RunFile::set_attribute(const std::string& name, const std::string& value) {
   write_string_attribute(file_, name, value);
 }

@@ -95,6 +95,7 @@ RunSettings read_run_settings(const std::string& scene_text, const std::string& 
   s.progress_interval_s = run.number_or("progress_interval_s", s.progress_interval_s, Bounds::positive());
   s.output_interval_s = run.number_or("output_interval_s", s.schedule.end_time_s / 50, Bounds::positive());
   s.write_fields = run.boolean_or("fields", true);
+  s.restart_interval_s = run.number_or("restart_interval_s", 0.0, Bounds::at_least(0.0));
 
   if (auto c = scene.optional_section("coupling")) {
     s.coupling.scheme = c->string_or("scheme", s.coupling.scheme);

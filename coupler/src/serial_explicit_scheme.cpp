@@ -51,4 +51,17 @@ WindowResult SerialExplicitScheme::advance(const Window& window) {
   return out;
 }
 
+
+void SerialExplicitScheme::save(protocol::StateWriter& w) const {
+  save_accepted(w, name(), walls_, loads_);
+  watch_.save(w, "scheme/watch");
+  if (relaxation_) relaxation_->save(w, "scheme/relaxation");
+}
+
+void SerialExplicitScheme::load(const protocol::StateReader& r) {
+  load_accepted(r, name(), walls_, loads_);
+  watch_.load(r, "scheme/watch");
+  if (relaxation_) relaxation_->load(r, "scheme/relaxation");
+}
+
 }  // namespace hydrofrac::coupler

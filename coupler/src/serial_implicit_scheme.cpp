@@ -97,4 +97,21 @@ WindowResult SerialImplicitScheme::advance(const Window& window) {
   }
 }
 
+
+void SerialImplicitScheme::save(protocol::StateWriter& w) const {
+  save_accepted(w, name(), walls_, loads_);
+  acceleration_->save(w, "scheme/acceleration/");
+  save_layout(w, "scheme/layout", layout_);
+  wall_change_.save(w, "scheme/wall_change");
+  w.put_integer("scheme/unconverged_windows", static_cast<std::int64_t>(unconverged_windows_));
+}
+
+void SerialImplicitScheme::load(const protocol::StateReader& r) {
+  load_accepted(r, name(), walls_, loads_);
+  acceleration_->load(r, "scheme/acceleration/");
+  layout_ = load_layout(r, "scheme/layout");
+  wall_change_.load(r, "scheme/wall_change");
+  unconverged_windows_ = static_cast<std::uint64_t>(r.integer("scheme/unconverged_windows"));
+}
+
 }  // namespace hydrofrac::coupler

@@ -21,11 +21,45 @@ WallSnapshots::WallSnapshots(hid_t file, const std::string& h5_path) : file_(fil
   H5Gclose(create_group(file_, "fields/walls"));
 }
 
+WallSnapshots::WallSnapshots(hid_t file, const std::string& h5_path, const protocol::StateReader& r) : file_(file) {
+  const std::filesystem::path p(h5_path);
+  h5_name_ = p.filename().string();
+  xdmf_path_ = (p.parent_path() / (p.stem().string() + ".xdmf")).string();
+  const std::vector<double> times = r.doubles("snapshots/time_s");
+  const std::vector<std::int64_t> sizes = r.integers("snapshots/sizes");
+  if (sizes.size() != 2 * times.size())
+    throw std::runtime_error("the state file '" + r.path() + "': the crack snapshots do not add up");
+  for (std::size_t i = 0; i < times.size(); ++i)
+    written_.push_back({group_name(i), times[i], static_cast<std::size_t>(sizes[2 * i]), static_cast<std::size_t>(sizes[2 * i + 1])});
+  // Snapshots after the restart point: written again by the continued run.
+  for (std::size_t i = written_.size();; ++i) {
+    const std::string g = group_name(i);
+    if (H5Lexists(file_, g.c_str(), H5P_DEFAULT) <= 0) break;
+    H5Ldelete(file_, g.c_str(), H5P_DEFAULT);
+  }
+  if (!written_.empty()) write_xdmf();
+}
+
+void WallSnapshots::save(protocol::StateWriter& w) const {
+  std::vector<double> times;
+  std::vector<std::int64_t> sizes;
+  for (const Entry& e : written_) {
+    times.push_back(e.time_s);
+    sizes.insert(sizes.end(), {static_cast<std::int64_t>(e.nodes), static_cast<std::int64_t>(e.segments)});
+  }
+  w.put("snapshots/time_s", times);
+  w.put_integers("snapshots/sizes", sizes);
+}
+
+std::string WallSnapshots::group_name(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu", index);
+  return std::string("fields/walls/") + name;
+}
+
 void WallSnapshots::write(double time_s, std::uint64_t step, const protocol::WallMesh& walls,
                           const protocol::WallLoads* loads) {
-  char name[32];
-  std::snprintf(name, sizeof name, "%06zu", written_.size());
-  const std::string group_path = std::string("fields/walls/") + name;
+  const std::string group_path = group_name(written_.size());
   hid_t g = create_group(file_, group_path);
 
   std::unordered_map<std::uint32_t, std::uint32_t> local;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hydrofrac/messages/scene_table.hpp"
+#include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
 
 namespace hydrofrac::reference {
@@ -59,6 +60,19 @@ void CompressibleReservoir::restore(std::uint32_t id) {
   if (it == checkpoints_.end())
     throw std::runtime_error("compressible reservoir: no checkpoint with id " + std::to_string(id));
   state_ = it->second;
+}
+
+void CompressibleReservoir::write_restart(const std::string& path) {
+  protocol::StateWriter w;
+  w.put("compressible_reservoir/pressure_pa", state_.pressure_pa);
+  w.put("compressible_reservoir/injected_m2", state_.injected_m2);
+  w.write(path);
+}
+
+void CompressibleReservoir::read_restart(const std::string& path) {
+  const protocol::StateReader r(path);
+  state_.pressure_pa = r.scalar("compressible_reservoir/pressure_pa");
+  state_.injected_m2 = r.scalar("compressible_reservoir/injected_m2");
 }
 
 }  // namespace hydrofrac::reference

@@ -27,6 +27,9 @@ class CompressibleReservoir final : public protocol::Solver {
   protocol::AdvanceResult advance(const protocol::Advance& request) override;
   void checkpoint(std::uint32_t id) override;
   void restore(std::uint32_t id) override;
+  std::vector<std::string> capabilities() const override { return {"checkpoint", "restart"}; }
+  void write_restart(const std::string& path) override;
+  void read_restart(const std::string& path) override;
 
   double pressure_pa() const { return state_.pressure_pa; }
 

@@ -6,6 +6,7 @@
 
 #include "hydrofrac/messages/errors.hpp"
 #include "hydrofrac/messages/scene_table.hpp"
+#include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
 
 namespace hydrofrac::reference {
@@ -105,6 +106,19 @@ void IncompressibleReservoir::restore(std::uint32_t id) {
   if (it == checkpoints_.end())
     throw std::runtime_error("incompressible reservoir: no checkpoint with id " + std::to_string(id));
   state_ = it->second;
+}
+
+void IncompressibleReservoir::write_restart(const std::string& path) {
+  protocol::StateWriter w;
+  w.put("incompressible_reservoir/have_initial", state_.have_initial ? 1.0 : 0.0);
+  w.put("incompressible_reservoir/initial_volume_m2", state_.initial_volume_m2);
+  w.write(path);
+}
+
+void IncompressibleReservoir::read_restart(const std::string& path) {
+  const protocol::StateReader r(path);
+  state_.have_initial = r.scalar("incompressible_reservoir/have_initial") != 0;
+  state_.initial_volume_m2 = r.scalar("incompressible_reservoir/initial_volume_m2");
 }
 
 }  // namespace hydrofrac::reference

@@ -35,6 +35,9 @@ class IncompressibleReservoir final : public protocol::Solver {
   protocol::AdvanceResult advance(const protocol::Advance& request) override;
   void checkpoint(std::uint32_t id) override;
   void restore(std::uint32_t id) override;
+  std::vector<std::string> capabilities() const override { return {"checkpoint", "restart"}; }
+  void write_restart(const std::string& path) override;
+  void read_restart(const std::string& path) override;
 
   // Target volume at t, given V0.
   double target_volume_m2(double t_s, double initial_volume_m2) const;

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "hydrofrac/messages/scene_table.hpp"
+#include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
 
 namespace hydrofrac::fluid {
@@ -34,6 +35,7 @@ protocol::WallMesh PrescribedSlot::at(double t_s) const {
 
 protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
   const auto s = protocol::SceneTable::parse(request.scene, "the scene (section sent in Configure)", "fluid");
+  scene_text_ = request.scene;
   units_.dx_m = s.number("dx_m", Bounds::positive());
   units_.dt_s = request.dt_s;
   units_.density_kg_per_m3 = s.number("density_kg_per_m3", Bounds::positive());
@@ -250,19 +252,69 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
   return r;
 }
 
-void FluidParticipant::checkpoint(std::uint32_t id) {
-  checkpoints_[id] = {lattice_->save(), walls_->covered(), injected_m2_, initial_volume_m2_, initial_stored_m2_, have_initial_};
+FluidParticipant::Saved FluidParticipant::save() const {
+  return {lattice_->save(), walls_->covered(), injected_m2_, initial_volume_m2_, initial_stored_m2_, have_initial_};
 }
+
+void FluidParticipant::load(const Saved& s) {
+  lattice_->load(s.lattice);
+  walls_->set_covered(s.covered);
+  injected_m2_ = s.injected_m2;
+  initial_volume_m2_ = s.initial_volume_m2;
+  initial_stored_m2_ = s.initial_stored_m2;
+  have_initial_ = s.have_initial;
+}
+
+void FluidParticipant::checkpoint(std::uint32_t id) { checkpoints_[id] = save(); }
 
 void FluidParticipant::restore(std::uint32_t id) {
   auto it = checkpoints_.find(id);
   if (it == checkpoints_.end()) throw std::runtime_error("fluid: no checkpoint with id " + std::to_string(id));
-  lattice_->load(it->second.lattice);
-  walls_->set_covered(it->second.covered);
-  injected_m2_ = it->second.injected_m2;
-  initial_volume_m2_ = it->second.initial_volume_m2;
-  initial_stored_m2_ = it->second.initial_stored_m2;
-  have_initial_ = it->second.have_initial;
+  load(it->second);
+}
+
+// The restart file holds what a checkpoint holds, entry by entry (docs/reliability.md).
+void FluidParticipant::write_restart(const std::string& path) {
+  const Saved s = save();
+  protocol::StateWriter w;
+  w.put_text("fluid/scene", scene_text_);
+  w.put("fluid/populations", s.lattice.populations);
+  w.put("fluid/solid_fraction", s.lattice.solid_fraction);
+  w.put("fluid/wall_ux", s.lattice.wall_ux);
+  w.put("fluid/wall_uy", s.lattice.wall_uy);
+  w.put_integer("fluid/steps", static_cast<std::int64_t>(s.lattice.steps));
+  w.put_integers("fluid/covered", s.covered);
+  w.put("fluid/injected_m2", s.injected_m2);
+  w.put("fluid/initial_volume_m2", s.initial_volume_m2);
+  w.put("fluid/initial_stored_m2", s.initial_stored_m2);
+  w.put_integer("fluid/have_initial", s.have_initial ? 1 : 0);
+  w.write(path);
+}
+
+void FluidParticipant::read_restart(const std::string& path) {
+  if (!lattice_) throw std::runtime_error("fluid: a restart file is read after Configure");
+  const protocol::StateReader r(path);
+  if (r.text("fluid/scene") != scene_text_)
+    throw std::runtime_error("fluid: the restart file '" + path + "' was written with another [fluid] section than "
+                             "this run's; restart with the scene the run was started with");
+  Saved s;
+  s.lattice.populations = r.doubles("fluid/populations");
+  s.lattice.solid_fraction = r.doubles("fluid/solid_fraction");
+  s.lattice.wall_ux = r.doubles("fluid/wall_ux");
+  s.lattice.wall_uy = r.doubles("fluid/wall_uy");
+  s.lattice.steps = static_cast<std::uint64_t>(r.integer("fluid/steps"));
+  const Lattice::State current = lattice_->save();
+  if (s.lattice.populations.size() != current.populations.size() ||
+      s.lattice.solid_fraction.size() != current.solid_fraction.size())
+    throw std::runtime_error("fluid: the restart file '" + path + "' holds " +
+                             std::to_string(s.lattice.solid_fraction.size()) + " cells, this lattice has " +
+                             std::to_string(current.solid_fraction.size()));
+  for (std::int64_t c : r.integers("fluid/covered")) s.covered.push_back(static_cast<int>(c));
+  s.injected_m2 = r.scalar("fluid/injected_m2");
+  s.initial_volume_m2 = r.scalar("fluid/initial_volume_m2");
+  s.initial_stored_m2 = r.scalar("fluid/initial_stored_m2");
+  s.have_initial = r.integer("fluid/have_initial") != 0;
+  load(s);
 }
 
 }  // namespace hydrofrac::fluid

@@ -94,10 +94,10 @@ struct BodyWriter {
     return {w::Body_AdvanceResult, w::CreateAdvanceResult(b, m.step, m.t_end_s, output, diag).Union()};
   }
   std::pair<w::Body, fb::Offset<void>> operator()(const Checkpoint& m) {
-    return {w::Body_Checkpoint, w::CreateCheckpoint(b, m.id).Union()};
+    return {w::Body_Checkpoint, w::CreateCheckpoint(b, m.id, m.path.empty() ? fb::Offset<fb::String>() : b.CreateString(m.path)).Union()};
   }
   std::pair<w::Body, fb::Offset<void>> operator()(const Restore& m) {
-    return {w::Body_Restore, w::CreateRestore(b, m.id).Union()};
+    return {w::Body_Restore, w::CreateRestore(b, m.id, m.path.empty() ? fb::Offset<fb::String>() : b.CreateString(m.path)).Union()};
   }
   std::pair<w::Body, fb::Offset<void>> operator()(const Finalize& m) {
     return {w::Body_Finalize, w::CreateFinalizeDirect(b, m.reason.c_str()).Union()};
@@ -209,8 +209,8 @@ Body get_body(const w::Envelope& e) {
       const auto* m = e.body_as_AdvanceResult();
       return AdvanceResult{m->step(), m->t_end_s(), get(m->output()), get(m->diagnostics())};
     }
-    case w::Body_Checkpoint: return Checkpoint{e.body_as_Checkpoint()->id()};
-    case w::Body_Restore: return Restore{e.body_as_Restore()->id()};
+    case w::Body_Checkpoint: return Checkpoint{e.body_as_Checkpoint()->id(), str(e.body_as_Checkpoint()->path())};
+    case w::Body_Restore: return Restore{e.body_as_Restore()->id(), str(e.body_as_Restore()->path())};
     case w::Body_Finalize: return Finalize{str(e.body_as_Finalize()->reason())};
     case w::Body_Ack: {
       const auto* m = e.body_as_Ack();

@@ -16,6 +16,17 @@
 #include "hydrofrac/messages/errors.hpp"
 
 namespace hydrofrac::protocol {
+
+void Solver::write_restart(const std::string& path) {
+  throw std::runtime_error("this " + std::string(to_string(role())) + " solver cannot write restart files (asked for '" +
+                           path + "'); run without run.restart_interval_s");
+}
+
+void Solver::read_restart(const std::string& path) {
+  throw std::runtime_error("this " + std::string(to_string(role())) + " solver cannot read restart files (asked for '" +
+                           path + "')");
+}
+
 namespace {
 
 using Clock = std::chrono::steady_clock;
@@ -120,10 +131,12 @@ int run_participant(Solver& solver, const ParticipantOptions& options) {
         result.diagnostics.wall_seconds = std::chrono::duration<double>(Clock::now() - start).count();
         channel.send(Message{seq, std::move(result)});
       } else if (auto* cp = std::get_if<Checkpoint>(&in->body)) {
-        solver.checkpoint(cp->id);
+        if (cp->path.empty()) solver.checkpoint(cp->id);
+        else solver.write_restart(cp->path);
         channel.send(Message{seq, Ack{}});
       } else if (auto* r = std::get_if<Restore>(&in->body)) {
-        solver.restore(r->id);
+        if (r->path.empty()) solver.restore(r->id);
+        else solver.read_restart(r->path);
         channel.send(Message{seq, Ack{}});
       } else if (std::holds_alternative<Finalize>(in->body)) {
         channel.send(Message{seq, Ack{}});

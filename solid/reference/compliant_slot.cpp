@@ -5,6 +5,7 @@
 #include <string>
 
 #include "hydrofrac/messages/scene_table.hpp"
+#include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
 
 namespace hydrofrac::reference {
@@ -115,6 +116,19 @@ void CompliantSlot::restore(std::uint32_t id) {
   if (it == checkpoints_.end())
     throw std::runtime_error("compliant slot: no checkpoint with id " + std::to_string(id));
   state_ = it->second;
+}
+
+void CompliantSlot::write_restart(const std::string& path) {
+  protocol::StateWriter w;
+  w.put("compliant_slot/opening_m", state_.opening_m);
+  w.put("compliant_slot/opening_rate_m_per_s", state_.opening_rate_m_per_s);
+  w.write(path);
+}
+
+void CompliantSlot::read_restart(const std::string& path) {
+  const protocol::StateReader r(path);
+  state_.opening_m = r.scalar("compliant_slot/opening_m");
+  state_.opening_rate_m_per_s = r.scalar("compliant_slot/opening_rate_m_per_s");
 }
 
 }  // namespace hydrofrac::reference

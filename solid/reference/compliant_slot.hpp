@@ -27,12 +27,14 @@ struct CompliantSlotParameters {
 class CompliantSlot final : public protocol::Solver {
  public:
   protocol::Role role() const override { return protocol::Role::Solid; }
-  std::vector<std::string> capabilities() const override { return {"checkpoint", "until-converged"}; }
+  std::vector<std::string> capabilities() const override { return {"checkpoint", "until-converged", "restart"}; }
 
   protocol::Ack configure(const protocol::Configure& request) override;
   protocol::AdvanceResult advance(const protocol::Advance& request) override;
   void checkpoint(std::uint32_t id) override;
   void restore(std::uint32_t id) override;
+  void write_restart(const std::string& path) override;
+  void read_restart(const std::string& path) override;
 
   // For in-process use and tests.
   void set_parameters(const CompliantSlotParameters& p) { params_ = p; state_ = {p.opening_m, 0.0}; }

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
 #include "hydrofrac/solid/linear_static_solve.hpp"
 
@@ -38,6 +39,7 @@ double SolidParticipant::dr_step(double dt_s, std::uint32_t substeps) const {
 protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
   const auto section = protocol::SceneTable::parse(request.scene, "the scene (section sent in Configure)", "solid");
   scene_ = read_solid_scene(section);
+  scene_text_ = request.scene;
   rebuild();
   dt_s_ = request.dt_s;
   substeps_ = request.substeps;
@@ -64,6 +66,8 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
   }
   make_solver(dt_s_, substeps_);
   fields_.reset();
+  fields_path_ = request.fields_path;
+  time_s_ = request.start_time_s;
   if (!request.fields_path.empty()) {
     fields_ = std::make_unique<SolidFields>(request.fields_path);
     fields_->write(request.start_time_s, *built_.model);
@@ -226,6 +230,7 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
   result.diagnostics = diagnostics(r.residual, static_cast<std::uint32_t>(r.iterations), inserted,
                                    loaded ? pressure / loaded : 0.0);
   result.diagnostics.converged = r.residual <= request.tolerance;
+  time_s_ = result.t_end_s;
   if (request.write_fields && fields_) fields_->write(result.t_end_s, m);
   return result;
 }
@@ -314,20 +319,17 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
   return d;
 }
 
-void SolidParticipant::checkpoint(std::uint32_t id) {
+SolidParticipant::Saved SolidParticipant::save() const {
   const SolidModel& m = *built_.model;
-  Saved s{inserted_, m.u, m.v, {}, {}, published_};
+  Saved s{inserted_, m.u, m.v, {}, {}, published_, published_version_, dt_s_, substeps_, dr_ ? dr_->damping_per_s() : 0.0, time_s_};
   for (const InterfaceElement& ie : m.interfaces()) {
     s.history.push_back(ie.history);
     s.pressure.push_back(ie.pressure_pa);
   }
-  checkpoints_[id] = std::move(s);
+  return s;
 }
 
-void SolidParticipant::restore(std::uint32_t id) {
-  auto it = checkpoints_.find(id);
-  if (it == checkpoints_.end()) throw std::runtime_error("solid: no checkpoint with id " + std::to_string(id));
-  const Saved& s = it->second;
+void SolidParticipant::load(const Saved& s) {
   // Topology changes are replayed: rebuild from the scene and insert the same facets in order,
   // which gives the same node and interface numbering.
   rebuild();
@@ -335,6 +337,12 @@ void SolidParticipant::restore(std::uint32_t id) {
   for (int f : s.inserted) m.insert_interface(f);
   inserted_ = s.inserted;
   find_connected();
+  if (s.u.size() != m.u.size() || s.v.size() != m.v.size() || s.history.size() != m.interfaces().size() ||
+      s.pressure.size() != m.interfaces().size())
+    throw std::runtime_error("solid: the saved state (" + std::to_string(s.u.size() / 2) + " nodes, " +
+                             std::to_string(s.history.size()) + " interface elements) does not fit the scene's mesh "
+                             "after replaying its insertions (" + std::to_string(m.u.size() / 2) + " nodes, " +
+                             std::to_string(m.interfaces().size()) + "): was it written with another scene?");
   m.u = s.u;
   m.v = s.v;
   for (std::size_t i = 0; i < m.interfaces().size(); ++i) {
@@ -342,7 +350,83 @@ void SolidParticipant::restore(std::uint32_t id) {
     m.interfaces()[i].pressure_pa = s.pressure[i];
   }
   published_ = s.published;
+  published_version_ = s.published_version;
+  dt_s_ = s.dt_s;
+  substeps_ = s.substeps;
   make_solver(dt_s_, substeps_);
+  if (dr_) dr_->set_damping_per_s(s.dr_damping_per_s);
+  time_s_ = s.time_s;
+}
+
+void SolidParticipant::checkpoint(std::uint32_t id) { checkpoints_[id] = save(); }
+
+void SolidParticipant::restore(std::uint32_t id) {
+  auto it = checkpoints_.find(id);
+  if (it == checkpoints_.end()) throw std::runtime_error("solid: no checkpoint with id " + std::to_string(id));
+  load(it->second);
+}
+
+// The restart file holds what a checkpoint holds, entry by entry (docs/reliability.md).
+void SolidParticipant::write_restart(const std::string& path) {
+  const Saved s = save();
+  protocol::StateWriter w;
+  w.put_text("solid/scene", scene_text_);
+  w.put_integers("solid/inserted", s.inserted);
+  w.put("solid/u", s.u);
+  w.put("solid/v", s.v);
+  std::vector<double> history;
+  for (const auto& points : s.history)
+    for (const CohesiveHistory& h : points) history.insert(history.end(), {h.max_normal_m, h.max_tangential_m, h.failed ? 1.0 : 0.0});
+  w.put("solid/cohesive_history", history);
+  w.put("solid/pressure_pa", s.pressure);
+  std::vector<std::int64_t> published;
+  for (const auto& [interface, side] : s.published) published.insert(published.end(), {interface, side});
+  w.put_integers("solid/published", published);
+  w.put_integer("solid/published_version", static_cast<std::int64_t>(s.published_version));
+  w.put("solid/dt_s", s.dt_s);
+  w.put_integer("solid/substeps", s.substeps);
+  w.put("solid/dr_damping_per_s", s.dr_damping_per_s);
+  w.put("solid/time_s", s.time_s);
+  w.write(path);
+}
+
+void SolidParticipant::read_restart(const std::string& path) {
+  if (!built_.model) throw std::runtime_error("solid: a restart file is read after Configure");
+  const protocol::StateReader r(path);
+  if (r.text("solid/scene") != scene_text_)
+    throw std::runtime_error("solid: the restart file '" + path + "' was written with another [solid] section than "
+                             "this run's; restart with the scene the run was started with");
+  Saved s;
+  for (std::int64_t f : r.integers("solid/inserted")) s.inserted.push_back(static_cast<int>(f));
+  s.u = r.vector("solid/u");
+  s.v = r.vector("solid/v");
+  const std::vector<double> history = r.doubles("solid/cohesive_history");
+  constexpr std::size_t kPer = 3 * kInterfacePoints;
+  if (history.size() % kPer != 0)
+    throw std::runtime_error("solid: the restart file '" + path + "' has a cohesive history of " +
+                             std::to_string(history.size()) + " numbers, not a multiple of " + std::to_string(kPer));
+  for (std::size_t i = 0; i < history.size(); i += kPer) {
+    std::array<CohesiveHistory, kInterfacePoints> points;
+    for (int k = 0; k < kInterfacePoints; ++k)
+      points[k] = {history[i + 3 * k], history[i + 3 * k + 1], history[i + 3 * k + 2] != 0};
+    s.history.push_back(points);
+  }
+  s.pressure = r.doubles("solid/pressure_pa");
+  const std::vector<std::int64_t> published = r.integers("solid/published");
+  for (std::size_t i = 0; i + 1 < published.size(); i += 2)
+    s.published.emplace_back(static_cast<int>(published[i]), static_cast<int>(published[i + 1]));
+  s.published_version = static_cast<std::uint64_t>(r.integer("solid/published_version"));
+  s.dt_s = r.scalar("solid/dt_s");
+  s.substeps = static_cast<std::uint32_t>(r.integer("solid/substeps"));
+  s.dr_damping_per_s = r.scalar("solid/dr_damping_per_s");
+  s.time_s = r.scalar("solid/time_s");
+  load(s);
+  // The field file Configure opened starts with the restored state, not the scene's initial one.
+  if (fields_) {
+    fields_.reset();
+    fields_ = std::make_unique<SolidFields>(fields_path_);
+    fields_->write(time_s_, *built_.model);
+  }
 }
 
 void SolidParticipant::make_solver(double dt_s, std::uint32_t substeps) {

@@ -42,8 +42,9 @@ int main(int argc, char** argv) {
   put({3, advance});
   put({4, result});
   put({5, ack});
-  put({6, Checkpoint{1}});
-  put({7, Restore{1}});
+  put({6, Checkpoint{1, {}}});
+  put({8, Checkpoint{0, "run.restart/solid.40.state"}});
+  put({7, Restore{1, {}}});
   put({8, Finalize{"done"}});
   put({9, Error{"stop", 3}});
   put({10, Heartbeat{"fluid"}});

@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace hydrofrac::testing {
@@ -15,6 +16,20 @@ H5Reader::~H5Reader() { H5Fclose(file_); }
 
 bool H5Reader::exists(const std::string& path) const {
   return H5Lexists(file_, path.c_str(), H5P_DEFAULT) > 0;
+}
+
+std::vector<std::string> H5Reader::datasets(const std::string& group) const {
+  hid_t g = H5Gopen2(file_, group.c_str(), H5P_DEFAULT);
+  if (g < 0) throw std::runtime_error("no group " + group);
+  std::vector<std::string> out;
+  auto visit = [](hid_t, const char* name, const H5O_info_t* info, void* data) -> herr_t {
+    if (info->type == H5O_TYPE_DATASET) static_cast<std::vector<std::string>*>(data)->push_back(name);
+    return 0;
+  };
+  H5Ovisit(g, H5_INDEX_NAME, H5_ITER_INC, visit, &out);
+  H5Gclose(g);
+  std::sort(out.begin(), out.end());
+  return out;
 }
 
 std::vector<double> H5Reader::column(const std::string& dataset) const {

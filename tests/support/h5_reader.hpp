@@ -17,6 +17,8 @@ class H5Reader {
   std::string string_attribute(const std::string& name) const;   // on the root group
   double number_attribute(const std::string& name) const;
   bool exists(const std::string& path) const;
+  // Paths of every dataset under `group`, relative to it, sorted (e.g. "solid/residual").
+  std::vector<std::string> datasets(const std::string& group) const;
 
  private:
   long long file_;

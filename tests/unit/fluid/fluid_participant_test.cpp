@@ -12,6 +12,7 @@
 #include "hydrofrac/messages/scene_table.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
 #include "support/bitwise_equal.hpp"
+#include "support/subprocess.hpp"
 
 namespace hydrofrac::fluid {
 namespace {
@@ -220,6 +221,32 @@ TEST(FluidParticipant, AdvanceRestoreAdvanceIsBitForBitIdenticalWithMovingWalls)
   fluid.restore(9);
   const auto again = windows();
   for (std::size_t i = 0; i < first.size(); ++i) EXPECT_TRUE(testing::bitwise_equal(first[i], again[i])) << "window " << i;
+}
+
+TEST(FluidParticipant, ARestartFileContinuesTheRunBitForBitInANewParticipant) {
+  // As above, but the state goes through a file into a fresh participant (a new process).
+  const double dt = 4e-5;
+  std::string s = scene(1e-8);
+  s.replace(s.find("elements = 20"), 13, "elements = 20\nopening_rate_m_per_s = 0.0016667");
+  const std::string path = testing::scratch_dir("fluid_restart") + "/fluid.state";
+  FluidParticipant original;
+  original.configure({s, 0, dt, 1, 1, 0.1, 5});
+  for (int k = 0; k < 400; k += 100) original.advance(window(k, dt, 100));
+  original.write_restart(path);
+  auto windows = [&](FluidParticipant& f) {
+    std::vector<protocol::AdvanceResult> out;
+    for (int k = 400; k < 1000; k += 100) out.push_back(f.advance(window(k, dt, 100)));
+    return out;
+  };
+  const auto reference = windows(original);
+  EXPECT_GT(scalar(reference.back().diagnostics, "wetted_cells"), scalar(reference.front().diagnostics, "wetted_cells"))
+      << "the windows after the restart point did not change the geometry";
+  FluidParticipant restarted;
+  restarted.configure({s, 0, dt, 1, 1, 0.1, 5});
+  restarted.read_restart(path);
+  const auto again = windows(restarted);
+  for (std::size_t i = 0; i < reference.size(); ++i)
+    EXPECT_TRUE(testing::bitwise_equal(reference[i], again[i])) << "window " << i << " after the restart";
 }
 
 TEST(FluidParticipant, AutoTimeStepMeetsTheCompressibilityTargetAndTheMachLimit) {

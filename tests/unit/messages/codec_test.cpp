@@ -148,8 +148,11 @@ TEST(Codec, AckRoundTripsWithBothInterfaceParts) {
 }
 
 TEST(Codec, SmallMessagesRoundTrip) {
-  EXPECT_EQ(round_trip(Checkpoint{5}).id, 5u);
-  EXPECT_EQ(round_trip(Restore{6}).id, 6u);
+  EXPECT_EQ(round_trip(Checkpoint{5, {}}).id, 5u);
+  EXPECT_EQ(round_trip(Restore{6, {}}).id, 6u);
+  EXPECT_EQ(round_trip(Checkpoint{0, "/data/run.restart/solid.40.state"}).path, "/data/run.restart/solid.40.state");
+  EXPECT_EQ(round_trip(Restore{0, "/data/run.restart/fluid.40.state"}).path, "/data/run.restart/fluid.40.state");
+  EXPECT_EQ(round_trip(Checkpoint{5, {}}).path, "");
   EXPECT_EQ(round_trip(Finalize{"done"}).reason, "done");
   const Error e = round_trip(Error{"solid diverged", 12});
   EXPECT_EQ(e.message, "solid diverged");

@@ -12,6 +12,7 @@
 
 #include "hydrofrac/messages/wall_geometry.hpp"
 #include "support/bitwise_equal.hpp"
+#include "support/subprocess.hpp"
 
 namespace hydrofrac::solid {
 namespace {
@@ -179,6 +180,58 @@ TEST(SolidParticipant, AdvanceRestoreAdvanceIsBitForBitIdenticalThroughInsertion
   ASSERT_EQ(first.size(), again.size());
   for (std::size_t i = 0; i < first.size(); ++i) EXPECT_TRUE(testing::bitwise_equal(first[i], again[i])) << "window " << i;
   (void)ack;
+}
+
+// A restart: the state written to a file and read by a new participant (a new process in a
+// real run), configured with the same section, continues with the same windows bit for bit —
+// through insertions, with DR and with the Newton solver. A file from another section is refused.
+void expect_restart_continues_bit_for_bit(const protocol::Configure& conf, const std::string& name, int windows_before,
+                                          int windows_after) {
+  const double dt = 1e-3;
+  const std::string path = testing::scratch_dir("solid_restart_" + name) + "/solid.state";
+  auto run = [&](SolidParticipant& solid, std::uint64_t from, std::uint64_t to, protocol::WallMesh walls) {
+    std::vector<protocol::AdvanceResult> out;
+    for (std::uint64_t k = from; k < to; ++k) {
+      protocol::Advance a = step(k, dt, 500);
+      a.input.wall_loads = protocol::uniform_pressure_loads(walls, 0.7e6 + 1e4 * static_cast<double>(k));
+      out.push_back(solid.advance(a));
+      walls = *out.back().output.wall_mesh;
+    }
+    return out;
+  };
+  SolidParticipant original;
+  const protocol::Ack ack = original.configure(conf);
+  const auto before = run(original, 0, windows_before, *ack.output.wall_mesh);
+  original.write_restart(path);
+  const auto reference = run(original, windows_before, windows_before + windows_after, *before.back().output.wall_mesh);
+  ASSERT_GT(reference.back().output.wall_mesh->segments.size(), before.back().output.wall_mesh->segments.size())
+      << "nothing was inserted after the restart point";
+  ASSERT_GT(before.back().output.wall_mesh->segments.size(), ack.output.wall_mesh->segments.size())
+      << "nothing was inserted before the restart point: no topology to replay";
+  SolidParticipant restarted;
+  restarted.configure(conf);
+  restarted.read_restart(path);
+  const auto again = run(restarted, windows_before, windows_before + windows_after, *before.back().output.wall_mesh);
+  for (std::size_t i = 0; i < reference.size(); ++i)
+    EXPECT_TRUE(testing::bitwise_equal(reference[i], again[i])) << name << ", window " << i << " after the restart";
+
+  SolidParticipant other;
+  protocol::Configure edited = conf;
+  edited.scene = "# edited\n" + edited.scene;
+  other.configure(edited);
+  try {
+    other.read_restart(path);
+    ADD_FAILURE() << "a restart file from another [solid] section was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("another [solid] section"), std::string::npos) << e.what();
+  }
+}
+
+TEST(SolidParticipant, ARestartFileContinuesTheRunBitForBitThroughInsertions) {
+  expect_restart_continues_bit_for_bit(configure_request(1e-3, 500), "dr", 48, 6);
+  protocol::Configure newton = configure_request(1e-3, 500);
+  newton.scene = "solver = \"newton\"\n" + newton.scene;
+  expect_restart_continues_bit_for_bit(newton, "newton", 12, 3);
 }
 
 TEST(SolidParticipant, NewtonSolverGivesDrsEquilibriaAndGrowsThroughSoftening) {

@@ -16,6 +16,8 @@
 
 #include <Eigen/Core>
 
+#include "hydrofrac/messages/state_file.hpp"
+
 namespace hydrofrac::coupler {
 
 struct AccelerationSettings {
@@ -36,6 +38,10 @@ class Acceleration {
   virtual void start_window(bool layout_changed) = 0;
   virtual Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& hx) = 0;
   virtual void end_window() = 0;
+  // What it keeps between windows, for restart files (docs/reliability.md): nothing by
+  // default; IQN-ILS keeps the columns it reuses.
+  virtual void save(protocol::StateWriter&, const std::string& /*prefix*/) const {}
+  virtual void load(const protocol::StateReader&, const std::string& /*prefix*/) {}
   void set_weights(Eigen::VectorXd weights) { weights_ = std::move(weights); }
   // Diagnostics of the last next(): the relaxation factor used (constant, Aitken) or the
   // least-squares columns used and filtered out (IQN-ILS).

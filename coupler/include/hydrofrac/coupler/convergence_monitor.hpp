@@ -31,6 +31,9 @@ class ConvergenceMonitor {
 
   std::uint64_t unconverged() const { return unconverged_; }
   double max_residual() const { return max_residual_; }
+  // Restart files: the counts and each participant's recent windows.
+  void save(protocol::StateWriter& w) const;
+  void load(const protocol::StateReader& r);
 
  private:
   CouplingSettings settings_;

@@ -18,6 +18,9 @@ struct RunOptions {
   std::FILE* log = stderr;        // progress and notices; nullptr for silence
   // Bind a non-loopback tcp address without CURVE: any peer that reaches it may join.
   bool insecure = false;
+  // The result file of a stopped run to continue from its last complete restart point
+  // (run.restart_interval_s): the history is appended to it (docs/reliability.md, "Restart").
+  std::string restart_from;
 };
 
 // True for ipc:// and for tcp:// on a loopback host (127.x.x.x, localhost, ::1).

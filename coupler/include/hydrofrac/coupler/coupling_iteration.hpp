@@ -25,6 +25,8 @@ namespace hydrofrac::coupler {
 class WallChange {
  public:
   double relative(const protocol::WallMesh& now, const protocol::WallMesh& before);
+  void save(protocol::StateWriter& w, const std::string& key) const;
+  void load(const protocol::StateReader& r, const std::string& key);
 
  private:
   std::unordered_map<std::uint32_t, std::pair<double, double>> first_;  // node id -> first position

@@ -10,11 +10,13 @@
 // ones repeat a window with Participant::checkpoint/restore.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include "hydrofrac/coupler/participant.hpp"
 #include "hydrofrac/coupler/run_settings.hpp"
+#include "hydrofrac/messages/state_file.hpp"
 
 namespace hydrofrac::coupler {
 
@@ -52,6 +54,11 @@ class CouplingScheme {
   // from the fluid); empty before the first window of a side that is absent.
   virtual const protocol::InterfaceData& walls() const = 0;
   virtual const protocol::InterfaceData& loads() const = 0;
+  // Everything the scheme carries from one window to the next (the accepted interface data,
+  // an acceleration's reused columns, a relaxation's or a watch's memory), for restart files:
+  // save() after a window; load() after initialize(), in place of the windows before.
+  virtual void save(protocol::StateWriter& w) const = 0;
+  virtual void load(const protocol::StateReader& r) = 0;
 };
 
 // The Advance every scheme sends for a window, before its input (the solid's sub-step
@@ -59,6 +66,16 @@ class CouplingScheme {
 protocol::Advance advance_request(const Window& window, const CouplingSettings& settings);
 // An implicit scheme's checkpoint id: one is enough, each window overwrites the last.
 inline constexpr std::uint32_t kWindowCheckpoint = 1;
+
+// Restart files: what every scheme saves — its name (a file written under another scheme is
+// refused) and the accepted walls and loads — and, where it has them, the walls its loads were
+// computed on.
+void save_accepted(protocol::StateWriter& w, std::string_view scheme, const protocol::InterfaceData& walls,
+                   const protocol::InterfaceData& loads);
+void load_accepted(const protocol::StateReader& r, std::string_view scheme, protocol::InterfaceData& walls,
+                   protocol::InterfaceData& loads);
+void save_walls(protocol::StateWriter& w, const std::string& key, const std::optional<protocol::WallMesh>& walls);
+std::optional<protocol::WallMesh> load_walls(const protocol::StateReader& r, const std::string& key);
 
 // Builds the scheme a scene names. Either participant may be null (single-solver scenes).
 std::unique_ptr<CouplingScheme> make_coupling_scheme(const CouplingSettings& settings, Participant* solid,

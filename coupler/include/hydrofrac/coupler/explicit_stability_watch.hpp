@@ -11,6 +11,7 @@
 #include <string>
 
 #include "hydrofrac/messages/protocol.hpp"
+#include "hydrofrac/messages/state_file.hpp"
 
 namespace hydrofrac::coupler {
 
@@ -26,6 +27,9 @@ class ExplicitStabilityWatch {
   // one of the last three windows, the failure is the instability's symptom —
   // throws a ConvergenceError naming it and quoting the participant; otherwise rethrows.
   [[noreturn]] void participant_failed(std::uint64_t step, double t_s) const;
+  // Restart files.
+  void save(protocol::StateWriter& w, const std::string& key) const;
+  void load(const protocol::StateReader& r, const std::string& key);
 
  private:
   std::string explain(std::uint64_t step, double t_s) const;

@@ -17,6 +17,7 @@
 #include <Eigen/Core>
 
 #include "hydrofrac/messages/protocol.hpp"
+#include "hydrofrac/messages/state_file.hpp"
 
 namespace hydrofrac::coupler {
 
@@ -26,6 +27,10 @@ struct InterfaceLayout {
   std::size_t size() const { return keys.size() * static_cast<std::size_t>(width); }
   bool operator==(const InterfaceLayout& o) const { return width == o.width && keys == o.keys; }
 };
+
+// Restart files: a layout under `key`.
+void save_layout(protocol::StateWriter& w, const std::string& key, const InterfaceLayout& layout);
+InterfaceLayout load_layout(const protocol::StateReader& r, const std::string& key);
 
 // Loads ------------------------------------------------------------------------------------
 InterfaceLayout segment_layout(const protocol::WallMesh& walls);

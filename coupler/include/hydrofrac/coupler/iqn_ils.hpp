@@ -26,6 +26,8 @@ class IqnIls final : public Acceleration {
   void start_window(bool layout_changed) override;
   Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& hx) override;
   void end_window() override;
+  void save(protocol::StateWriter& w, const std::string& prefix) const override;
+  void load(const protocol::StateReader& r, const std::string& prefix) override;
 
   // Columns kept (this window's and the reused ones): for tests and diagnostics.
   std::size_t stored_columns() const;

@@ -14,6 +14,7 @@
 #include <utility>
 
 #include "hydrofrac/messages/protocol.hpp"
+#include "hydrofrac/messages/state_file.hpp"
 
 namespace hydrofrac::coupler {
 
@@ -23,6 +24,9 @@ class LoadRelaxation {
   double omega() const { return omega_; }
   // `walls` is the wall mesh the fluid computed `loads` on.
   protocol::WallLoads apply(const protocol::WallMesh& walls, const protocol::WallLoads& loads);
+  // Restart files: the relaxed pressures.
+  void save(protocol::StateWriter& w, const std::string& key) const;
+  void load(const protocol::StateReader& r, const std::string& key);
 
  private:
   double omega_;

@@ -20,6 +20,8 @@ class ParallelExplicitScheme final : public CouplingScheme {
   WindowResult advance(const Window& window) override;
   const protocol::InterfaceData& walls() const override { return walls_; }
   const protocol::InterfaceData& loads() const override { return loads_; }
+  void save(protocol::StateWriter& w) const override;
+  void load(const protocol::StateReader& r) override;
 
  private:
   CouplingSettings settings_;

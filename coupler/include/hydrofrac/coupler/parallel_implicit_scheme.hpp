@@ -35,6 +35,8 @@ class ParallelImplicitScheme final : public CouplingScheme {
   WindowResult advance(const Window& window) override;
   const protocol::InterfaceData& walls() const override { return walls_; }
   const protocol::InterfaceData& loads() const override { return loads_; }
+  void save(protocol::StateWriter& w) const override;
+  void load(const protocol::StateReader& r) override;
 
  private:
   CouplingSettings settings_;

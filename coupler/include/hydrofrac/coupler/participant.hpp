@@ -32,6 +32,10 @@ class Participant {
   virtual protocol::AdvanceResult finish_advance() { return advance(started_); }
   virtual void checkpoint(std::uint32_t id) = 0;
   virtual void restore(std::uint32_t id) = 0;
+  // The whole state to / from a restart file at `path` on the participant's machine
+  // (run.restart_interval_s): between windows only.
+  virtual void write_restart(const std::string& path) = 0;
+  virtual void read_restart(const std::string& path) = 0;
   virtual void finalize(const std::string& reason) = 0;
 
   // Wall-clock seconds of the last advance as seen by the coupler (compute + communication).
@@ -56,6 +60,8 @@ class RemoteParticipant final : public Participant {
   protocol::AdvanceResult finish_advance() override;
   void checkpoint(std::uint32_t id) override;
   void restore(std::uint32_t id) override;
+  void write_restart(const std::string& path) override;
+  void read_restart(const std::string& path) override;
   void finalize(const std::string& reason) override;
 
  private:
@@ -80,6 +86,8 @@ class InProcessParticipant final : public Participant {
   protocol::AdvanceResult advance(const protocol::Advance& request) override;
   void checkpoint(std::uint32_t id) override { solver_->checkpoint(id); }
   void restore(std::uint32_t id) override { solver_->restore(id); }
+  void write_restart(const std::string& path) override { solver_->write_restart(path); }
+  void read_restart(const std::string& path) override { solver_->read_restart(path); }
   void finalize(const std::string&) override {}
 
  private:

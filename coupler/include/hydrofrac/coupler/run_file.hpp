@@ -12,6 +12,7 @@
 // failure (the coupler flushes once more before it exits).
 #include <hdf5.h>
 
+#include <algorithm>
 #include <chrono>
 #include <span>
 #include <string>
@@ -22,6 +23,15 @@ namespace hydrofrac::coupler {
 class RunFile {
  public:
   RunFile(const std::string& path, const std::string& scene_text, double flush_interval_s = 1.0);
+  // Reopens the file of a run that stopped, to continue it from a restart point: the history
+  // keeps its first `rows` rows of `columns` (what the killed run wrote after the restart
+  // point is cut), the status is "running" again. Throws naming the file when it cannot be
+  // opened or lacks a column.
+  struct Resume {
+    std::vector<std::string> columns;
+    hsize_t rows = 0;
+  };
+  RunFile(const std::string& path, const Resume& resume, double flush_interval_s = 1.0);
   RunFile(const RunFile&) = delete;
   RunFile& operator=(const RunFile&) = delete;
   ~RunFile();
@@ -35,6 +45,7 @@ class RunFile {
   // Fixes the history columns; call once before the first row. Names may contain '/'.
   void define_columns(const std::vector<std::string>& names);
   const std::vector<std::string>& columns() const { return columns_; }
+  hsize_t rows() const { return rows_written_ + buffer_.size() / std::max<std::size_t>(columns_.size(), 1); }
   void append_row(std::span<const double> row);
 
   void flush();

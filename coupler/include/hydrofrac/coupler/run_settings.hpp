@@ -85,6 +85,10 @@ struct RunSettings {
   double progress_interval_s = 2.0;
   double output_interval_s = 0;  // crack snapshots (/fields/walls); 0: end_time_s / 50
   bool write_fields = true;      // participants write field files at the same times (run.fields)
+  // Simulated seconds between restart points (run.restart_interval_s; 0: none). Each one is
+  // the coupler's and every participant's whole state, beside the result file
+  // (docs/reliability.md, "Restart").
+  double restart_interval_s = 0;
 
   const ParticipantSpec* find(protocol::Role role) const;
 };

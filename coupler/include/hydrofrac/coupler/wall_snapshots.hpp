@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "hydrofrac/messages/protocol.hpp"
+#include "hydrofrac/messages/state_file.hpp"
 
 namespace hydrofrac::coupler {
 
@@ -26,6 +27,10 @@ class WallSnapshots {
  public:
   // `file` is the run file's open HDF5 handle; `h5_path` its path (the XDMF goes beside it).
   WallSnapshots(hid_t file, const std::string& h5_path);
+  // Continues the snapshots of a restart point (save()): the ones the stopped run wrote after
+  // it are removed from the file.
+  WallSnapshots(hid_t file, const std::string& h5_path, const protocol::StateReader& r);
+  void save(protocol::StateWriter& w) const;
 
   // Writes one snapshot; `loads` may be null (no fluid, or before the first fluid step).
   void write(double time_s, std::uint64_t step, const protocol::WallMesh& walls, const protocol::WallLoads* loads);
@@ -40,6 +45,7 @@ class WallSnapshots {
     std::size_t nodes, segments;
   };
   void write_xdmf() const;
+  static std::string group_name(std::size_t index);
 
   hid_t file_;
   std::string h5_name_;  // file name only: the XDMF refers to it relative to itself

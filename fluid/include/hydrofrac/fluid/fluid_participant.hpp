@@ -36,6 +36,9 @@ class FluidParticipant final : public protocol::Solver {
   protocol::AdvanceResult advance(const protocol::Advance& request) override;
   void checkpoint(std::uint32_t id) override;
   void restore(std::uint32_t id) override;
+  std::vector<std::string> capabilities() const override { return {"checkpoint", "restart"}; }
+  void write_restart(const std::string& path) override;
+  void read_restart(const std::string& path) override;
 
   const Lattice& lattice() const { return *lattice_; }
   const LatticeUnits& units() const { return units_; }
@@ -47,12 +50,15 @@ class FluidParticipant final : public protocol::Solver {
     double injected_m2 = 0, initial_volume_m2 = 0, initial_stored_m2 = 0;
     bool have_initial = false;
   };
+  Saved save() const;
+  void load(const Saved& s);
 
   void apply_walls(const protocol::WallMesh& walls);
   protocol::WallLoads loads(const protocol::WallMesh& walls) const;
   std::vector<int> injection_cells(const protocol::WallMesh& walls) const;
   void warn_once(const std::string& warning);
 
+  std::string scene_text_;  // as configured: a restart file must come from the same section
   LatticeUnits units_;
   Window window_;
   FluidLimits limits_;

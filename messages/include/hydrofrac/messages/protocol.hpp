@@ -120,11 +120,15 @@ struct AdvanceResult {
   Diagnostics diagnostics;
 };
 
+// Empty path: in memory under id (implicit schemes). A path: to / from that restart file on
+// the participant's machine (run.restart_interval_s; docs/reliability.md).
 struct Checkpoint {
   std::uint32_t id = 0;
+  std::string path;
 };
 struct Restore {
   std::uint32_t id = 0;
+  std::string path;
 };
 struct Finalize {
   std::string reason;

@@ -4,7 +4,10 @@
 //
 //   configure  once, with the scene section; returns the initial interface data
 //   advance    repeatedly; returns the interface data at the end of the window
-//   checkpoint / restore   any time after configure (implicit schemes, restarts)
+//   checkpoint / restore   any time after configure (implicit schemes), in memory
+//   write_restart / read_restart   between windows (run.restart_interval_s): the whole state
+//                  to / from a file (state_file.hpp), so that a new process continues the run
+//                  bit for bit; read_restart follows configure with the same scene
 //
 // A solver throws std::exception with a message the user can act on; the runtime reports it
 // to the coupler as an Error naming the step.
@@ -27,6 +30,10 @@ class Solver {
   virtual AdvanceResult advance(const Advance& request) = 0;
   virtual void checkpoint(std::uint32_t id) = 0;
   virtual void restore(std::uint32_t id) = 0;
+  // Solvers without restart files keep these defaults (they refuse; the coupler then says
+  // which participant cannot restart) and leave "restart" out of capabilities().
+  virtual void write_restart(const std::string& path);
+  virtual void read_restart(const std::string& path);
 };
 
 }  // namespace hydrofrac::protocol

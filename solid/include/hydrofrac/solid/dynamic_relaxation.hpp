@@ -43,6 +43,10 @@ class DynamicRelaxation {
   RelaxationResult run_until_converged(std::uint64_t max_steps, double tolerance = -1);
 
   double time_step() const { return dt_; }
+  // The damping c in use (carried through checkpoints and restarts: the next estimate may
+  // fall back on it).
+  double damping_per_s() const { return damping_; }
+  void set_damping_per_s(double c) { damping_ = c; }
   // The model's topology or masses changed (insertion): re-check the step, keep velocities.
   void model_changed();
 

@@ -18,12 +18,14 @@ namespace hydrofrac::solid {
 class SolidParticipant final : public protocol::Solver {
  public:
   protocol::Role role() const override { return protocol::Role::Solid; }
-  std::vector<std::string> capabilities() const override { return {"checkpoint", "until-converged"}; }
+  std::vector<std::string> capabilities() const override { return {"checkpoint", "until-converged", "restart"}; }
 
   protocol::Ack configure(const protocol::Configure& request) override;
   protocol::AdvanceResult advance(const protocol::Advance& request) override;
   void checkpoint(std::uint32_t id) override;
   void restore(std::uint32_t id) override;
+  void write_restart(const std::string& path) override;
+  void read_restart(const std::string& path) override;
 
   const SolidModel& model() const { return *built_.model; }
   // Interfaces of the crack connected to the notch (the fluid's region), in id order; kept
@@ -37,7 +39,14 @@ class SolidParticipant final : public protocol::Solver {
     std::vector<std::array<CohesiveHistory, kInterfacePoints>> history;
     std::vector<double> pressure;
     std::vector<std::pair<int, int>> published;
+    std::uint64_t published_version = 0;
+    double dt_s = 0;
+    std::uint32_t substeps = 1;
+    double dr_damping_per_s = 0;
+    double time_s = 0;
   };
+  Saved save() const;
+  void load(const Saved& s);
 
   void rebuild();
   void find_connected();  // recomputes connected_ after the topology changed
@@ -53,6 +62,7 @@ class SolidParticipant final : public protocol::Solver {
   double dr_step(double dt_s, std::uint32_t substeps) const;
 
   SolidScene scene_;
+  std::string scene_text_;  // as configured: a restart file must come from the same section
   BuiltModel built_;
   std::unique_ptr<DynamicRelaxation> dr_;   // solid.solver = "dynamic-relaxation"
   std::unique_ptr<NewtonSolver> newton_;    // solid.solver = "newton"
@@ -73,6 +83,8 @@ class SolidParticipant final : public protocol::Solver {
   std::map<std::uint32_t, Saved> checkpoints_;
   std::vector<double> facet_length_by_law_;
   int crack_groups_ = 0;
+  std::string fields_path_;
+  double time_s_ = 0;  // of the current state: Configure's start, then each window's end
   std::unique_ptr<SolidFields> fields_;  // when the coupler gave a fields path  // separate cracks among the notches (1: all flaws joined)  // interior facet length per fracture law [m]
 };
 
