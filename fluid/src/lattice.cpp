@@ -38,6 +38,7 @@ Lattice::Lattice(const LatticeSettings& s)
   wall_uy_lb.assign(cells(), 0.0);
   is_source_.assign(cells(), 0);
   pending_.assign(cells(), 0);
+  counted_fraction_.assign(cells(), 1.0);
   wall_.assign(cells(), 1);  // no fluid yet: the first refresh finds every cell fresh, and fills none
   kind_.assign(cells(), Kind::Wall);
   refresh_geometry();
@@ -76,13 +77,22 @@ void Lattice::refresh_geometry(const std::vector<int>& changed) {
 void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
   // Everything here costs O(changed + active cells), never O(window): it runs every window.
   const bool first = steps_ == 0 && active_.empty();
-  double moved = 0;  // mass (pressure units) handed to the old fluid cells
+  // The fluid's mass, in volume (cells) as the mass balance counts it (DESIGN §6): the volume
+  // the walls enclose, sum (1 - eps) over the fluid cells (the rasteriser's fluid area), plus
+  // what compression stores, sum p / p0 — He-Luo stores it in every fluid cell whole, partially
+  // saturated or not, and streaming and collision keep sum p. A wall that moves by a fraction
+  // of a cell changes the first continuously; the hand-over below puts the difference into the
+  // second, so the pressure follows the walls as K dV / N does and not in steps of whole cells
+  // (which a coupling iteration cannot converge through, docs/coupling.md).
+  double moved = 0;  // pressure (times cells) handed to the fluid cells
   std::vector<int> fresh, gone;
   for (int c : changed) {
     const bool was = !wall_[c], now = solid_fraction[c] < 1.0;
     if (now && !was) fresh.push_back(c);
-    else if (was && !now) gone.push_back(c), moved += p0 + pressure(c);
+    else if (was && !now) gone.push_back(c), moved += (1.0 - counted_fraction_[c]) * p0 + pressure(c);
+    else if (was && now) moved += (solid_fraction[c] - counted_fraction_[c]) * p0;
     wall_[c] = !now;
+    counted_fraction_[c] = solid_fraction[c];
   }
   if (!fresh.empty() || !gone.empty()) {
     std::vector<int> kept;
@@ -101,12 +111,12 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
   std::merge(fresh.begin(), fresh.end(), gone.begin(), gone.end(), std::back_inserter(walls_changed));
   classify(changed, walls_changed);
   if (first || !hand_over) return;
-  // Cells that change state keep the total mass (DESIGN §6 mass balance). In pressure units a
-  // cell holds p0 + p (rho0 + delta rho, times cs^2). A cell that turns from wall to fluid
-  // starts at equilibrium with the mean pressure of its fluid neighbours and its wall velocity,
-  // and the mass it needs is taken from the fluid that was there; a cell that turns to wall
-  // gives its mass back. Both are spread evenly over the fluid cells (the pressure evens out
-  // at the speed of sound anyway): filling new fracture volume lowers the pressure by K dV/V.
+  // Cells whose fluid fraction changes keep that mass. A cell that turns from wall to fluid
+  // starts at equilibrium with the mean pressure of its fluid neighbours and its wall
+  // velocity, and what it holds — its fluid fraction of volume (1 - eps) p0 and its stored p —
+  // is taken from the fluid that was there; a cell that turns to wall, or whose fluid fraction
+  // shrinks, gives it back. Both are spread evenly over the fluid cells (the pressure evens out
+  // at the speed of sound anyway): new fracture volume dV lowers the pressure by K dV / N.
   // With no old fluid at all (the first fill) nothing is taken: that fluid is the start state.
   for (int c : fresh) pending_[c] = 1;
   int old_fluid = 0;
@@ -116,7 +126,7 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
   auto fill = [&](int c, double p) {
     for (int q = 0; q < Q; ++q)
       for (auto& f : f_) f[q * stride_ + c] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
-    moved -= p0 + p;
+    moved -= (1.0 - solid_fraction[c]) * p0 + p;
   };
   // New cells are filled in waves outwards from the old fluid, each with the mean pressure of
   // its already-filled neighbours: a whole new interface element floods at the pressure next to

@@ -47,15 +47,17 @@ TEST(CoupledKgd, CrackGrowsSymmetricallyWithPressurePeaksAndClosedMassBalance) {
   const double after = *std::min_element(p.begin() + static_cast<long>(g), std::min(p.end(), p.begin() + static_cast<long>(g) + 40));
   EXPECT_LT(after, 0.97 * peak) << "the pressure falls when the crack grows";
 
-  // Mass balance: injected = fracture volume change + stored by compression + error. The error
-  // comes from PSM cells, which store p/K of a whole cell whatever their fluid fraction, while
-  // the fracture volume counts only their fluid part (docs/fluid.md): it does not grow with the
-  // injected volume but scales with the fluid in the crack. Bound: 3 % of the lattice's fluid
-  // volume (wetted cells x dx^2); measured up to 1.3 % here, 2.1 % over the full 2 s scene.
+  // Mass balance: injected = fracture volume change + stored by compression + error. The
+  // lattice keeps the fluid's volume in partially saturated cells by their fluid fraction and
+  // what compression stores in every fluid cell (lattice.cpp, refresh_geometry): the balance
+  // is exact but for round-off, while cracks grow too. Bound: 1e-9 of the injected volume plus
+  // the lattice's fluid volume (round-off of sums over ~5000 cells in 4000 windows); measured
+  // 1.5e-12 of the injected volume over the full 2 s scene. (Before, the hand-over counted a
+  // partial cell as a whole one: up to 2.1 % of the fluid volume.)
   const auto cells = h5.column("history/fluid/wetted_cells");
   const double dx = 4.0e-4;
   for (std::size_t i = 0; i < error.size(); ++i)
-    ASSERT_LT(std::abs(error[i]), 0.03 * cells[i] * dx * dx) << "window " << i << ", injected " << injected[i];
+    ASSERT_LT(std::abs(error[i]), 1e-9 * (injected[i] + cells[i] * dx * dx)) << "window " << i << ", injected " << injected[i];
 
   // The last crack snapshot: symmetric about the injection point, along the notch axis.
   std::vector<std::string> groups;

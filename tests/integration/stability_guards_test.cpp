@@ -71,13 +71,28 @@ TEST(StabilityGuards, FlowAtTauNearOneHalfStopsAtTheMachLimitNamingTau) {
   expect_stop_naming(run(scene, "TauNearOneHalf"), {"Mach number", "tau* - 1/2 = 0.0003 is below 0.01", "raise tau*"});
 }
 
-TEST(StabilityGuards, OneLatticeCellAcrossTheOpeningStopsWhenTheSolidStaysUnconverged) {
+TEST(StabilityGuards, OneLatticeCellAcrossTheOpeningWarnsThatTheFlowIsNotResolved) {
+  // About one LB cell across the opening. Before the fluid's mass followed the walls through
+  // partial cells (lattice.cpp), such a run chattered — whole cells switching at each wall
+  // step — until the solid stayed unconverged and the monitor below stopped it; now it runs,
+  // and the user is told that the flow across the opening is not resolved.
   std::string scene = replace_all(read_config("kgd_small.toml"), "dx_m = 4.0e-4", "dx_m = 4.0e-3");
   scene = replace_all(scene, "injection_radius_m = 1.2e-3", "injection_radius_m = 4.0e-3");
   scene = replace_all(scene, "end_time_s = 2.0", "end_time_s = 0.5");
-  expect_stop_naming(run(scene, "OneCellAcross"),
-                     {"residual stayed above coupling.residual_tolerance 1 in", "of the last 40 windows",
-                      "the coupled run is not converging", "refine fluid.dx_m"});
+  const Stopped s = run(scene, "OneCellAcross");
+  ASSERT_TRUE(s.exit_code.has_value()) << s.output;
+  for (const char* f : {"the largest opening spans", "cells of fluid.dx_m", "the flow across it is not resolved; refine fluid.dx_m"})
+    EXPECT_NE(s.output.find(f), std::string::npos) << f << "\n" << s.output;
+}
+
+TEST(StabilityGuards, ASolidThatStaysUnconvergedStopsTheRunWithTheShareAndTheAdvice) {
+  // kgd_small asking its DR solid for a residual of 1e-3 in 4 sub-steps per fluid step: it
+  // cannot, window after window, and the coupler stops the run instead of counting.
+  std::string scene = replace_all(read_config("kgd_small.toml"), "residual_tolerance = 1.0", "residual_tolerance = 1.0e-3");
+  scene = replace_all(scene, "end_time_s = 2.0", "end_time_s = 0.5");
+  expect_stop_naming(run(scene, "SolidStaysUnconverged"),
+                     {"residual stayed above coupling.residual_tolerance 0.001 in", "of the last 40 windows",
+                      "the coupled run is not converging", "raise coupling.substeps"});
 }
 
 }  // namespace

@@ -65,12 +65,13 @@ TEST(FluidParticipant, InjectionIntoAClosedSlotRaisesThePressureAtKQOverV) {
   EXPECT_NEAR(scalar(r.diagnostics, "tau"), 0.8, 1e-12);
 }
 
-TEST(FluidParticipant, ClosedSlotSqueezedByMovingWallsFollowsTheBulkModulus) {
-  // Walls close from 0.2 mm to 0.16 mm (one cell each) with no injection. The fluid's mass is
-  // kept (cells that turn to wall hand theirs on), so the mean pressure is K (N0 / N - 1) with N
-  // the fluid-holding cells — PSM stores a partial cell as a whole one, so the lattice's volume
-  // lags the walls' by the partial cells' solid share — and once the walls are back on cell
-  // boundaries it is K (V0 / V - 1) = K (10/8 - 1) of the volume the walls enclose.
+TEST(FluidParticipant, ClosedSlotSqueezedByMovingWallsFollowsTheBulkModulusContinuously) {
+  // Walls close from 0.2 mm to 0.16 mm (one cell each) with no injection. The fluid's mass —
+  // the volume the walls enclose plus what compression stores in the N fluid-holding cells —
+  // is kept as the walls move through the cells, so the mean pressure is K (V0 - V) / N with V
+  // the walls' volume at every window (in cells): it follows the walls, not a staircase of
+  // whole rows (before, a row of 100 cells switching at once moved it by 0.1 K). Exact to
+  // round-off: streaming and collision keep sum p, the hand-over keeps the rest.
   FluidParticipant fluid;
   const double dt = 4e-5;
   const int steps = 4000;
@@ -82,8 +83,9 @@ TEST(FluidParticipant, ClosedSlotSqueezedByMovingWallsFollowsTheBulkModulus) {
   const double K = fluid.units().bulk_modulus_pa();
   for (int k = 0; k <= steps; k += 10) {
     const protocol::AdvanceResult r = fluid.advance(window(k, dt, 10));
+    const double V = 2e-3 * (2e-4 + rate * k * dt) / 4e-10;  // the walls of this window, in cells
     const double n = static_cast<double>(fluid.lattice().active_cells().size());
-    EXPECT_NEAR(scalar(r.diagnostics, "mean_pressure_pa"), K * (1000 / n - 1), 1e-9 * K) << "t = " << k * dt;
+    EXPECT_NEAR(scalar(r.diagnostics, "mean_pressure_pa"), K * (1000 - V) / n, 1e-9 * K) << "t = " << k * dt;
   }
   // The last window started with the walls at 0.16 mm, on cell boundaries.
   EXPECT_EQ(fluid.lattice().active_cells().size(), 800u);

@@ -50,7 +50,9 @@ class Lattice {
   std::vector<double> solid_fraction;            // eps; 1 = wall
   std::vector<double> wall_ux_lb, wall_uy_lb;    // wall velocity
   // Rebuilds the active list, the neighbour table and the cell kinds, and hands mass over
-  // between cells that turned from wall to fluid or back (filling the new ones).
+  // between cells whose fluid fraction changed, the ones that turned from wall to fluid or
+  // back too (filling the new ones): the fluid's volume sum (1 - eps) plus what compression
+  // stores, sum p / p0, is kept.
   void refresh_geometry();
   // The same when only the solid fractions of `changed` (ascending cell indices) can differ
   // from the last refresh (wall velocities are read by the kernels directly and need none): the
@@ -127,6 +129,7 @@ class Lattice {
   };
   std::vector<Segment> segments_;
   std::vector<char> pending_;  // fresh cells not filled yet, during a refresh
+  std::vector<double> counted_fraction_;  // eps at the last refresh: the mass held is counted with it
   void update_geometry(const std::vector<int>& changed, bool hand_over);
   std::vector<int> all_cells() const;  // 0 .. cells() - 1
   Kind kind_of(int cell) const;
