@@ -67,6 +67,17 @@ std::string CouplingIteration::where() const {
   return os.str();
 }
 
+std::string CouplingIteration::advice() const {
+  const std::string& kind = settings_.acceleration.kind;
+  if (kind == "iqn-ils")
+    return "IQN-ILS fails where a participant's answer is not a continuous function of its input inside the window "
+           "(a discrete event repeated differently in each iteration) or where its first step is too long: lower "
+           "coupling.initial_relaxation, raise coupling.filter_limit, or check the participant";
+  return std::string("With ") + (kind == "aitken" ? "Aitken's first step" : "constant relaxation") +
+         " omega must be below 2 / (1 + r), r = K C / V the fluid's stiffness against the crack's compliance: lower "
+         "coupling.initial_relaxation or use coupling.acceleration = \"iqn-ils\"";
+}
+
 void CouplingIteration::check_divergence(const IterationMeasures& m, std::uint32_t iteration) {
   if (!std::isfinite(m.residual_norm) || std::isnan(m.walls) || std::isnan(m.loads)) {
     std::ostringstream os;
@@ -82,9 +93,7 @@ void CouplingIteration::check_divergence(const IterationMeasures& m, std::uint32
     os << where() << ": the coupling iteration diverges — at iteration " << iteration << " the residual is "
        << m.residual_norm / first_residual_ << " times the first (coupling.divergence_factor = "
        << settings_.divergence_factor << "; walls change " << m.walls << ", loads residual " << m.loads
-       << "). With constant relaxation omega must be below 2 / (1 + r), r = K C / V the fluid's stiffness "
-          "against the crack's compliance: lower coupling.initial_relaxation or use coupling.acceleration = "
-          "\"iqn-ils\"";
+       << "). " << advice();
     throw ConvergenceError(os.str());
   }
 }
@@ -104,8 +113,7 @@ void CouplingIteration::participant_failed(std::uint32_t iteration) {
      << last_residual_ << " by iteration " << iteration - 1 << ", and at iteration " << iteration
      << " a participant failed: " << what << " (walls change " << last_.walls << ", loads residual " << last_.loads
      << " at iteration " << iteration - 1 << ")"
-     << ". With constant relaxation omega must be below 2 / (1 + r), r = K C / V: lower coupling.initial_relaxation "
-        "or use coupling.acceleration = \"iqn-ils\"";
+     << ". " << advice();
   throw ConvergenceError(os.str());
 }
 
@@ -116,7 +124,7 @@ void CouplingIteration::unconverged(const IterationMeasures& m, std::uint64_t& c
      << " iterations (walls change " << m.walls << " against coupling.walls_limit " << settings_.walls_limit
      << ", loads residual " << m.loads << " against coupling.loads_limit " << settings_.loads_limit << ")";
   if (settings_.on_unconverged == OnUnconverged::Error)
-    throw ConvergenceError(os.str() + "; raise coupling.max_iterations, relax the limits, or use coupling.acceleration = \"iqn-ils\"");
+    throw ConvergenceError(os.str() + "; raise coupling.max_iterations or relax the limits. " + advice());
   if (count <= 3)
     std::fprintf(stderr, "[coupler] warning: %s; the window is accepted (coupling.on_unconverged = \"warn\")%s\n",
                  os.str().c_str(), count == 3 ? " (further warnings suppressed; coupler/converged in the history)" : "");

@@ -40,6 +40,12 @@ FractureConstants fracture_constants(const std::string& scene_text);
 // material, fracture law and notch).
 KgdComparison compare_with_toughness_solution(const std::string& result_file, const std::string& scene_text);
 
+// configs/kgd_verification.toml at 1 mm elements under serial-implicit IQN-ILS coupling with the
+// gel's real density (1000 kg/m^3, so n_sc = 16 for the DR step) and no load relaxation: the
+// shipped scene needs a 10x DR pseudo-density and omega = 0.1 to run explicitly
+// (docs/coupling.md, "The LB under an implicit scheme").
+std::string implicit_kgd_verification_scene(double end_time_s);
+
 // Runs `scene_text` through hydrofrac-coupler in scratch_dir(name) and returns the result
 // file; throws with the coupler's output if the run does not finish with status 0.
 std::string run_to_result(const std::string& scene_text, const std::string& name, double timeout_s);

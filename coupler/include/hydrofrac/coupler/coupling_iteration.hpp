@@ -68,6 +68,7 @@ class CouplingIteration {
 
  private:
   std::string where() const;
+  std::string advice() const;  // what to change, for the acceleration in use
   const CouplingSettings& settings_;
   Window window_;
   std::string scheme_;
