@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Fuzzes the decoder (envelope, verifier, semantic validation), the scene parser and the
-# rasteriser's wall-mesh input with libFuzzer under ASan + UBSan (docs/reliability.md).
+# Fuzzes the decoder (envelope, verifier, semantic validation), the scene parser, the
+# rasteriser's wall-mesh input and the restart-file reader with libFuzzer under ASan + UBSan (docs/reliability.md).
 # Usage: scripts/fuzz.sh [seconds per harness, default 60]
 # Installs clang, its runtime and libomp with apt-get, builds into build-fuzz/ (clang), and
 # keeps the corpora in build-fuzz/corpus/<harness>; a crashing input lands in
@@ -22,12 +22,12 @@ generator=(); command -v ninja >/dev/null && generator=(-G Ninja)
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DHYDROFRAC_FUZZ=ON -DHYDROFRAC_BUILD_TESTS=OFF -DHYDROFRAC_BUILD_BENCH=OFF \
   -DHYDROFRAC_NATIVE=OFF >/dev/null
 cmake --build build-fuzz --parallel "$(nproc)" --target hydrofrac-fuzz-decode hydrofrac-fuzz-scene \
-  hydrofrac-fuzz-rasterizer hydrofrac-fuzz-seeds
-mkdir -p build-fuzz/corpus/{decode,scene,rasterizer}
-build-fuzz/bin/hydrofrac-fuzz-seeds build-fuzz/corpus/decode
+  hydrofrac-fuzz-rasterizer hydrofrac-fuzz-state hydrofrac-fuzz-seeds
+mkdir -p build-fuzz/corpus/{decode,scene,rasterizer,state}
+build-fuzz/bin/hydrofrac-fuzz-seeds build-fuzz/corpus/decode build-fuzz/corpus/state
 cp configs/*.toml build-fuzz/corpus/scene/
 status=0
-for h in decode scene rasterizer; do
+for h in decode scene rasterizer state; do
   mkdir -p "build-fuzz/crashes/$h"
   echo "== $h: ${seconds} s"
   # -rss_limit_mb: a scene that asks for a huge allocation is a finding, not a machine swap.

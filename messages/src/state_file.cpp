@@ -118,8 +118,14 @@ StateReader::StateReader(const std::string& path) : path_(path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::runtime_error("cannot open the state file '" + path + "'");
   const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  parse(bytes);
+}
+
+StateReader::StateReader(std::span<const std::uint8_t> bytes, const std::string& name) : path_(name) { parse(bytes); }
+
+void StateReader::parse(std::span<const std::uint8_t> bytes) {
   auto bad = [&](const std::string& why) {
-    return std::runtime_error("'" + path + "' is not a complete hydrofrac state file: " + why);
+    return std::runtime_error("'" + path_ + "' is not a complete hydrofrac state file: " + why);
   };
   if (bytes.size() < 4 + 4 + 8 + 8 || std::memcmp(bytes.data(), kMagic, 4) != 0)
     throw bad("it does not start with \"HFRS\"");
@@ -127,8 +133,9 @@ StateReader::StateReader(const std::string& path) : path_(path) {
   std::memcpy(&stored, bytes.data() + bytes.size() - 8, 8);
   if (stored != fnv1a(bytes.data(), bytes.size() - 8)) throw bad("its checksum does not match (truncated or altered)");
   std::size_t at = 4;
+  const std::size_t end = bytes.size() - 8;  // the checksum follows the records
   auto take = [&](void* dst, std::size_t n) {
-    if (at + n > bytes.size() - 8) throw bad("a record runs past the end");
+    if (n > end - at) throw bad("a record runs past the end");
     std::memcpy(dst, bytes.data() + at, n);
     at += n;
   };
@@ -141,18 +148,28 @@ StateReader::StateReader(const std::string& path) : path_(path) {
   for (std::uint64_t i = 0; i < count; ++i) {
     std::uint32_t key_size = 0;
     take(&key_size, 4);
+    if (key_size > end - at) throw bad("a key runs past the end");
     std::string key(key_size, '\0');
     take(key.data(), key_size);
     Record r{};
     take(&r.kind, 1);
     std::uint64_t size = 0;
     take(&size, 8);
-    if (size > bytes.size()) throw bad("record '" + key + "' claims " + std::to_string(size) + " bytes");
+    if (size > end - at) throw bad("record '" + key + "' claims " + std::to_string(size) + " bytes");
     r.bytes.resize(size);
     take(r.bytes.data(), size);
     records_[key] = std::move(r);
   }
+  if (at != end) throw bad(std::to_string(end - at) + " bytes after the last record");
 }
+
+void StateReader::whole_values(const std::string& key, std::size_t bytes) const {
+  if (bytes % 8 != 0)
+    throw std::runtime_error("the state file '" + path_ + "': entry '" + key + "' holds " + std::to_string(bytes) +
+                             " bytes, not a whole number of 8-byte values");
+}
+
+std::uint64_t state_file_checksum(std::span<const std::uint8_t> bytes) { return fnv1a(bytes.data(), bytes.size()); }
 
 const StateReader::Record& StateReader::record(const std::string& key, std::uint8_t kind) const {
   auto it = records_.find(key);
@@ -165,6 +182,7 @@ const StateReader::Record& StateReader::record(const std::string& key, std::uint
 
 std::vector<double> StateReader::doubles(const std::string& key) const {
   const Record& r = record(key, kDoubles);
+  whole_values(key, r.bytes.size());
   std::vector<double> v(r.bytes.size() / sizeof(double));
   if (!v.empty()) std::memcpy(v.data(), r.bytes.data(), v.size() * sizeof(double));
   return v;
@@ -185,6 +203,7 @@ Eigen::VectorXd StateReader::vector(const std::string& key) const {
 
 std::vector<std::int64_t> StateReader::integers(const std::string& key) const {
   const Record& r = record(key, kIntegers);
+  whole_values(key, r.bytes.size());
   std::vector<std::int64_t> v(r.bytes.size() / sizeof(std::int64_t));
   if (!v.empty()) std::memcpy(v.data(), r.bytes.data(), v.size() * sizeof(std::int64_t));
   return v;

@@ -1,10 +1,14 @@
 // Writes a starting corpus for the decoder harness: one encoded message of each kind, with
-// interface data (scripts/fuzz.sh runs it once). Usage: hydrofrac-fuzz-seeds DIR
+// interface data (scripts/fuzz.sh runs it once); with a second folder also one for the
+// restart-file harness (a state file without its checksum, which the harness appends).
+// Usage: hydrofrac-fuzz-seeds DIR [STATE_DIR]
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "hydrofrac/messages/codec.hpp"
+#include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
 
 int main(int argc, char** argv) {
@@ -48,5 +52,19 @@ int main(int argc, char** argv) {
   put({8, Finalize{"done"}});
   put({9, Error{"stop", 3}});
   put({10, Heartbeat{"fluid"}});
+  if (argc > 2) {
+    StateWriter w;
+    w.put("solid/u", std::vector<double>{0.0, 1e-3, -2e-3});
+    w.put_integers("ids", std::vector<int>{3, 1, 4});
+    w.put_text("run/columns", "time_s\nstep\n");
+    InterfaceData d;
+    d.wall_mesh = walls;
+    w.put_interface("scheme/walls", d);
+    const std::string path = std::string(argv[2]) + "/seed.state";
+    w.write(path);
+    std::ifstream in(path, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(path, std::ios::binary | std::ios::trunc).write(bytes.data(), static_cast<std::streamsize>(bytes.size() - 8));
+  }
   return 0;
 }

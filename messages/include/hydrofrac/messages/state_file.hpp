@@ -53,6 +53,8 @@ class StateReader {
   // Throws std::runtime_error naming `path` when it is missing, truncated, altered or not a
   // hydrofrac state file.
   explicit StateReader(const std::string& path);
+  // The same from bytes already read; `name` stands for the file in messages.
+  StateReader(std::span<const std::uint8_t> bytes, const std::string& name);
 
   const std::string& path() const { return path_; }
   bool has(const std::string& key) const { return records_.count(key) > 0; }
@@ -71,8 +73,14 @@ class StateReader {
     std::vector<std::uint8_t> bytes;
   };
   const Record& record(const std::string& key, std::uint8_t kind) const;
+  void parse(std::span<const std::uint8_t> bytes);
+  void whole_values(const std::string& key, std::size_t bytes) const;
   std::string path_;
   std::map<std::string, Record> records_;
 };
+
+// The checksum a state file ends with (FNV-1a 64 of every byte before it): for tools and the
+// fuzz harness, which must get past it to reach the records.
+std::uint64_t state_file_checksum(std::span<const std::uint8_t> bytes);
 
 }  // namespace hydrofrac::protocol
