@@ -136,7 +136,7 @@ void StateReader::parse(std::span<const std::uint8_t> bytes) {
   const std::size_t end = bytes.size() - 8;  // the checksum follows the records
   auto take = [&](void* dst, std::size_t n) {
     if (n > end - at) throw bad("a record runs past the end");
-    std::memcpy(dst, bytes.data() + at, n);
+    if (n > 0) std::memcpy(dst, bytes.data() + at, n);  // an empty record's vector has no data()
     at += n;
   };
   std::uint32_t version = 0;

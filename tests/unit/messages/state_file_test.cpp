@@ -8,6 +8,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <iterator>
 #include <limits>
 
 #include "support/subprocess.hpp"
@@ -57,6 +59,49 @@ TEST(StateFile, EveryEntryReadsBackBitForBit) {
   ASSERT_EQ(d.wall_mesh->nodes.size(), 2u);
   EXPECT_EQ(d.wall_mesh->nodes[1].x, 1.0 / 7.0);
   EXPECT_EQ(d.wall_mesh->segments[0].element, 12u);
+}
+
+TEST(StateFile, AnEmptyEntryReadsBackEmpty) {
+  // Found by hydrofrac-fuzz-state: reading an empty record passed memcpy a null pointer.
+  const std::string path = testing::scratch_dir("state_file_empty") + "/a.state";
+  StateWriter w;
+  w.put("published", std::vector<double>{});
+  w.put_integers("inserted", std::vector<int>{});
+  w.put_text("names", "");
+  w.write(path);
+  const StateReader r(path);
+  EXPECT_TRUE(r.doubles("published").empty());
+  EXPECT_TRUE(r.integers("inserted").empty());
+  EXPECT_EQ(r.text("names"), "");
+}
+
+// Every input the fuzzer ever crashed on, with the checksum the harness appends
+// (tests/fuzz/state_fuzz.cpp): read or refused with an exception, nothing else (the null
+// memcpy shows under the sanitizer preset, `cmake --preset debug-sanitize`).
+TEST(StateFile, FuzzerFindingsReadSafely) {
+  std::vector<fs::path> inputs;
+  for (const auto& e : fs::directory_iterator(std::string(HYDROFRAC_SOURCE_DIR) + "/tests/fuzz/regressions/state"))
+    inputs.push_back(e.path());
+  ASSERT_FALSE(inputs.empty());
+  for (const auto& path : inputs) {
+    std::ifstream in(path, std::ios::binary);
+    std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::uint64_t sum = state_file_checksum(bytes);
+    const std::size_t n = bytes.size();
+    bytes.resize(n + 8);
+    std::memcpy(bytes.data() + n, &sum, 8);
+    try {
+      const StateReader r(bytes, path.string());
+      for (const char* key : {"ids", "run/columns", "scheme/walls"})
+        if (r.has(key)) {
+          try {
+            (void)r.integers(key);
+          } catch (const std::exception&) {
+          }
+        }
+    } catch (const std::exception&) {
+    }
+  }
 }
 
 TEST(StateFile, AMissingOrMistypedEntryIsNamed) {
