@@ -135,5 +135,53 @@ TEST(ImplicitCoupling, TheLbFluidOnAGrowingCrackConvergesUnderSerialIqnIls) {
     EXPECT_LT(std::abs(error[i]), 1e-9 * (injected[i] + volume[i])) << "window " << i;
 }
 
+TEST(ImplicitCoupling, RockAndWaterAtAValidLbStepStayStableUnderSerialIqnIls) {
+  // configs/kgd_rock.toml (the paper's 5.1: E 5 GPa, sigma 1 MPa, water, LB dx 10 um at
+  // dt = 5.8e-8 s, p / K ~ 0.1) for its first 0.2 ms: 35 windows of 100 LB steps, the notch at
+  // rest under 0.65 MPa below breakdown. The plain serial-explicit scheme diverges here within
+  // milliseconds (the implicit-coupling issue measured the pressure swinging between -1.8 and
+  // +5.2 MPa); serial-implicit IQN-ILS converges every window in a few iterations (measured:
+  // 3-5), the pressure stays positive, the crack grows only at its tips and symmetrically, and
+  // the fluid's mass balance is exact. The 5 ms run is in docs/coupling.md.
+  std::string scene = replace_all(read_config("kgd_rock.toml"), "end_time_s = 5.0e-3          # 86 207 LB steps, 862 windows",
+                                  "end_time_s = 2.0e-4\nfields = false");
+  H5Reader h5(run_to_result(scene, "implicit_rock", 600));
+  const auto iterations = h5.column("history/coupler/iterations");
+  const auto converged = h5.column("history/coupler/converged");
+  const auto pressure = h5.column("history/fluid/injection_pressure_pa");
+  const auto stiffness = h5.column("history/fluid/compressibility_ratio");
+  const auto inserted = h5.column("history/solid/inserted");
+  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  const auto injected = h5.column("history/fluid/injected_m2");
+  const auto volume = h5.column("history/fluid/fracture_volume_m2");
+  ASSERT_GE(iterations.size(), 34u);
+  EXPECT_LE(mean(iterations), 8.0);
+  for (std::size_t i = 0; i < converged.size(); ++i) EXPECT_EQ(converged[i], 1.0) << "window " << i;
+  // A stiff fluid: the LB's bulk modulus about ten times the crack pressure (r = K / p).
+  EXPECT_GT(*std::min_element(stiffness.begin(), stiffness.end()), 0.05);
+  // Stable: the pressure positive and bounded (the priming 0.65 MPa, the LB's acoustic start-up
+  // and what injection adds: measured 0.79-0.95 MPa), and the crack grows only at its tips —
+  // the cohesive zone forms at the sharp notch (measured: one element per tip and window for 13
+  // windows, then arrest): the last crack snapshot lies on the notch axis, symmetric about the
+  // injection point to one element (1 mm).
+  for (std::size_t i = 0; i < pressure.size(); ++i) {
+    EXPECT_GT(pressure[i], 0.5 * 6.5e5) << "window " << i;
+    EXPECT_LT(pressure[i], 2.0 * 6.5e5) << "window " << i;
+  }
+  std::string last;
+  for (const std::string& d : h5.datasets("fields/walls"))
+    if (d.size() > 3 && d.compare(d.size() - 3, 3, "/xy") == 0) last = std::max(last, d);
+  ASSERT_FALSE(last.empty());
+  const auto xy = h5.column("fields/walls/" + last);
+  double x_min = 0, x_max = 0, y_abs = 0;
+  for (std::size_t i = 0; i < xy.size(); i += 2)
+    x_min = std::min(x_min, xy[i]), x_max = std::max(x_max, xy[i]), y_abs = std::max(y_abs, std::abs(xy[i + 1]));
+  EXPECT_GT(std::accumulate(inserted.begin(), inserted.end(), 0.0), 0.0) << "the cohesive zone did not form";
+  EXPECT_LT(y_abs, 1e-4) << "the crack left the notch axis";
+  EXPECT_NEAR(x_max, -x_min, 1e-3) << "an asymmetric crack";
+  for (std::size_t i = 0; i < error.size(); ++i)
+    EXPECT_LT(std::abs(error[i]), 1e-9 * (injected[i] + volume[i])) << "window " << i;
+}
+
 }  // namespace
 }  // namespace hydrofrac::testing
