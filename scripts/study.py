@@ -147,11 +147,50 @@ def kgd_toughness():
     return rows
 
 
+def reference_pair(scheme, r):
+    """Coupled rung 3: the reference pair (compliant slot + compressible reservoir, three
+    processes; docs/reference-problem.md) against its closed form (V0 + K C) p + C p^2 / 2 = K Q t
+    at T = 1 s, at r = K C / V0 and four coupling windows, under one scheme: the explicit
+    scheme's lag against the implicit one's time error, at the cost of each."""
+    base = open(os.path.join(ROOT, "configs", "reference_slot.toml")).read()
+    scene = tomllib.loads(base)
+    length, w0 = scene["solid"]["length_m"], scene["solid"]["opening_m"]
+    c = length * scene["solid"]["compliance_m_per_pa"]
+    v0 = length * w0
+    k = r * v0 / c
+    q = scene["fluid"]["injection_rate_m2_per_s"]
+    b = v0 + k * c
+    p_exact = (-b + math.sqrt(b * b + 2 * c * k * q * 1.0)) / c
+    implicit = scheme != "serial-explicit"
+    rows = []
+    for dt in (8e-3, 4e-3, 2e-3, 1e-3):
+        name = "reference_%s_r%g_%g" % (scheme, r, dt)
+        changes = {"run.dt_s": dt, "run.end_time_s": 1.0, "run.fields": False, "coupling.scheme": scheme,
+                   "coupling.substeps": 1, "solid.relaxation": 1.0, "fluid.bulk_modulus_pa": k}
+        if implicit:
+            changes.update({"coupling.acceleration": "iqn-ils", "coupling.walls_limit": 1e-8,
+                            "coupling.loads_limit": 1e-8})
+        log("reference pair, %s at r = %g, dt = %g s" % (scheme, r, dt))
+        history, attrs = run_rung(edit(base, changes), name, 600)
+        p = history["fluid/pressure_pa"][-1]
+        extra = dict(process_times(history, attrs))
+        if implicit:
+            extra["iterations per window"] = float(history["coupler/iterations"].mean())
+        rows.append({
+            "rung": "reference_pair_%s_r%g" % (scheme, r), "resolution_name": "windows per second",
+            "resolution": 1 / dt, "error_name": "|p(1 s) - p_exact| / p_exact (closed form)", "expected_order": 1,
+            "error": abs(p / p_exact - 1), "wall_s": attrs["wall_s"], "processes": "3", "extra": extra,
+        })
+    return rows
+
+
 KGD_END_S = 0.6
 RUNGS = {
     "in_process": None,
     "coupled_pressurised_crack": coupled_pressurised_crack,
     "kgd_toughness": kgd_toughness,
+    "reference_pair_explicit": lambda: reference_pair("serial-explicit", 0.5),
+    "reference_pair_implicit": lambda: reference_pair("serial-implicit", 0.5) + reference_pair("serial-implicit", 1000),
 }
 
 
@@ -191,6 +230,14 @@ NOTES = {
                      "own volume. The half-length counts the process zone (l_cz = 3.9 mm, 5-6 % of l here): that "
                      "part of the error is the cohesive model's, not the mesh's, and does not fall with h "
                      "(tests/integration/kgd_verification_test.cpp argues the tolerances).",
+    "reference_pair_serial-explicit_r0.5": "Three processes, the reference pair (docs/reference-problem.md) at "
+                                           "r = K C / V0 = 0.5 under the paper's serial explicit scheme: the loads "
+                                           "lag one window, a first-order error in the window.",
+    "reference_pair_serial-implicit_r0.5": "The same pair under serial-implicit IQN-ILS (limits 1e-8): the "
+                                           "error is the implicit step's (first order in the window), at 3-4 "
+                                           "exchanges per window.",
+    "reference_pair_serial-implicit_r1000": "r = 1000, where no explicit scheme runs (stopped as unstable, "
+                                            "docs/coupling.md): serial-implicit IQN-ILS.",
 }
 
 
