@@ -168,17 +168,10 @@ TEST(ImplicitCoupling, RockAndWaterAtAValidLbStepStayStableUnderSerialIqnIls) {
     EXPECT_GT(pressure[i], 0.5 * 6.5e5) << "window " << i;
     EXPECT_LT(pressure[i], 2.0 * 6.5e5) << "window " << i;
   }
-  std::string last;
-  for (const std::string& d : h5.datasets("fields/walls"))
-    if (d.size() > 3 && d.compare(d.size() - 3, 3, "/xy") == 0) last = std::max(last, d);
-  ASSERT_FALSE(last.empty());
-  const auto xy = h5.column("fields/walls/" + last);
-  double x_min = 0, x_max = 0, y_abs = 0;
-  for (std::size_t i = 0; i < xy.size(); i += 2)
-    x_min = std::min(x_min, xy[i]), x_max = std::max(x_max, xy[i]), y_abs = std::max(y_abs, std::abs(xy[i + 1]));
+  const CrackExtent crack = last_crack_extent(h5);
   EXPECT_GT(std::accumulate(inserted.begin(), inserted.end(), 0.0), 0.0) << "the cohesive zone did not form";
-  EXPECT_LT(y_abs, 1e-4) << "the crack left the notch axis";
-  EXPECT_NEAR(x_max, -x_min, 1e-3) << "an asymmetric crack";
+  EXPECT_LT(crack.y_abs, 1e-4) << "the crack left the notch axis";
+  EXPECT_NEAR(crack.x_max, -crack.x_min, 1e-3) << "an asymmetric crack";
   for (std::size_t i = 0; i < error.size(); ++i)
     EXPECT_LT(std::abs(error[i]), 1e-9 * (injected[i] + volume[i])) << "window " << i;
 }

@@ -40,16 +40,10 @@ TEST(KgdRockStudy, RockAndWaterStayStableForFiveMillisecondsUnderSerialIqnIls) {
   EXPECT_GT(*std::min_element(pressure.begin(), pressure.end()), 0.0);
   // The crack on the axis and symmetric: the last crack snapshot's nodes within 0.1 mm of
   // y = 0, its ends symmetric about the injection point to one element.
-  std::string last;
-  for (const std::string& d : h5.datasets("fields/walls"))
-    if (d.size() > 3 && d.compare(d.size() - 3, 3, "/xy") == 0) last = std::max(last, d);
-  const auto xy = h5.column("fields/walls/" + last);
-  double x_min = 0, x_max = 0, y_abs = 0;
-  for (std::size_t i = 0; i < xy.size(); i += 2)
-    x_min = std::min(x_min, xy[i]), x_max = std::max(x_max, xy[i]), y_abs = std::max(y_abs, std::abs(xy[i + 1]));
-  std::printf("[ study    ] crack from x = %.4g to %.4g m, |y| <= %.3g m\n", x_min, x_max, y_abs);
-  EXPECT_LT(y_abs, 1e-4);
-  EXPECT_NEAR(x_max, -x_min, 1e-3);
+  const CrackExtent crack = last_crack_extent(h5);
+  std::printf("[ study    ] crack from x = %.4g to %.4g m, |y| <= %.3g m\n", crack.x_min, crack.x_max, crack.y_abs);
+  EXPECT_LT(crack.y_abs, 1e-4);
+  EXPECT_NEAR(crack.x_max, -crack.x_min, 1e-3);
   for (std::size_t i = 0; i < error.size(); ++i)
     EXPECT_LT(std::abs(error[i]), 1e-9 * (injected[i] + volume[i])) << "window " << i;
 }

@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace hydrofrac::testing {
@@ -30,6 +31,18 @@ std::vector<std::string> H5Reader::datasets(const std::string& group) const {
   H5Gclose(g);
   std::sort(out.begin(), out.end());
   return out;
+}
+
+CrackExtent last_crack_extent(const H5Reader& h5) {
+  std::string last;
+  for (const std::string& d : h5.datasets("fields/walls"))
+    if (d.size() > 3 && d.compare(d.size() - 3, 3, "/xy") == 0) last = std::max(last, d);
+  if (last.empty()) throw std::runtime_error("the result file has no crack snapshot (/fields/walls/<n>/xy)");
+  const std::vector<double> xy = h5.column("fields/walls/" + last);
+  CrackExtent e;
+  for (std::size_t i = 0; i + 1 < xy.size(); i += 2)
+    e.x_min = std::min(e.x_min, xy[i]), e.x_max = std::max(e.x_max, xy[i]), e.y_abs = std::max(e.y_abs, std::abs(xy[i + 1]));
+  return e;
 }
 
 std::vector<double> H5Reader::column(const std::string& dataset) const {

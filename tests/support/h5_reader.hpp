@@ -24,4 +24,10 @@ class H5Reader {
   long long file_;
 };
 
+// Where the crack of a coupled run's last crack snapshot (/fields/walls/<n>/xy) lies.
+struct CrackExtent {
+  double x_min = 0, x_max = 0, y_abs = 0;  // m; y_abs: the largest |y| of a wall node
+};
+CrackExtent last_crack_extent(const H5Reader& h5);
+
 }  // namespace hydrofrac::testing
