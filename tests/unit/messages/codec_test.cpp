@@ -12,6 +12,7 @@
 #include <random>
 
 #include "hydrofrac/messages/errors.hpp"
+#include "hydrofrac/messages/wall_geometry.hpp"
 
 namespace hydrofrac::protocol {
 namespace {
@@ -21,8 +22,8 @@ InterfaceData sample_walls() {
   WallMesh& m = d.wall_mesh.emplace();
   m.topology_version = 7;
   m.nodes = {{3, 0.1, 0.2, 0.3, 0.4}, {9, -1.5, 2.5, -3.5, 4.5}};
-  m.segments = {{3, 9, 12, 1}};
-  m.injection_points = {{0.5, -0.25}};
+  m.segments = {{3, 9, 12, 1}, {9, 3, kNoElement, 0}};
+  m.injection_points = {{0.5, -0.25}, {-0.125, 0.75}};
   return d;
 }
 
@@ -31,7 +32,7 @@ InterfaceData sample_loads() {
   WallLoads& l = d.wall_loads.emplace();
   l.topology_version = 7;
   l.segments = {{1.5e6, -2.0e3, true}, {0.0, 0.0, false}};
-  l.nodal_forces = {{3, 10.0, -20.0}};
+  l.nodal_forces = {{3, 10.0, -20.0}, {9, -0.5, 0.25}};
   return d;
 }
 
@@ -60,12 +61,18 @@ void expect_same(const InterfaceData& a, const InterfaceData& b) {
       EXPECT_EQ(x.vy, y.vy);
     }
     ASSERT_EQ(a.wall_mesh->segments.size(), b.wall_mesh->segments.size());
-    EXPECT_EQ(a.wall_mesh->segments[0].n1, b.wall_mesh->segments[0].n1);
-    EXPECT_EQ(a.wall_mesh->segments[0].n2, b.wall_mesh->segments[0].n2);
-    EXPECT_EQ(a.wall_mesh->segments[0].element, b.wall_mesh->segments[0].element);
-    EXPECT_EQ(a.wall_mesh->segments[0].side, b.wall_mesh->segments[0].side);
+    for (std::size_t i = 0; i < a.wall_mesh->segments.size(); ++i) {
+      const auto &x = a.wall_mesh->segments[i], &y = b.wall_mesh->segments[i];
+      EXPECT_EQ(x.n1, y.n1);
+      EXPECT_EQ(x.n2, y.n2);
+      EXPECT_EQ(x.element, y.element);
+      EXPECT_EQ(x.side, y.side);
+    }
     ASSERT_EQ(a.wall_mesh->injection_points.size(), b.wall_mesh->injection_points.size());
-    EXPECT_EQ(a.wall_mesh->injection_points[0].y, b.wall_mesh->injection_points[0].y);
+    for (std::size_t i = 0; i < a.wall_mesh->injection_points.size(); ++i) {
+      EXPECT_EQ(a.wall_mesh->injection_points[i].x, b.wall_mesh->injection_points[i].x);
+      EXPECT_EQ(a.wall_mesh->injection_points[i].y, b.wall_mesh->injection_points[i].y);
+    }
   }
   if (a.wall_loads) {
     EXPECT_EQ(a.wall_loads->topology_version, b.wall_loads->topology_version);
@@ -75,9 +82,12 @@ void expect_same(const InterfaceData& a, const InterfaceData& b) {
       EXPECT_EQ(a.wall_loads->segments[i].shear_pa, b.wall_loads->segments[i].shear_pa);
       EXPECT_EQ(a.wall_loads->segments[i].wetted, b.wall_loads->segments[i].wetted);
     }
-    ASSERT_EQ(a.wall_loads->nodal_forces.size(), 1u);
-    EXPECT_EQ(a.wall_loads->nodal_forces[0].id, b.wall_loads->nodal_forces[0].id);
-    EXPECT_EQ(a.wall_loads->nodal_forces[0].fy, b.wall_loads->nodal_forces[0].fy);
+    ASSERT_EQ(a.wall_loads->nodal_forces.size(), b.wall_loads->nodal_forces.size());
+    for (std::size_t i = 0; i < a.wall_loads->nodal_forces.size(); ++i) {
+      EXPECT_EQ(a.wall_loads->nodal_forces[i].id, b.wall_loads->nodal_forces[i].id);
+      EXPECT_EQ(a.wall_loads->nodal_forces[i].fx, b.wall_loads->nodal_forces[i].fx);
+      EXPECT_EQ(a.wall_loads->nodal_forces[i].fy, b.wall_loads->nodal_forces[i].fy);
+    }
   }
 }
 
