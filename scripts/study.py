@@ -11,6 +11,7 @@ Usage: scripts/study.py [--rungs a,b,...] (normally through scripts/study.sh, wh
 import argparse
 import csv
 import io
+import json
 import math
 import os
 import re
@@ -294,6 +295,8 @@ def main():
     ap.add_argument("--rungs", default="", help="comma-separated subset: in_process, coupled_pressurised_crack, kgd_toughness")
     ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "error-vs-runtime.md"))
     ap.add_argument("--figure", default=os.path.join(ROOT, "docs", "figures", "error_vs_runtime.png"))
+    ap.add_argument("--update", action="store_true",
+                    help="keep the other rungs' rows of the last run (build/study/rows.json) and redo only --rungs")
     args = ap.parse_args()
     chosen = [r for r in args.rungs.split(",") if r] or list(RUNGS)
     unknown = [r for r in chosen if r not in RUNGS]
@@ -301,10 +304,19 @@ def main():
         raise SystemExit("unknown rung(s) %s; choose from %s" % (", ".join(unknown), ", ".join(RUNGS)))
     rows = []
     for rung in chosen:
-        rows += in_process_rungs([]) if RUNGS[rung] is None else RUNGS[rung]()
+        new = in_process_rungs([]) if RUNGS[rung] is None else RUNGS[rung]()
+        rows += [dict(r, group=rung) for r in new]
     for r in rows:
         log("%-26s %-8s error %.3e  %.3g s" % (r["rung"], r.get("resolution_label", "%g" % r["resolution"]),
                                               r["error"], r["wall_s"]))
+    saved = os.path.join(WORK, "rows.json")
+    if args.update and os.path.exists(saved):
+        with open(saved) as f:
+            kept = [r for r in json.load(f) if r.get("group") not in chosen]
+        rows = kept + rows
+    os.makedirs(WORK, exist_ok=True)
+    with open(saved, "w") as f:
+        json.dump(rows, f)
     os.makedirs(os.path.dirname(args.figure), exist_ok=True)
     write_report(rows, args.doc, args.figure)
     log("wrote %s and %s" % (args.doc, args.figure))
