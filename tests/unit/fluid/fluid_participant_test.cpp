@@ -94,6 +94,32 @@ TEST(FluidParticipant, ClosedSlotSqueezedByMovingWallsFollowsTheBulkModulusConti
   EXPECT_NEAR(fluid.units().pressure_to_pa(p / 800), K * (2e-4 / 1.6e-4 - 1), 1e-9 * K);
 }
 
+TEST(FluidParticipant, MassBalanceClosesWithWallsOpeningHalfACellPerWindow) {
+  // Injection into a slot whose walls open by half a cell per window (each wall a quarter):
+  // rows of cells turn fluid with every second window, partial in between. The balance
+  // injected = fracture volume change + stored by compression + error closes to round-off
+  // (the hand-over keeps the walls' volume plus the stored p exactly; lattice.cpp). Bound:
+  // 1e-9 of the injected volume plus the fluid volume (measured 2.5e-20 m^2; with the old
+  // hand-over, which counted a partial cell whole, the error was of the order of a row of cells).
+  FluidParticipant fluid;
+  const double dt = 4e-5;
+  const int n = 100;  // steps per window
+  std::ostringstream extra;
+  extra.precision(17);
+  extra << "opening_rate_m_per_s = " << 0.5 * 2e-5 / (n * dt) << "\n";
+  fluid.configure({scene(1e-8) + extra.str(), 0, dt, 1, 1, 0.1, 5});
+  double largest = 0;
+  for (int k = 0; k < 2000; k += n) {
+    const protocol::AdvanceResult r = fluid.advance(window(k, dt, n));
+    const double bound = 1e-9 * (scalar(r.diagnostics, "injected_m2") + scalar(r.diagnostics, "fracture_volume_m2"));
+    const double error = std::abs(scalar(r.diagnostics, "mass_balance_error_m2"));
+    largest = std::max(largest, error);
+    EXPECT_LT(error, bound) << "window at step " << k;
+  }
+  EXPECT_GT(fluid.lattice().active_cells().size(), 1000u + 800u) << "the slot did not open by ten rows";
+  std::printf("[ balance  ] largest |error| %.3g m^2\n", largest);
+}
+
 TEST(FluidParticipant, SegmentLoadsMakeConservativeNodalForcesOfPTimesLength) {
   FluidParticipant fluid;
   const double dt = 4e-5;
