@@ -99,8 +99,7 @@ TEST(FluidParticipant, MassBalanceClosesWithWallsOpeningHalfACellPerWindow) {
   // rows of cells turn fluid with every second window, partial in between. The balance
   // injected = fracture volume change + stored by compression + error closes to round-off
   // (the hand-over keeps the walls' volume plus the stored p exactly; lattice.cpp). Bound:
-  // 1e-9 of the injected volume plus the fluid volume (measured 2.5e-20 m^2; with the old
-  // hand-over, which counted a partial cell whole, the error was of the order of a row of cells).
+  // 1e-9 of the injected volume plus the fluid volume (measured 2.5e-20 m^2).
   FluidParticipant fluid;
   const double dt = 4e-5;
   const int n = 100;  // steps per window
