@@ -70,7 +70,8 @@ std::string implicit_kgd_verification_scene(double end_time_s) {
   std::string s = replace_all(read_config("kgd_verification.toml"), "fine_size_m = 0.0005", "fine_size_m = 0.001");
   s = replace_all(s, "end_time_s = 1.5", "end_time_s = " + std::to_string(end_time_s) + "\nfields = false");
   s = replace_all(s, "scheme = \"serial-explicit-relaxed\"\nload_relaxation = 0.1",
-                  "scheme = \"serial-implicit\"\nacceleration = \"iqn-ils\"\ninitial_relaxation = 0.5\nmax_iterations = 30");
+                  "scheme = \"serial-implicit\"\nacceleration = \"iqn-ils\"\ninitial_relaxation = 0.5\nmax_iterations = 30\n"
+                  "windows_reused = 2");
   s = replace_all(s, "substeps = 4", "substeps = 16");
   s = replace_all(s, "density_kg_per_m3 = 1.0e4", "density_kg_per_m3 = 1.0e3");
   return s;

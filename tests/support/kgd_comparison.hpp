@@ -42,8 +42,9 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
 
 // configs/kgd_verification.toml at 1 mm elements under serial-implicit IQN-ILS coupling with the
 // gel's real density (1000 kg/m^3, so n_sc = 16 for the DR step) and no load relaxation: the
-// shipped scene needs a 10x DR pseudo-density and omega = 0.1 to run explicitly
-// (docs/coupling.md, "The LB under an implicit scheme").
+// shipped scene needs a 10x DR pseudo-density and omega = 0.1 to run explicitly. Columns of
+// the last 2 windows reused: with 10 a quasi-Newton step diverged at t = 0.38 s
+// (docs/coupling.md, "With the real solvers and the LB").
 std::string implicit_kgd_verification_scene(double end_time_s);
 
 // Runs `scene_text` through hydrofrac-coupler in scratch_dir(name) and returns the result
