@@ -82,12 +82,12 @@ void StateWriter::write(const std::string& path) const {
   }
   append(out, fnv1a(out.data(), out.size()));
 
-  // Written and synced under a temporary name, then renamed: a crash at any moment leaves
-  // either the previous complete file or the new one.
   // A participant on another machine writes where it runs: the folder may not exist there yet.
   std::error_code ec;
   const std::filesystem::path parent = std::filesystem::path(path).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent, ec);
+  // Written and synced under a temporary name, then renamed: a crash at any moment leaves
+  // either the previous complete file or the new one.
   const std::string tmp = path + ".tmp";
   auto fail = [&](const std::string& what) {
     const std::string why = std::strerror(errno);
@@ -101,13 +101,17 @@ void StateWriter::write(const std::string& path) const {
     const ssize_t n = ::write(fd, out.data() + done, out.size() - done);
     if (n < 0) {
       if (errno == EINTR) continue;
+      const int err = errno;  // close() may overwrite it
       ::close(fd);
+      errno = err;
       fail("write");
     }
     done += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0) {
+    const int err = errno;
     ::close(fd);
+    errno = err;
     fail("sync");
   }
   ::close(fd);
