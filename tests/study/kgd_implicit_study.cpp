@@ -4,7 +4,7 @@
 // toughness-regime KGD solution at the crack's own volume with the tolerances of
 // tests/integration/kgd_verification_test.cpp. Prints iterations per window, run times and the
 // two schemes' half-length, opening and crack pressure side by side (docs/coupling.md).
-// About 35 min on 2 cores: label `study`.
+// About 22 min on 2 cores: label `study`.
 #include <gtest/gtest.h>
 
 #include <cmath>

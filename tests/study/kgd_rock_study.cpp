@@ -2,7 +2,7 @@
 // (862 windows of 100 LB steps) under serial-implicit IQN-ILS. Stable throughout: every window
 // converged, the injection pressure positive, the crack on the notch axis and symmetric, the
 // fluid's mass balance exact. Prints iterations per window, run time and the pressure and
-// crack history (docs/coupling.md, "Rock and water"). About 30 min on 2 cores: label `study`.
+// crack history (docs/coupling.md, "Rock and water"). About 7 min on 2 cores: label `study`.
 #include <gtest/gtest.h>
 
 #include <algorithm>
