@@ -15,16 +15,12 @@ using output::write_array;
 using output::write_attribute;
 
 WallSnapshots::WallSnapshots(hid_t file, const std::string& h5_path) : file_(file) {
-  const std::filesystem::path p(h5_path);
-  h5_name_ = p.filename().string();
-  xdmf_path_ = (p.parent_path() / (p.stem().string() + ".xdmf")).string();
+  set_paths(h5_path);
   H5Gclose(create_group(file_, "fields/walls"));
 }
 
 WallSnapshots::WallSnapshots(hid_t file, const std::string& h5_path, const protocol::StateReader& r) : file_(file) {
-  const std::filesystem::path p(h5_path);
-  h5_name_ = p.filename().string();
-  xdmf_path_ = (p.parent_path() / (p.stem().string() + ".xdmf")).string();
+  set_paths(h5_path);
   const std::vector<double> times = r.doubles("snapshots/time_s");
   const std::vector<std::int64_t> sizes = r.integers("snapshots/sizes");
   if (sizes.size() != 2 * times.size())
@@ -49,6 +45,12 @@ void WallSnapshots::save(protocol::StateWriter& w) const {
   }
   w.put("snapshots/time_s", times);
   w.put_integers("snapshots/sizes", sizes);
+}
+
+void WallSnapshots::set_paths(const std::string& h5_path) {
+  const std::filesystem::path p(h5_path);
+  h5_name_ = p.filename().string();
+  xdmf_path_ = (p.parent_path() / (p.stem().string() + ".xdmf")).string();
 }
 
 std::string WallSnapshots::group_name(std::size_t index) {

@@ -228,7 +228,12 @@ std::string StateReader::text(const std::string& key) const {
 
 InterfaceData StateReader::interface_data(const std::string& key) const {
   const Record& r = record(key, kInterface);
-  Message m = decode(r.bytes);
+  Message m;
+  try {
+    m = decode(r.bytes);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("the state file '" + path_ + "': entry '" + key + "' is not valid interface data: " + e.what());
+  }
   auto* ack = std::get_if<Ack>(&m.body);
   if (!ack) throw std::runtime_error("the state file '" + path_ + "': entry '" + key + "' is not interface data");
   return std::move(ack->output);

@@ -159,8 +159,10 @@ TEST(ImplicitCoupling, RockAndWaterAtAValidLbStepStayStableUnderSerialIqnIls) {
   for (std::size_t i = 0; i < converged.size(); ++i) EXPECT_EQ(converged[i], 1.0) << "window " << i;
   // A stiff fluid: the LB's bulk modulus about ten times the crack pressure (r = K / p).
   EXPECT_GT(*std::min_element(stiffness.begin(), stiffness.end()), 0.05);
-  // Stable: the pressure positive and bounded (the priming 0.65 MPa, the LB's acoustic start-up
-  // and what injection adds: measured 0.79-0.95 MPa), and the crack grows only at its tips —
+  // Stable: the pressure positive and bounded. Measured 0.75-0.87 MPa (the priming 0.65 MPa, the
+  // LB's acoustic start-up and what injection adds); the bounds 0.5x-2x the priming are a
+  // stability check, not an accuracy one: the diverging explicit run swung from -1.8 to
+  // +5.2 MPa. And the crack grows only at its tips —
   // the cohesive zone forms at the sharp notch (measured: one element per tip and window for 13
   // windows, then arrest): the last crack snapshot lies on the notch axis, symmetric about the
   // injection point to one element (1 mm).

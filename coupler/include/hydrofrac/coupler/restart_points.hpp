@@ -39,7 +39,7 @@ class RestartPoints {
   protocol::StateReader last() const;
   // The participant files a point lists (to read them back, and to remove them once a newer
   // point is complete).
-  std::map<protocol::Role, std::string> participant_files(const protocol::StateReader& point);
+  static std::map<protocol::Role, std::string> participant_files(const protocol::StateReader& point);
   void continue_after(const protocol::StateReader& point) { previous_ = participant_files(point); }
 
  private:

@@ -44,6 +44,7 @@ class WallSnapshots {
     double time_s;
     std::size_t nodes, segments;
   };
+  void set_paths(const std::string& h5_path);  // h5_name_ and xdmf_path_, beside the file
   void write_xdmf() const;
   static std::string group_name(std::size_t index);
 
