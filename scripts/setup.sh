@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libzmq3-dev cppzmq-dev libflatbuffers-dev flatbuffers-compiler
   libhdf5-dev hdf5-tools libtomlplusplus-dev libcli11-dev
   libgtest-dev libbenchmark-dev libstb-dev libgmsh-dev
-  python3 python3-matplotlib python3-h5py
+  python3 python3-numpy python3-matplotlib python3-h5py
 )
 
 missing=()

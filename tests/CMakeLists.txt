@@ -58,6 +58,15 @@ target_link_libraries(hydrofrac_verification_tests PRIVATE hydrofrac_solid hydro
 gtest_discover_tests(hydrofrac_verification_tests PROPERTIES LABELS verification ENVIRONMENT OMP_NUM_THREADS=1
   DISCOVERY_TIMEOUT 30)
 
+# The independent KGD reference at any toughness (scripts/kgd_reference.py, numpy only): its own
+# checks against Sneddon's crack, both vertices and the M-vertex tip asymptote. Debian's python3
+# (which has python3-numpy from scripts/setup.sh) first: a user's PATH may hold another one.
+find_program(HYDROFRAC_PYTHON3 NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(HYDROFRAC_PYTHON3 NAMES python3)
+add_test(NAME KgdReference.AgreesWithSneddonBothVerticesAndTheTipAsymptote
+  COMMAND ${HYDROFRAC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/kgd_reference.py --self-test)
+set_tests_properties(KgdReference.AgreesWithSneddonBothVerticesAndTheTipAsymptote PROPERTIES LABELS verification TIMEOUT 120)
+
 add_executable(hydrofrac_integration_tests
   integration/reference_run.cpp
   integration/coupled_reference_test.cpp
