@@ -34,3 +34,12 @@ target_link_libraries(hydrofrac-compressible-reservoir PRIVATE hydrofrac_referen
 
 add_executable(hydrofrac-incompressible-reservoir reference/incompressible_reservoir_main.cpp)
 target_link_libraries(hydrofrac-incompressible-reservoir PRIVATE hydrofrac_reference_fluid)
+
+# lubrication/: the second fluid, cubic-law flow on the crack network (DESIGN §12).
+add_library(hydrofrac_lubrication lubrication/crack_network.cpp lubrication/cubic_law_flow.cpp
+  lubrication/lubrication_fluid.cpp)
+target_include_directories(hydrofrac_lubrication PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(hydrofrac_lubrication PUBLIC hydrofrac_messages)
+
+add_executable(hydrofrac-lubrication lubrication/lubrication_main.cpp)
+target_link_libraries(hydrofrac-lubrication PRIVATE hydrofrac_lubrication)

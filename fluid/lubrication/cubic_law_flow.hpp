@@ -1,0 +1,51 @@
+#pragma once
+// One implicit (backward Euler) time step of compressible cubic-law flow on a crack network
+// (DESIGN §12): per wetted cell i of length L_i and opening w_i,
+//
+//     (rho(p_i) max(w_i, 0) L_i - m_i_old) / dt = sum_k rho_ik T_ik (p_k - p_i) + share_i rho_0 Q0
+//
+// with rho(p) = rho_0 exp(p / K_f) (K_f the fluid's bulk modulus; rho_0 at zero pressure), the
+// cubic law q = -w^3 / (12 mu) dp/ds between cell centres as two half-cells in series,
+//
+//     T_ik = 1 / (12 mu (d_ik / (2 wh_i^3) + d_ik / (2 wh_k^3))),   wh = max(w, w_min),
+//
+// rho_ik the mean of the two cells' densities, and Q0 the injection rate in m^2/s at rho_0.
+// Storage uses the true opening (a closed cell holds no fluid, so mass is conserved exactly);
+// conductivity uses the hydraulic opening wh, so a just-inserted tip element (w ~ 0) still
+// conducts and its pressure is defined — it equals its neighbours' where it stores nothing.
+// Solved by Newton on the wetted cells' pressures with a sparse LU; a step that does not reduce
+// the residual is halved.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "fluid/lubrication/crack_network.hpp"
+
+namespace hydrofrac::lubrication {
+
+struct FluidProperties {
+  double density_kg_per_m3 = 1000;   // rho_0, at zero pressure
+  double viscosity_pa_s = 1e-3;      // dynamic
+  double bulk_modulus_pa = 2.2e9;    // water
+  double minimum_opening_m = 1e-6;   // w_min: conductivity floor
+
+  double density(double pressure_pa) const;
+  double density_slope(double pressure_pa) const;  // d rho / dp
+};
+
+struct FlowStepResult {
+  std::vector<double> pressure_pa;    // per cell (0 where not wetted)
+  std::vector<double> mass_kg_per_m;  // per cell, rho max(w, 0) L
+  int iterations = 0;
+  double max_reynolds = 0;            // rho |q| / mu over the connections
+  double residual_kg_per_m = 0;       // final |R|_inf dt
+};
+
+// Advances the cells from `mass_old` (kg per metre of thickness, per cell) over dt_s with the
+// openings in `network`; `pressure_guess` starts Newton. Throws std::runtime_error naming the
+// step and the residual when Newton does not converge, and on a non-finite pressure.
+FlowStepResult cubic_law_step(const CrackNetwork& network, const FluidProperties& fluid,
+                              const std::vector<double>& mass_old, const std::vector<double>& pressure_guess,
+                              double injection_rate_m2_per_s, double dt_s, std::uint64_t step);
+
+}  // namespace hydrofrac::lubrication

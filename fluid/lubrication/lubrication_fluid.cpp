@@ -1,0 +1,218 @@
+#include "fluid/lubrication/lubrication_fluid.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+#include <string>
+
+#include "hydrofrac/messages/errors.hpp"
+#include "hydrofrac/messages/scene_table.hpp"
+#include "hydrofrac/messages/state_file.hpp"
+#include "hydrofrac/messages/wall_geometry.hpp"
+
+namespace hydrofrac::lubrication {
+
+using protocol::Bounds;
+
+protocol::Ack LubricationFluid::configure(const protocol::Configure& request) {
+  const auto s = protocol::SceneTable::parse(request.scene, "the scene (section sent in Configure)", "fluid");
+  fluid_ = FluidProperties{};
+  fluid_.density_kg_per_m3 = s.number_or("density_kg_per_m3", fluid_.density_kg_per_m3, Bounds::positive());
+  if (s.has("viscosity_pa_s") && s.has("viscosity_m2_per_s"))
+    throw protocol::SceneError("scene: give either 'fluid.viscosity_pa_s' or 'fluid.viscosity_m2_per_s', not both");
+  fluid_.viscosity_pa_s = s.has("viscosity_m2_per_s")
+                              ? s.number("viscosity_m2_per_s", Bounds::positive()) * fluid_.density_kg_per_m3
+                              : s.number_or("viscosity_pa_s", fluid_.viscosity_pa_s, Bounds::positive());
+  fluid_.bulk_modulus_pa = s.number_or("bulk_modulus_pa", fluid_.bulk_modulus_pa, Bounds::positive());
+  fluid_.minimum_opening_m = s.number_or("minimum_opening_m", fluid_.minimum_opening_m, Bounds::positive());
+  if (s.has("injection_pressure_pa"))
+    throw protocol::SceneError("scene: 'fluid.injection_pressure_pa' (pressure control) is not supported by "
+                               "hydrofrac-lubrication; give 'fluid.injection_rate_m2_per_s'");
+  injection_rate_m2_per_s_ = s.number("injection_rate_m2_per_s", Bounds::at_least(0));
+  initial_pressure_pa_ = s.number_or("initial_pressure_pa", 0.0, Bounds::at_least(0));
+  steps_per_window_ = static_cast<std::uint32_t>(s.integer_or("steps_per_window", 1, Bounds::between(1, 1e6)));
+  std::string lb_only;
+  for (const std::string& k : s.keys())
+    for (const char* lb : {"dx_m", "window", "collision", "trt_magic", "injection_radius_m", "max_mach", "max_wall_mach",
+                           "slot"})
+      if (k == lb) lb_only += (lb_only.empty() ? "" : ", ") + k;
+  std::fprintf(stderr,
+               "[lubrication] rho %g kg/m^3, mu %g Pa s, K_f %g Pa, w_min %g m, Q0 %g m^2/s, %u step(s) per window%s%s\n",
+               fluid_.density_kg_per_m3, fluid_.viscosity_pa_s, fluid_.bulk_modulus_pa, fluid_.minimum_opening_m,
+               injection_rate_m2_per_s_, steps_per_window_, lb_only.empty() ? "" : "; not used here (LB keys): ",
+               lb_only.c_str());
+  state_ = {};
+  checkpoints_.clear();
+  protocol::Ack ack;
+  ack.diagnostics.scalars = {{"bulk_modulus_pa", fluid_.bulk_modulus_pa},
+                             {"viscosity_pa_s", fluid_.viscosity_pa_s},
+                             {"density_kg_per_m3", fluid_.density_kg_per_m3}};
+  return ack;
+}
+
+protocol::AdvanceResult LubricationFluid::advance(const protocol::Advance& request) {
+  const auto wall_clock = std::chrono::steady_clock::now();
+  if (!request.input.wall_mesh)
+    throw std::runtime_error("lubrication: Advance of step " + std::to_string(request.step) +
+                             " carries no wall mesh; this fluid needs a solid participant");
+  const protocol::WallMesh& walls = *request.input.wall_mesh;
+  const double window_s = request.dt_s * request.n_steps;
+  CrackNetwork net = build_crack_network(walls);
+  {
+    // The injection point must lie on the crack: within the nearest element's own length of
+    // its centre (a KGD's source on the node between two elements is half a length away).
+    double nearest_length = 0, nearest = INFINITY;
+    const protocol::Point& p = walls.injection_points.front();
+    for (const CrackCell& c : net.cells) {
+      const double d = std::hypot(c.x - p.x, c.y - p.y);
+      if (d < nearest) nearest = d, nearest_length = c.length_m;
+    }
+    if (net.injection_distance_m > nearest_length)
+      throw std::runtime_error("lubrication: step " + std::to_string(request.step) + ": the injection point (" +
+                               std::to_string(p.x) + ", " + std::to_string(p.y) + ") m is " +
+                               std::to_string(net.injection_distance_m) +
+                               " m from the nearest crack element: the crack does not reach it");
+  }
+  const std::size_t n = net.cells.size();
+  std::vector<double> w_end(n), w_start(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    w_end[i] = net.cells[i].opening_m;
+    w_start[i] = w_end[i] - net.cells[i].opening_rate_m_per_s * window_s;
+  }
+
+  // Old masses and pressure guesses by element id; elements the fluid has not seen start empty.
+  std::vector<double> mass(n, 0.0), pressure(n, 0.0);
+  double known_pressure = initial_pressure_pa_, known_sum = 0;
+  std::size_t known = 0;
+  for (const auto& [id, c] : state_.cells) known_sum += c.pressure_pa, ++known;
+  if (known) known_pressure = known_sum / static_cast<double>(known);
+  for (std::size_t i = 0; i < n; ++i) {
+    const CrackCell& c = net.cells[i];
+    if (!state_.started) {
+      // The first walls hold fluid at the initial pressure.
+      mass[i] = c.wetted ? fluid_.density(initial_pressure_pa_) * std::max(w_start[i], 0.0) * c.length_m : 0.0;
+      pressure[i] = initial_pressure_pa_;
+      state_.initial_mass_kg_per_m += mass[i];
+      continue;
+    }
+    auto it = state_.cells.find(c.element);
+    mass[i] = it == state_.cells.end() ? 0.0 : it->second.mass_kg_per_m;
+    pressure[i] = it == state_.cells.end() ? known_pressure : it->second.pressure_pa;
+  }
+  state_.started = true;
+
+  FlowStepResult step;
+  int newton = 0;
+  double reynolds = 0;
+  for (std::uint32_t k = 1; k <= steps_per_window_; ++k) {
+    const double f = static_cast<double>(k) / steps_per_window_;
+    for (std::size_t i = 0; i < n; ++i) net.cells[i].opening_m = w_start[i] + f * (w_end[i] - w_start[i]);
+    step = cubic_law_step(net, fluid_, mass, pressure, injection_rate_m2_per_s_, window_s / steps_per_window_,
+                          request.step);
+    mass = step.mass_kg_per_m;
+    pressure = step.pressure_pa;
+    newton = std::max(newton, step.iterations);
+    reynolds = std::max(reynolds, step.max_reynolds);
+  }
+  state_.injected_kg_per_m += fluid_.density_kg_per_m3 * injection_rate_m2_per_s_ * window_s;
+
+  // Loads: each wetted cell's pressure on both faces.
+  std::vector<double> seg_pressure(walls.segments.size(), 0.0);
+  std::vector<char> seg_wetted(walls.segments.size(), 0);
+  State next{true, state_.initial_mass_kg_per_m, state_.injected_kg_per_m, {}};
+  double total_mass = 0, volume = 0, compression = 0, p_injection = 0, p_sum = 0, wetted_length = 0, front = 0;
+  double min_opening = INFINITY;
+  std::size_t wetted = 0;
+  const protocol::Point& source = walls.injection_points.front();
+  for (std::size_t i = 0; i < n; ++i) {
+    const CrackCell& c = net.cells[i];
+    next.cells[c.element] = {mass[i], pressure[i]};
+    total_mass += mass[i];
+    if (!c.wetted) continue;
+    for (int side = 0; side < 2; ++side) {
+      seg_pressure[static_cast<std::size_t>(c.face[side])] = pressure[i];
+      seg_wetted[static_cast<std::size_t>(c.face[side])] = 1;
+    }
+    const double stored = std::max(c.opening_m, 0.0) * c.length_m;
+    volume += stored;
+    compression += (fluid_.density(pressure[i]) / fluid_.density_kg_per_m3 - 1.0) * stored;
+    p_injection += c.source_share * pressure[i];
+    p_sum += pressure[i] * c.length_m;
+    wetted_length += c.length_m;
+    front = std::max(front, std::hypot(c.x - source.x, c.y - source.y) + 0.5 * c.length_m);
+    min_opening = std::min(min_opening, c.opening_m);
+    ++wetted;
+  }
+  state_ = std::move(next);
+
+  protocol::AdvanceResult result;
+  result.t_end_s = request.t_start_s + window_s;
+  result.output.wall_loads = protocol::pressure_loads(walls, seg_pressure, seg_wetted);
+  result.diagnostics.substeps = steps_per_window_;
+  result.diagnostics.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_clock).count();
+  const double rho0 = fluid_.density_kg_per_m3;
+  result.diagnostics.scalars = {
+      {"injection_pressure_pa", p_injection},
+      {"mean_pressure_pa", wetted_length > 0 ? p_sum / wetted_length : 0.0},
+      {"fracture_volume_m2", volume},
+      {"injected_m2", state_.injected_kg_per_m / rho0},
+      {"stored_by_compression_m2", compression},
+      // Fluid mass now minus the mass at the start and the mass injected, as volume at rho_0.
+      {"mass_balance_error_m2", (total_mass - state_.initial_mass_kg_per_m - state_.injected_kg_per_m) / rho0},
+      {"wetted_cells", static_cast<double>(wetted)},
+      {"wetted_length_m", wetted_length},
+      {"front_distance_m", front},
+      {"min_opening_m", std::isfinite(min_opening) ? min_opening : 0.0},
+      {"max_reynolds", reynolds},
+      {"newton_iterations", static_cast<double>(newton)}};
+  return result;
+}
+
+void LubricationFluid::checkpoint(std::uint32_t id) { checkpoints_[id] = state_; }
+
+void LubricationFluid::restore(std::uint32_t id) {
+  auto it = checkpoints_.find(id);
+  if (it == checkpoints_.end())
+    throw std::runtime_error("lubrication: no checkpoint with id " + std::to_string(id));
+  state_ = it->second;
+}
+
+void LubricationFluid::write_restart(const std::string& path) {
+  protocol::StateWriter w;
+  std::vector<std::int64_t> ids;
+  std::vector<double> mass, pressure;
+  for (const auto& [id, c] : state_.cells) ids.push_back(id), mass.push_back(c.mass_kg_per_m), pressure.push_back(c.pressure_pa);
+  w.put("lubrication/started", state_.started ? 1.0 : 0.0);
+  w.put("lubrication/initial_mass_kg_per_m", state_.initial_mass_kg_per_m);
+  w.put("lubrication/injected_kg_per_m", state_.injected_kg_per_m);
+  w.put_integers("lubrication/elements", std::span<const std::int64_t>(ids));
+  w.put("lubrication/mass_kg_per_m", std::span<const double>(mass));
+  w.put("lubrication/pressure_pa", std::span<const double>(pressure));
+  w.write(path);
+}
+
+void LubricationFluid::read_restart(const std::string& path) {
+  const protocol::StateReader r(path);
+  State s;
+  s.started = r.scalar("lubrication/started") != 0;
+  s.initial_mass_kg_per_m = r.scalar("lubrication/initial_mass_kg_per_m");
+  s.injected_kg_per_m = r.scalar("lubrication/injected_kg_per_m");
+  const auto ids = r.integers("lubrication/elements");
+  const auto mass = r.doubles("lubrication/mass_kg_per_m");
+  const auto pressure = r.doubles("lubrication/pressure_pa");
+  if (mass.size() != ids.size() || pressure.size() != ids.size())
+    throw std::runtime_error("lubrication: restart file " + path + " has " + std::to_string(ids.size()) +
+                             " elements but " + std::to_string(mass.size()) + " masses and " +
+                             std::to_string(pressure.size()) + " pressures");
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    if (ids[i] < 0 || ids[i] > 0xffffffffLL)
+      throw std::runtime_error("lubrication: restart file " + path + " names element id " + std::to_string(ids[i]));
+    s.cells[static_cast<std::uint32_t>(ids[i])] = {mass[i], pressure[i]};
+  }
+  state_ = std::move(s);
+}
+
+}  // namespace hydrofrac::lubrication

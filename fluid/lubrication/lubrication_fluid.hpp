@@ -1,0 +1,69 @@
+#pragma once
+// hydrofrac-lubrication: a fluid participant that flows along the crack network by the cubic
+// law (DESIGN §12; the solver GEOS, PyFrac and the FEM-DEM codes the seed cites use). Role
+// Fluid over the same protocol as the LB: wall mesh in, wall loads out, so a scene swaps fluids
+// by its [fluid] executable line.
+//
+// Per window: the crack network from the walls (crack_network.hpp), then `steps_per_window`
+// backward Euler steps of compressible cubic-law flow (cubic_law_flow.hpp) with the openings
+// moving linearly from the window's start (the walls moved back along their velocities) to its
+// end; the pressure of each wetted cell on both its faces, with conservative nodal forces.
+//
+// Front: no lag — every element connected to the injection point is wetted, as in the KGD
+// reference (scripts/kgd_reference.py) and cohesive-zone models of hydraulic fracture; a
+// just-inserted element starts empty (mass 0) and fills through its conductivity floor
+// (fluid.minimum_opening_m). Viscous shear on the faces is not applied (w/2 dp/ds: below 1e-3
+// of the pressure where w << l).
+//
+// Scene keys ([fluid]): injection_rate_m2_per_s (total, m^2/s at the reference density),
+// density_kg_per_m3 (1000), viscosity_m2_per_s (kinematic, as the LB's; or viscosity_pa_s),
+// bulk_modulus_pa (2.2e9, water), initial_pressure_pa (0: the fluid already in the crack at
+// the start), minimum_opening_m (1e-6), steps_per_window (1). The LB's own keys (dx_m, window,
+// collision, ...) are ignored, so the LB's [fluid] section runs with the executable swapped.
+//
+// State — per element id the fluid mass and pressure, the time, the initial and injected
+// masses — is checkpointed exactly, in memory and in restart files.
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "fluid/lubrication/cubic_law_flow.hpp"
+#include "hydrofrac/messages/solver.hpp"
+
+namespace hydrofrac::lubrication {
+
+class LubricationFluid final : public protocol::Solver {
+ public:
+  protocol::Role role() const override { return protocol::Role::Fluid; }
+  std::vector<std::string> capabilities() const override { return {"checkpoint", "restart"}; }
+  protocol::Ack configure(const protocol::Configure& request) override;
+  protocol::AdvanceResult advance(const protocol::Advance& request) override;
+  void checkpoint(std::uint32_t id) override;
+  void restore(std::uint32_t id) override;
+  void write_restart(const std::string& path) override;
+  void read_restart(const std::string& path) override;
+
+  const FluidProperties& fluid() const { return fluid_; }
+
+ private:
+  struct CellState {
+    double mass_kg_per_m = 0;
+    double pressure_pa = 0;
+  };
+  struct State {
+    bool started = false;
+    double initial_mass_kg_per_m = 0;  // in the crack at the start
+    double injected_kg_per_m = 0;
+    std::map<std::uint32_t, CellState> cells;  // by interface element id
+  };
+
+  FluidProperties fluid_;
+  double injection_rate_m2_per_s_ = 0;
+  double initial_pressure_pa_ = 0;
+  std::uint32_t steps_per_window_ = 1;
+  State state_;
+  std::map<std::uint32_t, State> checkpoints_;
+};
+
+}  // namespace hydrofrac::lubrication
