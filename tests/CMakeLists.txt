@@ -85,11 +85,12 @@ add_executable(hydrofrac_integration_tests
   integration/paper_scenes_test.cpp
   integration/stability_guards_test.cpp
   integration/kgd_verification_test.cpp
-  integration/lefm_prenotch_test.cpp)
+  integration/lefm_prenotch_test.cpp
+  integration/lubrication_kgd_test.cpp)
 target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support cppzmq GTest::gtest_main)
 # The processes under test must be built before the tests run.
 add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-keygen hydrofrac-compliant-slot hydrofrac-compressible-reservoir hydrofrac-incompressible-reservoir
-  hydrofrac-solid hydrofrac-fluid)
+  hydrofrac-solid hydrofrac-fluid hydrofrac-lubrication)
 target_compile_definitions(hydrofrac_integration_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 # TIMEOUT: the reduced kgd_verification takes 90 s alone and about twice that beside other tests.
 gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 400

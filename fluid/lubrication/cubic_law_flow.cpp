@@ -99,7 +99,9 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
   // Converged when the mass residual is round-off against the crack's mass (1e-12) and the last
   // update was small (1e-6 of the pressure): Newton's next update is then its square. The
   // update itself has a round-off floor of about K_f 1e-16 — far above 1e-16 p for a stiff
-  // fluid — so it cannot be the test alone.
+  // fluid — so it cannot be the test alone. Where large, nearly cancelling fluxes put the
+  // residual's own floor above 1e-12 of the mass, an update at the pressure's round-off
+  // (1e-14 (p + K_f)) ends the iteration.
   constexpr int kMaxIterations = 60;
   for (int it = 0; it < kMaxIterations; ++it) {
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
@@ -127,7 +129,9 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
     const double update = alpha * dp.lpNorm<Eigen::Infinity>();
     if (!std::isfinite(update) || !r.allFinite())
       throw std::runtime_error("lubrication: step " + std::to_string(step) + ": the pressure became non-finite");
-    if (r.lpNorm<Eigen::Infinity>() <= 1e-12 * mass_scale && update <= 1e-6 * std::max(p_scale, 1.0)) break;
+    const bool small_residual = r.lpNorm<Eigen::Infinity>() <= 1e-12 * mass_scale;
+    if ((small_residual && update <= 1e-6 * std::max(p_scale, 1.0)) || update <= 1e-14 * (p_scale + fluid.bulk_modulus_pa))
+      break;
     if (it + 1 == kMaxIterations)
       throw std::runtime_error("lubrication: step " + std::to_string(step) + ": Newton did not converge in " +
                                std::to_string(kMaxIterations) + " iterations (mass residual " +
