@@ -91,8 +91,11 @@ protocol::AdvanceResult LubricationFluid::advance(const protocol::Advance& reque
   for (std::size_t i = 0; i < n; ++i) {
     const CrackCell& c = net.cells[i];
     if (!state_.started) {
-      // The first walls hold fluid at the initial pressure.
-      mass[i] = c.wetted ? fluid_.density(initial_pressure_pa_) * std::max(w_start[i], 0.0) * c.length_m : 0.0;
+      // The first walls the fluid sees hold fluid at the initial pressure, as the LB fills its
+      // first walls. Not the walls moved back along their velocities: in the first window
+      // those carry the solid's own start (a primed notch relaxing from the undeformed mesh
+      // has w_start ~ 0), which would leave the crack nearly empty and answer a suction.
+      mass[i] = c.wetted ? fluid_.density(initial_pressure_pa_) * std::max(w_end[i], 0.0) * c.length_m : 0.0;
       pressure[i] = initial_pressure_pa_;
       state_.initial_mass_kg_per_m += mass[i];
       continue;

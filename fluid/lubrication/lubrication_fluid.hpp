@@ -8,6 +8,7 @@
 // backward Euler steps of compressible cubic-law flow (cubic_law_flow.hpp) with the openings
 // moving linearly from the window's start (the walls moved back along their velocities) to its
 // end; the pressure of each wetted cell on both its faces, with conservative nodal forces.
+// The first walls the fluid is given hold fluid at fluid.initial_pressure_pa.
 //
 // Front: no lag — every element connected to the injection point is wetted, as in the KGD
 // reference (scripts/kgd_reference.py) and cohesive-zone models of hydraulic fracture; a
