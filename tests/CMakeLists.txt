@@ -76,7 +76,6 @@ add_executable(hydrofrac_integration_tests
   integration/curve_test.cpp
   integration/determinism_test.cpp
   integration/restart_test.cpp
-  integration/peer_failure_test.cpp
   integration/solid_scenes_test.cpp
   integration/fluid_scenes_test.cpp
   integration/coupled_solvers_test.cpp
@@ -92,6 +91,16 @@ target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support
 add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-keygen hydrofrac-compliant-slot hydrofrac-compressible-reservoir hydrofrac-incompressible-reservoir
   hydrofrac-solid hydrofrac-fluid hydrofrac-lubrication)
 target_compile_definitions(hydrofrac_integration_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# Heartbeat detection is timed against the protocol's rule (last message + timeout): these
+# tests run alone (RUN_SERIAL), not beside the CPU-heavy coupled runs that could starve a
+# heartbeat thread and make a correct detection look late.
+add_executable(hydrofrac_peer_failure_tests integration/reference_run.cpp integration/peer_failure_test.cpp)
+target_link_libraries(hydrofrac_peer_failure_tests PRIVATE hydrofrac_test_support cppzmq GTest::gtest_main)
+add_dependencies(hydrofrac_peer_failure_tests hydrofrac-coupler hydrofrac-compliant-slot hydrofrac-compressible-reservoir)
+target_compile_definitions(hydrofrac_peer_failure_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(hydrofrac_peer_failure_tests PROPERTIES LABELS integration RUN_SERIAL TRUE
+  ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120 DISCOVERY_TIMEOUT 30)
+
 # TIMEOUT: the reduced kgd_verification takes 90 s alone and about twice that beside other tests.
 gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 400
   DISCOVERY_TIMEOUT 30)

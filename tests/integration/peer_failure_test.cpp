@@ -104,8 +104,14 @@ TEST(PeerFailure, HungParticipantIsDetectedByTheHeartbeatTimeout) {
   run.solid->kill(SIGKILL);
   ASSERT_TRUE(code.has_value()) << "the coupler hangs on a stopped participant:\n" << run.coupler->output();
   EXPECT_NE(*code, 0);
+  // The protocol's rule (session.cpp): a peer is dead once it has been silent for
+  // heartbeat_timeout_s since its last message, checked every min(interval / 2, 50 ms). Its last
+  // heartbeat left at most one interval before the SIGSTOP, so the detection comes between
+  // timeout - interval and timeout + one poll after it; the upper margin of 1 s is for the
+  // coupler to write the result file and exit beside other tests (this test runs serially:
+  // tests/CMakeLists.txt).
   const double detected_after = seconds_since(stopped);
-  EXPECT_GT(detected_after, run.options.heartbeat_timeout_s * 0.9);
+  EXPECT_GT(detected_after, run.options.heartbeat_timeout_s - run.options.heartbeat_interval_s - 0.01);
   EXPECT_LT(detected_after, run.options.heartbeat_timeout_s + 1.0);
   const std::string out = run.coupler->output();
   EXPECT_NE(out.find("participant 'solid'"), std::string::npos) << out;
