@@ -23,7 +23,7 @@ TEST(CoupledKgd, CrackGrowsSymmetricallyWithPressurePeaksAndClosedMassBalance) {
   std::ofstream(dir + "/scene.toml") << scene;
   Subprocess coupler({bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5", "-q"},
                      dir + "/coupler.log");
-  const auto code = coupler.wait_for(600);
+  const auto code = coupler.wait_for(kLongestRunWaitS);
   ASSERT_TRUE(code.has_value()) << coupler.output();
   ASSERT_EQ(*code, 0) << coupler.output();
 

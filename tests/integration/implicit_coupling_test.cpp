@@ -115,7 +115,7 @@ TEST(ImplicitCoupling, TheLbFluidOnAGrowingCrackConvergesUnderSerialIqnIls) {
   // stalled (docs/coupling.md). Goal of docs/coupling.md: at most 8 iterations per window on
   // average; measured 4.3 over 0.02 s (one start-up window at the limit of 30).
   const std::string scene = implicit_kgd_verification_scene(0.01);
-  H5Reader h5(run_to_result(scene, "implicit_lb_kgd", 600));
+  H5Reader h5(run_to_result(scene, "implicit_lb_kgd", kLongestRunWaitS));
   const auto iterations = h5.column("history/coupler/iterations");
   const auto converged = h5.column("history/coupler/converged");
   const auto inserted = h5.column("history/solid/inserted");
@@ -145,7 +145,7 @@ TEST(ImplicitCoupling, RockAndWaterAtAValidLbStepStayStableUnderSerialIqnIls) {
   // the fluid's mass balance is exact. The 5 ms run is in docs/coupling.md.
   std::string scene = replace_all(read_config("kgd_rock.toml"), "end_time_s = 5.0e-3          # 86 207 LB steps, 862 windows",
                                   "end_time_s = 2.0e-4\nfields = false");
-  H5Reader h5(run_to_result(scene, "implicit_rock", 600));
+  H5Reader h5(run_to_result(scene, "implicit_rock", kLongestRunWaitS));
   const auto iterations = h5.column("history/coupler/iterations");
   const auto converged = h5.column("history/coupler/converged");
   const auto pressure = h5.column("history/fluid/injection_pressure_pa");

@@ -14,7 +14,7 @@ TEST(KgdVerification, ReducedSceneMatchesTheToughnessSolutionAfterTheCohesiveTra
   std::string scene = replace_all(read_config("kgd_verification.toml"), "fine_size_m = 0.0005", "fine_size_m = 0.001");
   scene = replace_all(scene, "end_time_s = 1.5", "end_time_s = 0.6\nfields = false");
   const double h = 0.001;
-  const KgdComparison c = compare_with_toughness_solution(run_to_result(scene, "kgd_verification_reduced", 600), scene);
+  const KgdComparison c = compare_with_toughness_solution(run_to_result(scene, "kgd_verification_reduced", kLongestRunWaitS), scene);
   // The crack must have grown well past the transient for the comparison to mean anything.
   ASSERT_GE(c.time_s.size(), 20u) << "compared windows";
   ASSERT_GT(c.last_compared_m, c.first_compared_m + 0.005) << "growth after the transient";

@@ -35,6 +35,11 @@ std::string bin(const std::string& name);
 // A fresh, empty folder for one test, removed by nobody: it stays for inspection.
 std::string scratch_dir(const std::string& test_name);
 
+// The longest a test waits for a coupled run: below the integration tests' ctest TIMEOUT of
+// 400 s (tests/CMakeLists.txt), so that the test itself reports a run that does not finish,
+// with the coupler's output, rather than ctest killing it without either.
+inline constexpr double kLongestRunWaitS = 380;
+
 // The text of configs/<file> in the source tree (tests derive reduced scenes from it); throws
 // if it cannot be read.
 std::string read_config(const std::string& file);
