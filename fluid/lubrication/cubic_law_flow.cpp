@@ -106,9 +106,20 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
   for (int it = 0; it < kMaxIterations; ++it) {
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
     lu.compute(J);
-    if (lu.info() != Eigen::Success)
-      throw std::runtime_error("lubrication: step " + std::to_string(step) +
-                               ": the flow system is singular (a wetted cell with no storage and no connection?)");
+    if (lu.info() != Eigen::Success) {
+      double w_lo = INFINITY, w_hi = -INFINITY;
+      int closed = 0;
+      for (std::size_t i = 0; i < n_cells; ++i)
+        if (sys.unknown[i] >= 0) {
+          w_lo = std::min(w_lo, net.cells[i].opening_m), w_hi = std::max(w_hi, net.cells[i].opening_m);
+          closed += net.cells[i].opening_m <= 0;
+        }
+      throw std::runtime_error("lubrication: step " + std::to_string(step) + ": the flow system is singular: " +
+                               std::to_string(closed) + " of " + std::to_string(rows) +
+                               " wetted elements are closed (openings " + significant(w_lo) + " .. " +
+                               significant(w_hi) + " m)" +
+                               (closed == rows ? "; with the crack closed everywhere the fluid has no volume to fill" : ""));
+    }
     const Eigen::VectorXd dp = lu.solve(-r);
     double norm = r.lpNorm<Eigen::Infinity>(), alpha = 1.0;
     std::vector<double> trial(p);

@@ -45,6 +45,7 @@ protocol::Ack LubricationFluid::configure(const protocol::Configure& request) {
                lb_only.c_str());
   state_ = {};
   checkpoints_.clear();
+  initial_fill_.clear();
   protocol::Ack ack;
   ack.diagnostics.scalars = {{"bulk_modulus_pa", fluid_.bulk_modulus_pa},
                              {"viscosity_pa_s", fluid_.viscosity_pa_s},
@@ -88,16 +89,29 @@ protocol::AdvanceResult LubricationFluid::advance(const protocol::Advance& reque
   std::size_t known = 0;
   for (const auto& [id, c] : state_.cells) known_sum += c.pressure_pa, ++known;
   if (known) known_pressure = known_sum / static_cast<double>(known);
+  if (!state_.started && initial_fill_.empty()) {
+    // The fluid in the crack at the start: the first walls this fluid is given (the solid's
+    // initial state), full at the initial pressure, as the LB fills its first walls. Kept
+    // outside the checkpointed state, so that every iteration of the first window starts from
+    // the same fluid. Not the walls moved back along their velocities: in the first window
+    // those carry the solid's own start-up (a primed notch relaxing from the undeformed mesh).
+    for (std::size_t i = 0; i < n; ++i) {
+      const CrackCell& c = net.cells[i];
+      if (c.wetted)
+        initial_fill_[c.element] = fluid_.density(initial_pressure_pa_) * std::max(w_end[i], 0.0) * c.length_m;
+    }
+    if (initial_fill_.empty()) initial_fill_[net.cells.front().element] = 0.0;  // remembered: nothing wetted
+  }
+  if (!state_.started) {
+    state_.initial_mass_kg_per_m = 0;
+    for (const auto& [id, m] : initial_fill_) state_.initial_mass_kg_per_m += m;
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const CrackCell& c = net.cells[i];
     if (!state_.started) {
-      // The first walls the fluid sees hold fluid at the initial pressure, as the LB fills its
-      // first walls. Not the walls moved back along their velocities: in the first window
-      // those carry the solid's own start (a primed notch relaxing from the undeformed mesh
-      // has w_start ~ 0), which would leave the crack nearly empty and answer a suction.
-      mass[i] = c.wetted ? fluid_.density(initial_pressure_pa_) * std::max(w_end[i], 0.0) * c.length_m : 0.0;
+      auto it = initial_fill_.find(c.element);
+      mass[i] = it == initial_fill_.end() ? 0.0 : it->second;
       pressure[i] = initial_pressure_pa_;
-      state_.initial_mass_kg_per_m += mass[i];
       continue;
     }
     auto it = state_.cells.find(c.element);

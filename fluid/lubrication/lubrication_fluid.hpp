@@ -8,7 +8,8 @@
 // backward Euler steps of compressible cubic-law flow (cubic_law_flow.hpp) with the openings
 // moving linearly from the window's start (the walls moved back along their velocities) to its
 // end; the pressure of each wetted cell on both its faces, with conservative nodal forces.
-// The first walls the fluid is given hold fluid at fluid.initial_pressure_pa.
+// The first walls the fluid is given hold fluid at fluid.initial_pressure_pa; every iteration
+// of the first window starts from that fluid.
 //
 // Front: no lag — every element connected to the injection point is wetted, as in the KGD
 // reference (scripts/kgd_reference.py) and cohesive-zone models of hydraulic fracture; a
@@ -65,6 +66,7 @@ class LubricationFluid final : public protocol::Solver {
   std::uint32_t steps_per_window_ = 1;
   State state_;
   std::map<std::uint32_t, State> checkpoints_;
+  std::map<std::uint32_t, double> initial_fill_;  // kg/m per element id: the first walls, full
 };
 
 }  // namespace hydrofrac::lubrication
