@@ -214,6 +214,29 @@ TEST(LubricationFluid, TheMassBalanceHoldsToRoundOffAsWallsMoveAndTheCrackGrows)
   }
 }
 
+// The fluid at the start is the first walls' volume at the initial pressure, and an implicit
+// scheme's later iterations of the first window (Restore, then other walls) start from that
+// same fluid: with wider walls the mass is unchanged and the pressure falls (to ~K_f ln(V1/V2)
+// below), rather than the fluid refilling the new walls.
+TEST(LubricationFluid, TheFirstWindowsIterationsStartFromTheFirstWallsFluid) {
+  LubricationFluid fluid;
+  fluid.configure(configure_with());
+  fluid.checkpoint(1);
+  const auto narrow = straight_crack(10, 0.05, [](double x) { return 1e-4 * (1 - x * x / 0.0025); });
+  const auto wide = straight_crack(10, 0.05, [](double x) { return 1.1e-4 * (1 - x * x / 0.0025); });
+  const auto first = fluid.advance(window(0, narrow));
+  fluid.restore(1);
+  const auto again = fluid.advance(window(0, wide));
+  // Mass: first fill + injected, both times (round-off).
+  for (const auto* r : {&first, &again})
+    EXPECT_NEAR(scalar(r->diagnostics, "mass_balance_error_m2") / scalar(r->diagnostics, "fracture_volume_m2"), 0.0, 1e-12);
+  // The same fluid in 10 % more volume: the pressure drops by K_f ln(1.1) = 9.5e5 Pa, up to
+  // the faces' tilt (their normal separation is not exactly 1.1x; ~1e-7) and the viscous
+  // gradient of the window's injection (measured 7e-6 in all): 1e-4.
+  const double drop = scalar(first.diagnostics, "mean_pressure_pa") - scalar(again.diagnostics, "mean_pressure_pa");
+  EXPECT_NEAR(drop / (1e7 * std::log(1.1)), 1.0, 1e-4);
+}
+
 TEST(LubricationFluid, RestoringACheckpointRepeatsTheWindowBitForBit) {
   LubricationFluid fluid;
   fluid.configure(configure_with());
