@@ -350,9 +350,10 @@ def main():
     parser.add_argument("--elements", type=int, default=DEFAULT_N)
     parser.add_argument("--grading", type=float, default=DEFAULT_GRADING)
     args = parser.parse_args()
-    for name, value in (("--elements", args.elements), ("--grading", args.grading)):
-        if not value >= 2 and not (name == "--grading" and value >= 1):
-            parser.error(f"{name} must be >= 2, got {value}")
+    if args.elements < 8 or args.elements % 2:
+        parser.error(f"--elements must be even and >= 8 (the extrapolation halves it), got {args.elements}")
+    if not (args.grading >= 1 and math.isfinite(args.grading)):
+        parser.error(f"--grading must be >= 1, got {args.grading}")
     if args.K is not None and not (args.K >= 0 and math.isfinite(args.K)):
         parser.error(f"--K must be a finite number >= 0, got {args.K}")
 
