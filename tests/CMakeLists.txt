@@ -85,7 +85,7 @@ add_executable(hydrofrac_integration_tests
   integration/stability_guards_test.cpp
   integration/kgd_verification_test.cpp
   integration/lefm_prenotch_test.cpp
-  integration/lubrication_kgd_test.cpp)
+  integration/lubrication_scenes_test.cpp)
 target_link_libraries(hydrofrac_integration_tests PRIVATE hydrofrac_test_support cppzmq GTest::gtest_main)
 # The processes under test must be built before the tests run.
 add_dependencies(hydrofrac_integration_tests hydrofrac-coupler hydrofrac-keygen hydrofrac-compliant-slot hydrofrac-compressible-reservoir hydrofrac-incompressible-reservoir

@@ -10,8 +10,27 @@
 
 namespace hydrofrac::lubrication {
 
-double FluidProperties::density(double p) const { return density_kg_per_m3 * std::exp(p / bulk_modulus_pa); }
-double FluidProperties::density_slope(double p) const { return density(p) / bulk_modulus_pa; }
+namespace {
+// Where the linear law hands over to its continuation below: rho_f = 0.01 rho_0 at
+// x_f = p / K = -0.99; there rho = rho_f^2 / (rho_f + (x_f - x) rho_0), which matches value and
+// slope (rho_0 / K) and stays positive for every pressure.
+constexpr double kLinearFloor = 0.01;
+}  // namespace
+
+double FluidProperties::density(double p) const {
+  if (equation_of_state == EquationOfState::Exponential) return density_kg_per_m3 * std::exp(p / bulk_modulus_pa);
+  const double x = p / bulk_modulus_pa, x_f = kLinearFloor - 1.0;
+  if (x >= x_f) return density_kg_per_m3 * (1.0 + x);
+  return density_kg_per_m3 * kLinearFloor * kLinearFloor / (kLinearFloor + (x_f - x));
+}
+
+double FluidProperties::density_slope(double p) const {
+  if (equation_of_state == EquationOfState::Exponential) return density(p) / bulk_modulus_pa;
+  const double x = p / bulk_modulus_pa, x_f = kLinearFloor - 1.0;
+  if (x >= x_f) return density_kg_per_m3 / bulk_modulus_pa;
+  const double q = kLinearFloor + (x_f - x);
+  return density_kg_per_m3 * kLinearFloor * kLinearFloor / (q * q * bulk_modulus_pa);
+}
 
 namespace {
 

@@ -4,7 +4,8 @@
 //
 //     (rho(p_i) max(w_i, 0) L_i - m_i_old) / dt = sum_k rho_ik T_ik (p_k - p_i) + share_i rho_0 Q0
 //
-// with rho(p) = rho_0 exp(p / K_f) (K_f the fluid's bulk modulus; rho_0 at zero pressure), the
+// with rho(p) = rho_0 exp(p / K_f) (K_f the fluid's bulk modulus; rho_0 at zero pressure; or the
+// LB's linear law, below), the
 // cubic law q = -w^3 / (12 mu) dp/ds between cell centres as two half-cells in series,
 //
 //     T_ik = 1 / (12 mu (d_ik / (2 wh_i^3) + d_ik / (2 wh_k^3))),   wh = max(w, w_min),
@@ -23,11 +24,18 @@
 
 namespace hydrofrac::lubrication {
 
+// rho(p): exponential (constant bulk modulus, exact for water: rho_0 exp(p / K_f)) or linear
+// (rho_0 (1 + p / K_f), the LB's He-Luo equation of state, for scenes that match an LB run
+// where p / K is not small; below p = -0.99 K_f it continues as a hyperbola with the same value
+// and slope, so the density stays positive and smooth).
+enum class EquationOfState { Exponential, Linear };
+
 struct FluidProperties {
   double density_kg_per_m3 = 1000;   // rho_0, at zero pressure
   double viscosity_pa_s = 1e-3;      // dynamic
   double bulk_modulus_pa = 2.2e9;    // water
   double minimum_opening_m = 1e-6;   // w_min: conductivity floor
+  EquationOfState equation_of_state = EquationOfState::Exponential;
 
   double density(double pressure_pa) const;
   double density_slope(double pressure_pa) const;  // d rho / dp

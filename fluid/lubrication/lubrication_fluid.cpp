@@ -27,6 +27,11 @@ protocol::Ack LubricationFluid::configure(const protocol::Configure& request) {
                               : s.number_or("viscosity_pa_s", fluid_.viscosity_pa_s, Bounds::positive());
   fluid_.bulk_modulus_pa = s.number_or("bulk_modulus_pa", fluid_.bulk_modulus_pa, Bounds::positive());
   fluid_.minimum_opening_m = s.number_or("minimum_opening_m", fluid_.minimum_opening_m, Bounds::positive());
+  const std::string eos = s.string_or("equation_of_state", "exponential");
+  if (eos != "exponential" && eos != "linear")
+    throw protocol::SceneError("scene: key 'fluid.equation_of_state' = \"" + eos +
+                               "\" must be \"exponential\" (constant bulk modulus) or \"linear\" (the LB's)");
+  fluid_.equation_of_state = eos == "linear" ? EquationOfState::Linear : EquationOfState::Exponential;
   if (s.has("injection_pressure_pa"))
     throw protocol::SceneError("scene: 'fluid.injection_pressure_pa' (pressure control) is not supported by "
                                "hydrofrac-lubrication; give 'fluid.injection_rate_m2_per_s'");
@@ -39,8 +44,8 @@ protocol::Ack LubricationFluid::configure(const protocol::Configure& request) {
                            "slot"})
       if (k == lb) lb_only += (lb_only.empty() ? "" : ", ") + k;
   std::fprintf(stderr,
-               "[lubrication] rho %g kg/m^3, mu %g Pa s, K_f %g Pa, w_min %g m, Q0 %g m^2/s, %u step(s) per window%s%s\n",
-               fluid_.density_kg_per_m3, fluid_.viscosity_pa_s, fluid_.bulk_modulus_pa, fluid_.minimum_opening_m,
+               "[lubrication] rho %g kg/m^3, mu %g Pa s, K_f %g Pa (%s), w_min %g m, Q0 %g m^2/s, %u step(s) per window%s%s\n",
+               fluid_.density_kg_per_m3, fluid_.viscosity_pa_s, fluid_.bulk_modulus_pa, eos.c_str(), fluid_.minimum_opening_m,
                injection_rate_m2_per_s_, steps_per_window_, lb_only.empty() ? "" : "; not used here (LB keys): ",
                lb_only.c_str());
   state_ = {};

@@ -20,7 +20,8 @@
 // Scene keys ([fluid]): injection_rate_m2_per_s (total, m^2/s at the reference density),
 // density_kg_per_m3 (1000), viscosity_m2_per_s (kinematic, as the LB's; or viscosity_pa_s),
 // bulk_modulus_pa (2.2e9, water), initial_pressure_pa (0: the fluid already in the crack at
-// the start), minimum_opening_m (1e-6), steps_per_window (1). The LB's own keys (dx_m, window,
+// the start), minimum_opening_m (1e-6), steps_per_window (1), equation_of_state
+// ("exponential", or "linear" as the LB's). The LB's own keys (dx_m, window,
 // collision, ...) are ignored, so the LB's [fluid] section runs with the executable swapped.
 //
 // State — per element id the fluid mass and pressure, the time, the initial and injected

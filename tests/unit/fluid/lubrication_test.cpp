@@ -132,6 +132,37 @@ TEST(CubicLawStep, AClosedRigidCrackFillsAtTheExactPressureOfItsDensityLaw) {
   for (double pi : p) EXPECT_NEAR(pi / expected, 1.0, 1e-9);
 }
 
+// The LB's linear law: the same closed crack stores rho_0 (1 + p / K) V, so after injecting
+// Q0 t into fluid at p = 0 the pressure is K Q0 t / V exactly (1e-9) — here p / K = 2.5, where the
+// exponential law would give K ln(3.5) = 1.25 K instead. Below p = -0.99 K the law continues
+// with the same value and slope (so across +-d the density changes by 2 d rho_0 / K to first
+// order) and stays positive.
+TEST(CubicLawStep, TheLinearEquationOfStateIsTheLbsAndStaysPositive) {
+  const auto walls = straight_crack(8, 0.05, [](double x) { return 1e-4 * std::sqrt(std::max(0.0, 1 - x * x / 0.0025)); });
+  const CrackNetwork net = build_crack_network(walls);
+  FluidProperties gel;
+  gel.bulk_modulus_pa = 1000;
+  gel.equation_of_state = EquationOfState::Linear;
+  gel.viscosity_pa_s = 1e-6;  // pressure diffusion over the crack in ~10 ms; the rest steps are 1 s
+  std::vector<double> mass(net.cells.size()), p(net.cells.size(), 0.0);
+  double volume = 0;
+  for (std::size_t i = 0; i < mass.size(); ++i) {
+    volume += net.cells[i].opening_m * net.cells[i].length_m;
+    mass[i] = gel.density_kg_per_m3 * net.cells[i].opening_m * net.cells[i].length_m;
+  }
+  const double q0 = 2.5 * volume / 0.02;  // 2.5 V in 20 steps of 1 ms
+  for (int k = 0; k < 40; ++k) {
+    const FlowStepResult r = cubic_law_step(net, gel, mass, p, k < 20 ? q0 : 0.0, k < 20 ? 1e-3 : 1.0, k);
+    mass = r.mass_kg_per_m, p = r.pressure_pa;
+  }
+  for (double pi : p) EXPECT_NEAR(pi / (gel.bulk_modulus_pa * 2.5), 1.0, 1e-9);
+  const double edge = -0.99 * gel.bulk_modulus_pa, d = 1e-6 * gel.bulk_modulus_pa;
+  EXPECT_NEAR(gel.density(edge + d) - gel.density(edge - d), 2 * d * gel.density_kg_per_m3 / gel.bulk_modulus_pa,
+              1e-9 * gel.density_kg_per_m3);
+  EXPECT_NEAR(gel.density_slope(edge - d) / gel.density_slope(edge + d), 1.0, 1e-3);
+  EXPECT_GT(gel.density(-10 * gel.bulk_modulus_pa), 0.0);
+}
+
 // Pressure diffusion from a line source in a long rigid slot of opening w (p << K_f, so the
 // storage is linear): c dp/dt = k d2p/dx2 with c = w / K_f, k = w^3 / (12 mu) and the flux
 // Q0 / 2 into each side; the source's pressure is p(0, t) = Q0 sqrt(t / (pi k c)) (Carslaw &

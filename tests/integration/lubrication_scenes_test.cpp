@@ -1,0 +1,79 @@
+// The coupled scenes with the fluid swapped for hydrofrac-lubrication on the LB scenes' solid and
+// schedule, as three real processes:
+// * configs/kgd_verification_lubrication.toml, reduced as the LB's test is (1 mm elements,
+//   0.6 s; 68 s alone on 2 cores): the crack matches the toughness solution at its own volume
+//   within the same tolerances as the LB's (kgd_verification_test.cpp: they come from the
+//   solid's lengths, which are the same), and the fluid conserves mass to round-off across
+//   every insertion;
+// * configs/discontinuity_weak_lubrication.toml for 2.2 s (about 27 s): the paper's 5.2 outcome
+//   with a fluid in the crack — captured by both weak discontinuities, nothing crosses.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "support/crack_paths.hpp"
+#include "support/h5_reader.hpp"
+#include "support/kgd_comparison.hpp"
+#include "support/subprocess.hpp"
+
+namespace hydrofrac::testing {
+
+namespace {
+
+TEST(LubricationScenes, TheKgdMatchesTheToughnessSolutionAndConservesMass) {
+  std::string scene = read_config("kgd_verification_lubrication.toml");
+  ASSERT_NE(scene.find("executable = \"hydrofrac-lubrication\""), std::string::npos);
+  scene = replace_all(scene, "fine_size_m = 0.0005", "fine_size_m = 0.001");
+  scene = replace_all(scene, "end_time_s = 1.5", "end_time_s = 0.6\nfields = false");
+  const double h = 0.001;
+  const std::string result = run_to_result(scene, "lubrication_kgd", kLongestRunWaitS);
+
+  const H5Reader h5(result);
+  const auto t = h5.column("history/time_s");
+  const auto volume = h5.column("history/fluid/fracture_volume_m2");
+  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  const auto injected = h5.column("history/fluid/injected_m2");
+  ASSERT_EQ(t.size(), 3750u);  // 0.6 s in windows of 4 x 40 us
+  // Mass: each window's Newton solve ends at a residual of 1e-12 of the crack's mass and new
+  // elements start empty, so no mass is made or lost; over 3750 windows the error stays below
+  // 1e-10 of the volume (measured 2.8e-14).
+  for (std::size_t i = 0; i < t.size(); ++i)
+    ASSERT_LT(std::abs(error[i]) / volume[i], 1e-10) << "t = " << t[i];
+  EXPECT_NEAR(injected.back(), 6.0e-4 * t.back(), 1e-12);
+
+  // The crack against the toughness solution at its own volume, once past the cohesive
+  // transient: the tolerances of the LB's test, argued there — half-length (l_cz + h) / l,
+  // opening l_cz / l + the T3 opening error (8.5 % and 9.2 % here). Measured: half-length
+  // -2.1..+1.1 %, opening +4.7..+6.6 % (the LB on the same solid and schedule, the same day:
+  // -1.9..+1.4 %, +3.7..+6.4 %).
+  const KgdComparison c = compare_with_toughness_solution(result, scene);
+  ASSERT_GE(c.time_s.size(), 20u) << "compared windows";
+  ASSERT_GT(c.last_compared_m, c.first_compared_m + 0.005) << "growth after the transient";
+  EXPECT_EQ(c.first_violation(h), "") << "tolerances " << c.length_tolerance(h) << " / " << c.opening_tolerance();
+}
+
+TEST(LubricationScenes, AWeakDiscontinuityCapturesTheFluidDrivenCrack) {
+  std::string scene = read_config("discontinuity_weak_lubrication.toml");
+  ASSERT_NE(scene.find("executable = \"hydrofrac-lubrication\""), std::string::npos);
+  scene = replace_all(scene, "end_time_s = 3.0", "end_time_s = 2.2\nfields = false");
+  const H5Reader h5(run_to_result(scene, "lubrication_discontinuity_weak", kLongestRunWaitS));
+  // Discontinuities at x = +-0.08 m, |y| <= 0.06 m, 2.5 mm elements.
+  const auto xy = last_crack_nodes(h5);
+  for (double side : {1.0, -1.0}) {
+    // Captured: the crack runs along the discontinuity to within two elements of its end
+    // (wall nodes at 0.055 <= |y| <= 0.065), and no wall node lies on the axis beyond it.
+    EXPECT_GT(count_nodes(xy, side, 0.07, 0.09, 0.055, 0.065), 0) << "along the discontinuity, side " << side;
+    EXPECT_EQ(count_nodes(xy, side, 0.09, 1.0, 0.0, 0.015), 0) << "beyond it on the axis, side " << side;
+  }
+  // Opened over their length: 2 x 0.12 m less two elements at each of the four ends.
+  const auto on_discontinuity = h5.column("history/solid/crack_by_law_m/discontinuity");
+  EXPECT_GT(on_discontinuity.back(), 0.24 - 4 * 2 * 0.0025);
+  // Mass: round-off (measured 7e-14 of the volume), through the branching into the
+  // discontinuities, where the network's junctions join three elements.
+  const auto volume = h5.column("history/fluid/fracture_volume_m2");
+  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  for (std::size_t i = 0; i < volume.size(); ++i) ASSERT_LT(std::abs(error[i]) / volume[i], 1e-10) << "window " << i;
+}
+
+}  // namespace
+}  // namespace hydrofrac::testing

@@ -1,0 +1,37 @@
+#pragma once
+// The crack path of a coupled run, from the crack snapshots in its result file
+// (fields/walls/NNNNNN/xy): shared by the tests that decide a scene from its path.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "support/h5_reader.hpp"
+
+namespace hydrofrac::testing {
+
+// Positions of the crack's wall nodes in the last snapshot, as (x, y) pairs.
+inline std::vector<double> last_crack_nodes(const H5Reader& h5) {
+  std::string last;
+  for (int n = 0;; ++n) {
+    std::string group = std::to_string(n);
+    group = "fields/walls/" + std::string(6 - group.size(), '0') + group;
+    if (!h5.exists(group)) break;
+    last = group;
+  }
+  EXPECT_FALSE(last.empty());
+  return last.empty() ? std::vector<double>{} : h5.column(last + "/xy");
+}
+
+// Nodes inside the box |x| in [x_lo, x_hi], |y| in [y_lo, y_hi], on the side `sign` of x.
+inline int count_nodes(const std::vector<double>& xy, double sign, double x_lo, double x_hi, double y_lo, double y_hi) {
+  int n = 0;
+  for (std::size_t i = 0; i + 1 < xy.size(); i += 2) {
+    const double x = sign * xy[i], y = std::abs(xy[i + 1]);
+    n += x >= x_lo && x <= x_hi && y >= y_lo && y <= y_hi;
+  }
+  return n;
+}
+
+}  // namespace hydrofrac::testing
