@@ -57,17 +57,7 @@ TEST(LubricationScenes, AWeakDiscontinuityCapturesTheFluidDrivenCrack) {
   ASSERT_NE(scene.find("executable = \"hydrofrac-lubrication\""), std::string::npos);
   scene = replace_all(scene, "end_time_s = 3.0", "end_time_s = 2.2\nfields = false");
   const H5Reader h5(run_to_result(scene, "lubrication_discontinuity_weak", kLongestRunWaitS));
-  // Discontinuities at x = +-0.08 m, |y| <= 0.06 m, 2.5 mm elements.
-  const auto xy = last_crack_nodes(h5);
-  for (double side : {1.0, -1.0}) {
-    // Captured: the crack runs along the discontinuity to within two elements of its end
-    // (wall nodes at 0.055 <= |y| <= 0.065), and no wall node lies on the axis beyond it.
-    EXPECT_GT(count_nodes(xy, side, 0.07, 0.09, 0.055, 0.065), 0) << "along the discontinuity, side " << side;
-    EXPECT_EQ(count_nodes(xy, side, 0.09, 1.0, 0.0, 0.015), 0) << "beyond it on the axis, side " << side;
-  }
-  // Opened over their length: 2 x 0.12 m less two elements at each of the four ends.
-  const auto on_discontinuity = h5.column("history/solid/crack_by_law_m/discontinuity");
-  EXPECT_GT(on_discontinuity.back(), 0.24 - 4 * 2 * 0.0025);
+  expect_capture_by_both_weak_discontinuities(h5);
   // Mass: round-off (measured 7e-14 of the volume), through the branching into the
   // discontinuities, where the network's junctions join three elements.
   const auto volume = h5.column("history/fluid/fracture_volume_m2");

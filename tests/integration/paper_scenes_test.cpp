@@ -88,6 +88,29 @@ TEST(PaperScenes, CrackGoesAroundStiffInclusionsAlongTheirContacts) {
     EXPECT_GT(count_nodes(xy, side, 0.085 + 0.02, 1.0, 0.0, 1.0), 0) << "past the inclusion, side " << side;
 }
 
+// The coupled scenes as they are — coupler, solid and the LB fluid — for their 3 s: the paper's
+// outcome early, with the fluid in the crack (about 30 s and 18 s alone on 2 cores).
+TEST(PaperScenes, WithTheLbFluidAWeakDiscontinuityCapturesTheCrack) {
+  const std::string dir = scratch_dir("discontinuity_weak_lb");
+  auto run = start(replace_all(read_scene("discontinuity_weak"), "output_interval_s", "fields = false\noutput_interval_s"), dir);
+  expect_completed(*run);
+  const H5Reader h5(dir + "/run.h5");
+  expect_capture_by_both_weak_discontinuities(h5);  // measured: 0.24 m opened, |y| up to 0.061 m
+}
+
+TEST(PaperScenes, WithTheLbFluidTheCrackDeflectsAlongAnInclusionsContact) {
+  // Inclusions of radius r = 0.02 m at x = +-0.085 m on the path. In 3 s the crack reaches the
+  // right inclusion only (the Gmsh mesh is not symmetric; docs/results.md): no element inside
+  // an inclusion, and the crack runs along the contact over at least a quarter of the
+  // circumference, pi r / 2 = 0.031 m (measured 0.079 m).
+  const std::string dir = scratch_dir("inclusions_lb");
+  auto run = start(replace_all(read_scene("inclusions"), "end_time_s = 3.0", "end_time_s = 3.0\nfields = false"), dir);
+  expect_completed(*run);
+  const H5Reader h5(dir + "/run.h5");
+  EXPECT_EQ(last(h5, "history/solid/crack_by_law_m/inclusion"), 0.0) << "no interface element inside an inclusion";
+  EXPECT_GT(last(h5, "history/solid/crack_by_law_m/contact"), M_PI * 0.02 / 2) << "along the contact";
+}
+
 TEST(PaperScenes, GraniteFracturesStartAtBothFlawsRunAlongWeakGrainsAndJoin) {
   // configs/granite.toml as it is (no fluid: the pressure rises steadily, to 24 MPa at 2.4 ms),
   // the image found from the source tree.

@@ -34,4 +34,18 @@ inline int count_nodes(const std::vector<double>& xy, double sign, double x_lo, 
   return n;
 }
 
+// configs/discontinuity_weak*.toml's outcome (paper 5.2), whichever fluid drives the crack:
+// the discontinuities at x = +-0.08 m, |y| <= 0.06 m (2.5 mm elements) capture it — on both
+// sides it runs along the discontinuity to within two elements of its end (wall nodes at
+// 0.055 <= |y| <= 0.065) and no wall node lies on the axis beyond it — and they open over their
+// length: 2 x 0.12 m less two elements at each of the four ends.
+inline void expect_capture_by_both_weak_discontinuities(const H5Reader& h5) {
+  const auto xy = last_crack_nodes(h5);
+  for (double side : {1.0, -1.0}) {
+    EXPECT_GT(count_nodes(xy, side, 0.07, 0.09, 0.055, 0.065), 0) << "along the discontinuity, side " << side;
+    EXPECT_EQ(count_nodes(xy, side, 0.09, 1.0, 0.0, 0.015), 0) << "beyond it on the axis, side " << side;
+  }
+  EXPECT_GT(h5.column("history/solid/crack_by_law_m/discontinuity").back(), 0.24 - 4 * 2 * 0.0025);
+}
+
 }  // namespace hydrofrac::testing
