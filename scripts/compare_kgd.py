@@ -42,6 +42,33 @@ def constants(scene):
     return {"e_prime": e_prime, "k_ic": k_ic, "k_prime": k_prime, "mu_prime": 12.0 * mu, "q0": q0, "K": K}
 
 
+def reference_at_volume(c, f, volume_m2):
+    """The reference crack (factors f at the scene's K) when it holds volume_m2: t* = V / Q0."""
+    t_star = volume_m2 / c["q0"]
+    L = (c["e_prime"] * c["q0"] ** 3 * t_star ** 4 / c["mu_prime"]) ** (1.0 / 6.0)
+    W = (c["mu_prime"] * c["q0"] ** 3 * t_star ** 2 / c["e_prime"]) ** (1.0 / 6.0)
+    P = (c["mu_prime"] * c["e_prime"] ** 2 / t_star) ** (1.0 / 3.0)
+    return {"l": f["gamma"] * L, "w0": f["omega0"] * W, "p0": f["pi0"] * P, "pm": f["pi_mean"] * P}
+
+
+def compare_window(c, f, history, i):
+    """Errors of window i of a run's history (flat column names) against the reference and,
+    for the length and the wellbore pressure, the toughness vertex at the same volume."""
+    V = float(history["fluid/fracture_volume_m2"][i])
+    ref = reference_at_volume(c, f, V)
+    l_k = (c["e_prime"] * V / (2.0 * math.sqrt(math.pi) * c["k_ic"])) ** (2.0 / 3.0)
+    p_k = c["k_ic"] / math.sqrt(math.pi * l_k)
+    run = {"l": 0.5 * history["solid/crack_span_m"][i], "w0": history["solid/wellbore_opening_m"][i],
+           "p0": history["fluid/injection_pressure_pa"][i], "pm": history["fluid/mean_pressure_pa"][i]}
+    return {"t_s": float(history["time_s"][i]), "volume_m2": V,
+            **{f"{k}_error": float(run[k] / ref[k] - 1.0) for k in ref},
+            "l_error_vs_k_vertex": float(run["l"] / l_k - 1.0), "p0_error_vs_k_vertex": float(run["p0"] / p_k - 1.0)}
+
+
+COLUMNS = ("time_s", "fluid/fracture_volume_m2", "fluid/injection_pressure_pa", "fluid/mean_pressure_pa",
+           "solid/crack_span_m", "solid/wellbore_opening_m")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("result")
@@ -51,28 +78,10 @@ def main():
     args = ap.parse_args()
     with h5py.File(args.result, "r") as f:
         text = open(args.scene).read() if args.scene else f["scene"][()].decode()
-        h = f["history"]
-        cols = {k: h[k][:] for k in ("time_s",)}
-        for k in ("fluid/fracture_volume_m2", "fluid/injection_pressure_pa", "fluid/mean_pressure_pa",
-                  "solid/crack_span_m", "solid/wellbore_opening_m"):
-            cols[k] = h[k][:]
+        history = {k: f["history"][k][:] for k in COLUMNS}
     c = constants(tomllib.loads(text))
     f = kgd_reference.extrapolated([c["K"]])[0]
-    rows = []
-    for i in range(0, len(cols["time_s"]), max(args.every, 1)):
-        V = cols["fluid/fracture_volume_m2"][i]
-        t_star = V / c["q0"]
-        L = (c["e_prime"] * c["q0"] ** 3 * t_star ** 4 / c["mu_prime"]) ** (1.0 / 6.0)
-        W = (c["mu_prime"] * c["q0"] ** 3 * t_star ** 2 / c["e_prime"]) ** (1.0 / 6.0)
-        P = (c["mu_prime"] * c["e_prime"] ** 2 / t_star) ** (1.0 / 3.0)
-        ref = {"l": f["gamma"] * L, "w0": f["omega0"] * W, "p0": f["pi0"] * P, "pm": f["pi_mean"] * P}
-        l_k = (c["e_prime"] * V / (2.0 * math.sqrt(math.pi) * c["k_ic"])) ** (2.0 / 3.0)
-        p_k = c["k_ic"] / math.sqrt(math.pi * l_k)
-        run = {"l": 0.5 * cols["solid/crack_span_m"][i], "w0": cols["solid/wellbore_opening_m"][i],
-               "p0": cols["fluid/injection_pressure_pa"][i], "pm": cols["fluid/mean_pressure_pa"][i]}
-        rows.append({"t_s": float(cols["time_s"][i]), "volume_m2": float(V),
-                     **{f"{k}_error": float(run[k] / ref[k] - 1.0) for k in ref},
-                     "l_error_vs_k_vertex": float(run["l"] / l_k - 1.0), "p0_error_vs_k_vertex": float(run["p0"] / p_k - 1.0)})
+    rows = [compare_window(c, f, history, i) for i in range(0, len(history["time_s"]), max(args.every, 1))]
     if args.json:
         print(json.dumps({"K": c["K"], "reference": f, "rows": rows}, indent=1))
         return

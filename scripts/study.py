@@ -25,7 +25,8 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_results import kgd_constants, toughness_half_length  # noqa: E402
+import compare_kgd  # noqa: E402
+import kgd_reference  # noqa: E402
 from scene_edit import edit, read_result, run_scene  # noqa: E402
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
@@ -114,36 +115,32 @@ def coupled_pressurised_crack():
     return rows
 
 
-def kgd_toughness():
-    """Coupled rung 2: the KGD toughness solution at the crack's own volume (PHYSICS §4):
-    half-length l = (E' V / (2 sqrt(pi) K_Ic))^(2/3), net pressure K_Ic / sqrt(pi l), wellbore
-    opening 4 p l / E', compared at 0.6 s of configs/kgd_verification.toml at four element
-    sizes along the crack path (the LB is the same in all)."""
-    base = open(os.path.join(ROOT, "configs", "kgd_verification.toml")).read()
-    scene = tomllib.loads(base)
-    e_prime, k_ic, _ = kgd_constants(scene)
+def kgd_reference_rung(config, fluid_label):
+    """Coupled rung 2: a KGD against the reference at the scene's own toughness K
+    (scripts/kgd_reference.py; docs/kgd-reference.md), at the crack's own volume — configs/
+    kgd_verification.toml (LB) or its lubrication twin, for 0.6 s at four element sizes along
+    the crack path, compared at the end. The toughness vertex at the same volume (the rung's
+    reference before the reference program) is kept beside it."""
+    base = open(os.path.join(ROOT, "configs", config)).read()
+    c = compare_kgd.constants(tomllib.loads(base))
+    f = kgd_reference.extrapolated([c["K"]])[0]
     rows = []
     # Element sizes that keep the notch (0.05 m) and the fine box (+-4 mm) on grid lines.
     for h_mm in (2.0, 1.0, 2.0 / 3.0, 0.5):
-        name = "kgd_toughness_%.0fum" % (1e3 * h_mm)
+        name = "kgd_%s_%.0fum" % (fluid_label, 1e3 * h_mm)
         text = edit(base, {"run.end_time_s": KGD_END_S, "run.output_interval_s": KGD_END_S, "run.fields": False,
                            "solid.mesh.fine_size_m": h_mm * 1e-3})
-        log("KGD toughness, h = %.3g mm, %.1f s" % (h_mm, KGD_END_S))
-        history, attrs = run_rung(text, name, 900)
-        volume = history["fluid/fracture_volume_m2"][-1]
-        l_exact = toughness_half_length(volume, e_prime, k_ic)
-        p_net_exact = k_ic / math.sqrt(math.pi * l_exact)
-        w_exact = 4 * p_net_exact * l_exact / e_prime
-        l = 0.5 * history["solid/crack_span_m"][-1]
-        w = history["solid/wellbore_opening_m"][-1]
-        p_inj = history["fluid/injection_pressure_pa"][-1]
+        log("KGD (%s), h = %.3g mm, %.1f s, K = %.3g" % (fluid_label, h_mm, KGD_END_S, c["K"]))
+        history, attrs = run_rung(text, name, 1800)
+        e = compare_kgd.compare_window(c, f, history, len(history["time_s"]) - 1)
         rows.append({
-            "rung": "kgd_toughness", "resolution_name": "element size h [mm]", "resolution": 1 / h_mm,
-            "resolution_label": "%.3g" % h_mm, "error_name": "|l / l_K(V) - 1| (half-length at the crack's volume)",
-            "expected_order": 1, "error": abs(l / l_exact - 1), "wall_s": attrs["wall_s"], "processes": "3",
+            "rung": "kgd_reference_" + fluid_label, "resolution_name": "element size h [mm]", "resolution": 1 / h_mm,
+            "resolution_label": "%.3g" % h_mm,
+            "error_name": "|l / l_ref(V) - 1| (half-length against the reference at K = %.3g and the crack's volume)" % c["K"],
+            "expected_order": 1, "error": abs(e["l_error"]), "wall_s": attrs["wall_s"], "processes": "3",
             "extra": dict(process_times(history, attrs), **{
-                "w(0) / w_K(V) - 1": w / w_exact - 1, "p / p_K(V) - 1": p_inj / p_net_exact - 1,
-                "half-length [m]": l, "l_K(V) [m]": l_exact}),
+                "w(0) / w_ref - 1": e["w0_error"], "p(0) / p_ref - 1": e["p0_error"], "mean p / p_ref - 1": e["pm_error"],
+                "l / l_K(V) - 1 (vertex)": e["l_error_vs_k_vertex"]}),
         })
     return rows
 
@@ -189,7 +186,8 @@ KGD_END_S = 0.6
 RUNGS = {
     "in_process": None,
     "coupled_pressurised_crack": coupled_pressurised_crack,
-    "kgd_toughness": kgd_toughness,
+    "kgd_reference_lb": lambda: kgd_reference_rung("kgd_verification.toml", "lb"),
+    "kgd_reference_lubrication": lambda: kgd_reference_rung("kgd_verification_lubrication.toml", "lubrication"),
     "reference_pair_explicit": lambda: reference_pair("serial-explicit", 0.5),
     "reference_pair_implicit": lambda: reference_pair("serial-implicit", 0.5) + reference_pair("serial-implicit", 1000),
 }
@@ -226,11 +224,14 @@ NOTES = {
     "coupled_pressurised_crack": "Three processes; fluid at rest at p holds a pre-inserted crack at Sneddon's "
                                  "opening (solid started at that equilibrium, the LB's loads then carry it). The error "
                                  "is the FEM's; the fluid's Mach number stays near zero (column max Mach).",
-    "kgd_toughness": "Three processes, configs/kgd_verification.toml for 0.6 s at four element sizes along the "
-                     "path (LB dx 0.4 mm in all), compared at the end with the toughness solution at the crack's "
-                     "own volume. The half-length counts the process zone (l_cz = 3.9 mm, 5-6 % of l here): that "
-                     "part of the error is the cohesive model's, not the mesh's, and does not fall with h "
-                     "(tests/integration/kgd_verification_test.cpp argues the tolerances).",
+    "kgd_reference_lb": "Three processes, configs/kgd_verification.toml for 0.6 s at four element sizes along "
+                        "the path (LB dx 0.4 mm in all), compared at the end with the KGD reference at the scene's "
+                        "K = 4.12 and the crack's own volume (scripts/kgd_reference.py). The half-length counts the "
+                        "process zone (l_cz = 3.9 mm, 5-6 % of l here): that part of the error is the cohesive "
+                        "model's, not the mesh's, and does not fall with h; the pressure's excess is the crack's "
+                        "apparent toughness (issue 15; the reference's own viscous share is 3.3 %).",
+    "kgd_reference_lubrication": "The same with configs/kgd_verification_lubrication.toml: the fluid swapped for "
+                                 "hydrofrac-lubrication on the same solid and schedule (docs/lubrication.md).",
     "reference_pair_serial-explicit_r0.5": "Three processes, the reference pair (docs/reference-problem.md) at "
                                            "r = K C / V0 = 0.5 under the paper's serial explicit scheme: the loads "
                                            "lag one window, a first-order error in the window.",
@@ -292,7 +293,7 @@ def write_report(rows, doc, figure):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--rungs", default="", help="comma-separated subset: in_process, coupled_pressurised_crack, kgd_toughness")
+    ap.add_argument("--rungs", default="", help="comma-separated subset of: " + ", ".join(RUNGS))
     ap.add_argument("--doc", default=os.path.join(ROOT, "docs", "error-vs-runtime.md"))
     ap.add_argument("--figure", default=os.path.join(ROOT, "docs", "figures", "error_vs_runtime.png"))
     ap.add_argument("--update", action="store_true",

@@ -14,8 +14,9 @@
 // Front: no lag — every element connected to the injection point is wetted, as in the KGD
 // reference (scripts/kgd_reference.py) and cohesive-zone models of hydraulic fracture; a
 // just-inserted element starts empty (mass 0) and fills through its conductivity floor
-// (fluid.minimum_opening_m). Viscous shear on the faces is not applied (w/2 dp/ds: below 1e-3
-// of the pressure where w << l).
+// (fluid.minimum_opening_m). Viscous shear on the faces, (w/2) dp/ds, is not applied: against
+// the pressure it is of order (w / 2l)(dp_viscous / p), small where the viscous drop is (the
+// toughness regime; at K = 4 the reference's drop is ~3 %), not near the M-vertex's tip.
 //
 // Scene keys ([fluid]): injection_rate_m2_per_s (total, m^2/s at the reference density),
 // density_kg_per_m3 (1000), viscosity_m2_per_s (kinematic, as the LB's; or viscosity_pa_s),
