@@ -243,7 +243,7 @@ NOTES = {
 }
 
 
-def write_report(rows, doc, figure):
+def write_report(rows, doc, figure, failures=()):
     by_rung = {}
     for r in rows:
         by_rung.setdefault(r["rung"], []).append(r)
@@ -273,6 +273,11 @@ def write_report(rows, doc, figure):
             cells += ["%.4g" % r["extra"][k] if k in r["extra"] else "" for k in extra_keys]
             lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
+    if failures:
+        lines += ["## Runs that failed", ""]
+        for rung, message in failures:
+            detail = [m for m in message.splitlines() if "error" in m.lower()] or message.splitlines()[:1]
+            lines += ["* **%s**: %s" % (rung, detail[-1].strip() if detail else "?"), ""]
     with open(doc, "w") as f:
         f.write("\n".join(lines))
 
@@ -303,9 +308,16 @@ def main():
     unknown = [r for r in chosen if r not in RUNGS]
     if unknown:
         raise SystemExit("unknown rung(s) %s; choose from %s" % (", ".join(unknown), ", ".join(RUNGS)))
-    rows = []
+    rows, failures = [], []
     for rung in chosen:
-        new = in_process_rungs([]) if RUNGS[rung] is None else RUNGS[rung]()
+        # A rung whose run fails is reported in the document (with the run's own message) and
+        # makes the exit status 1; the other rungs still run.
+        try:
+            new = in_process_rungs([]) if RUNGS[rung] is None else RUNGS[rung]()
+        except SystemExit as e:
+            log("rung %s failed: %s" % (rung, str(e).splitlines()[0] if str(e) else "?"))
+            failures.append((rung, str(e)))
+            continue
         rows += [dict(r, group=rung) for r in new]
     for r in rows:
         log("%-26s %-8s error %.3e  %.3g s" % (r["rung"], r.get("resolution_label", "%g" % r["resolution"]),
@@ -319,8 +331,10 @@ def main():
     with open(saved, "w") as f:
         json.dump(rows, f)
     os.makedirs(os.path.dirname(args.figure), exist_ok=True)
-    write_report(rows, args.doc, args.figure)
+    write_report(rows, args.doc, args.figure, failures)
     log("wrote %s and %s" % (args.doc, args.figure))
+    if failures:
+        raise SystemExit("study: %d rung(s) failed: %s" % (len(failures), ", ".join(r for r, _ in failures)))
 
 
 if __name__ == "__main__":

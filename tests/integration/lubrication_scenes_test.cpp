@@ -1,7 +1,7 @@
 // The coupled scenes with the fluid swapped for hydrofrac-lubrication on the LB scenes' solid and
 // schedule, as three real processes:
-// * configs/kgd_verification_lubrication.toml, reduced as the LB's test is (1 mm elements,
-//   0.6 s; 68 s alone on 2 cores): the crack matches the toughness solution at its own volume
+// * configs/kgd_verification_lubrication.toml as shipped — 1 mm elements, 0.6 s, what the LB's
+//   test reduces its scene to (58 s alone on 2 cores): the crack matches the toughness solution at its own volume
 //   within the same tolerances as the LB's (kgd_verification_test.cpp: they come from the
 //   solid's lengths, which are the same), and the fluid conserves mass to round-off across
 //   every insertion;
@@ -23,8 +23,7 @@ namespace {
 TEST(LubricationScenes, TheKgdMatchesTheToughnessSolutionAndConservesMass) {
   std::string scene = read_config("kgd_verification_lubrication.toml");
   ASSERT_NE(scene.find("executable = \"hydrofrac-lubrication\""), std::string::npos);
-  scene = replace_all(scene, "fine_size_m = 0.0005", "fine_size_m = 0.001");
-  scene = replace_all(scene, "end_time_s = 1.5", "end_time_s = 0.6\nfields = false");
+  scene = replace_all(scene, "[run]\n", "[run]\nfields = false\n");  // otherwise the scene as shipped: 1 mm, 0.6 s
   const double h = 0.001;
   const std::string result = run_to_result(scene, "lubrication_kgd", kLongestRunWaitS);
 
