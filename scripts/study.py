@@ -231,7 +231,9 @@ NOTES = {
                         "model's, not the mesh's, and does not fall with h; the pressure's excess is the crack's "
                         "apparent toughness (issue 15; the reference's own viscous share is 3.3 %).",
     "kgd_reference_lubrication": "The same with configs/kgd_verification_lubrication.toml: the fluid swapped for "
-                                 "hydrofrac-lubrication on the same solid and schedule (docs/lubrication.md).",
+                                 "hydrofrac-lubrication on the same solid and schedule (docs/lubrication.md). Below 1 mm its "
+                                 "explicit coupling does not hold (the pressure climbs as the relaxed loads trail it: the "
+                                 "0.667 and 0.5 mm rows); the scene ships at 1 mm.",
     "reference_pair_serial-explicit_r0.5": "Three processes, the reference pair (docs/reference-problem.md) at "
                                            "r = K C / V0 = 0.5 under the paper's serial explicit scheme: the loads "
                                            "lag one window, a first-order error in the window.",
