@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <unordered_map>
@@ -92,24 +93,31 @@ CrackNetwork build_crack_network(const protocol::WallMesh& walls) {
         if (std::find(list.begin(), list.end(), i) == list.end()) list.push_back(i);
       }
     }
-  std::map<std::pair<std::uint32_t, std::uint32_t>, bool> seen;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> seen;
   for (const auto& [node, list] : cells_at_node)
     for (std::size_t p = 0; p < list.size(); ++p)
       for (std::size_t q = p + 1; q < list.size(); ++q) {
         const std::uint32_t a = std::min(list[p], list[q]), b = std::max(list[p], list[q]);
-        if (seen.emplace(std::make_pair(a, b), true).second) {
+        if (seen.emplace(a, b).second) {
           const double d = std::hypot(net.cells[a].x - net.cells[b].x, net.cells[a].y - net.cells[b].y);
           net.connections.push_back({a, b, std::max(d, 1e-3 * std::min(net.cells[a].length_m, net.cells[b].length_m))});
         }
       }
 
-  // The injection cells: nearest centre(s) to each injection point, equal shares.
+  // The injection cells: nearest centre(s) to each injection point, equal shares. A point must
+  // lie on the crack: within the nearest element's own length of its centre (a KGD's source on
+  // the node between two elements is half a length away).
   std::vector<std::uint32_t> sources;
-  double nearest_overall = 0;
   for (const protocol::Point& p : walls.injection_points) {
-    double nearest = INFINITY;
-    for (const CrackCell& c : net.cells) nearest = std::min(nearest, std::hypot(c.x - p.x, c.y - p.y));
-    nearest_overall = std::max(nearest_overall, nearest);
+    double nearest = INFINITY, nearest_length = 0;
+    for (const CrackCell& c : net.cells) {
+      const double d = std::hypot(c.x - p.x, c.y - p.y);
+      if (d < nearest) nearest = d, nearest_length = c.length_m;
+    }
+    if (nearest > nearest_length)
+      throw std::runtime_error("lubrication: the injection point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
+                               ") m is " + std::to_string(nearest) +
+                               " m from the nearest crack element: the crack does not reach it");
     std::vector<std::uint32_t> here;
     for (std::uint32_t i = 0; i < net.cells.size(); ++i) {
       const double d = std::hypot(net.cells[i].x - p.x, net.cells[i].y - p.y);
@@ -119,7 +127,6 @@ CrackNetwork build_crack_network(const protocol::WallMesh& walls) {
       net.cells[i].source_share += 1.0 / (static_cast<double>(here.size()) * walls.injection_points.size());
     sources.insert(sources.end(), here.begin(), here.end());
   }
-  net.injection_distance_m = nearest_overall;
 
   // Wetted: reachable from a source along connections.
   std::vector<std::vector<std::uint32_t>> adjacent(net.cells.size());

@@ -41,12 +41,12 @@ struct CrackConnection {
 struct CrackNetwork {
   std::vector<CrackCell> cells;
   std::vector<CrackConnection> connections;  // each pair once, a < b
-  double injection_distance_m = 0;  // from the injection point to the nearest cell centre
 };
 
 // Builds the network; throws std::runtime_error naming the segment, element or point when the
-// mesh has an element without both faces, a face listed twice, no element at all, or no
-// injection point.
+// mesh has an element without both faces, a face listed twice, no element at all, no
+// injection point, or an injection point farther from the nearest element's centre than that
+// element's length (the crack does not reach it).
 CrackNetwork build_crack_network(const protocol::WallMesh& walls);
 
 }  // namespace hydrofrac::lubrication

@@ -113,8 +113,6 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
   for (std::size_t i = 0; i < n_cells; ++i) p[i] = sys.unknown[i] >= 0 ? pressure_guess[i] : 0.0;
   Eigen::SparseMatrix<double> J;
   Eigen::VectorXd r = sys.residual(p, &J);
-  double p_scale = 0;
-  for (std::size_t i = 0; i < n_cells; ++i) p_scale = std::max(p_scale, std::abs(p[i]));
   // Converged when the mass residual is round-off against the crack's mass (1e-12) and the last
   // update was small (1e-6 of the pressure): Newton's next update is then its square. The
   // update itself has a round-off floor of about K_f 1e-16 — far above 1e-16 p for a stiff
@@ -154,7 +152,7 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
     p = trial;
     r = sys.residual(p, &J);
     out.iterations = it + 1;
-    p_scale = 0;
+    double p_scale = 0;
     for (std::size_t i = 0; i < n_cells; ++i) p_scale = std::max(p_scale, std::abs(p[i]));
     const double update = alpha * dp.lpNorm<Eigen::Infinity>();
     if (!std::isfinite(update) || !r.allFinite())
@@ -169,7 +167,6 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
                                " of the crack's mass, last update " + significant(update) +
                                " Pa); shorten the coupling window");
   }
-  out.residual_kg_per_m = r.lpNorm<Eigen::Infinity>();
   out.pressure_pa = p;
   out.mass_kg_per_m.assign(n_cells, 0.0);
   for (std::size_t i = 0; i < n_cells; ++i)

@@ -46,7 +46,6 @@ struct FlowStepResult {
   std::vector<double> mass_kg_per_m;  // per cell, rho max(w, 0) L
   int iterations = 0;
   double max_reynolds = 0;            // rho |q| / mu over the connections
-  double residual_kg_per_m = 0;       // final |R|_inf dt
 };
 
 // Advances the cells from `mass_old` (kg per metre of thickness, per cell) over dt_s with the

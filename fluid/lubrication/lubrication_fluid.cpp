@@ -66,21 +66,6 @@ protocol::AdvanceResult LubricationFluid::advance(const protocol::Advance& reque
   const protocol::WallMesh& walls = *request.input.wall_mesh;
   const double window_s = request.dt_s * request.n_steps;
   CrackNetwork net = build_crack_network(walls);
-  {
-    // The injection point must lie on the crack: within the nearest element's own length of
-    // its centre (a KGD's source on the node between two elements is half a length away).
-    double nearest_length = 0, nearest = INFINITY;
-    const protocol::Point& p = walls.injection_points.front();
-    for (const CrackCell& c : net.cells) {
-      const double d = std::hypot(c.x - p.x, c.y - p.y);
-      if (d < nearest) nearest = d, nearest_length = c.length_m;
-    }
-    if (net.injection_distance_m > nearest_length)
-      throw std::runtime_error("lubrication: step " + std::to_string(request.step) + ": the injection point (" +
-                               std::to_string(p.x) + ", " + std::to_string(p.y) + ") m is " +
-                               std::to_string(net.injection_distance_m) +
-                               " m from the nearest crack element: the crack does not reach it");
-  }
   const std::size_t n = net.cells.size();
   std::vector<double> w_end(n), w_start(n);
   for (std::size_t i = 0; i < n; ++i) {

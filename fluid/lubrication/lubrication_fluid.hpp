@@ -48,8 +48,6 @@ class LubricationFluid final : public protocol::Solver {
   void write_restart(const std::string& path) override;
   void read_restart(const std::string& path) override;
 
-  const FluidProperties& fluid() const { return fluid_; }
-
  private:
   struct CellState {
     double mass_kg_per_m = 0;
