@@ -150,7 +150,10 @@ void Session::forget(Role role) {
 }
 
 std::optional<Session::Received> Session::handle(const protocol::RawIncoming& raw, const std::string& context) {
-  if (forgotten_.count(raw.peer)) return std::nullopt;  // a finalized participant's last heartbeat
+  if (forgotten_.count(raw.peer)) {  // a finalized participant's last heartbeat
+    ++late_ignored_;
+    return std::nullopt;
+  }
   PeerInfo* from = by_routing_id(raw.peer);
   protocol::Message message;
   try {

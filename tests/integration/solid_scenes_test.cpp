@@ -1,11 +1,14 @@
 // Solid-only scenes through the real coupler and hydrofrac-solid processes: no fluid process
 // is started, Sneddon's crack opens as the analytic solution says, a notch grows under a
-// rising pressure.
+// rising pressure once the tip stress reaches the strength, and runs symmetrically.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "support/crack_paths.hpp"
 #include "support/h5_reader.hpp"
+#include "support/notch_growth_bounds.hpp"
 #include "support/subprocess.hpp"
 
 namespace hydrofrac::testing {
@@ -46,19 +49,44 @@ TEST(SolidScenes, SneddonOpeningMatchesTheAnalyticSolution) {
   EXPECT_LT(w, exact) << "linear triangles are stiffer than the continuum";
 }
 
-TEST(SolidScenes, NotchGrowsUnderRisingPressure) {
+TEST(SolidScenes, NotchStartsGrowingBetweenTheTipStressBoundsAndGrowsSymmetrically) {
+  // configs/notch_growth.toml: a notch of half-length a = 0.1 m, h = 0.01 m along the path,
+  // sigma_max 1 MPa, pressure ramp 20 kPa per window.
   const SceneRun run = run_scene("notch_growth.toml", "scene_notch");
   ASSERT_EQ(run.exit_code, 0) << run.output;
   H5Reader h5(run.result);
   const auto length = h5.column("history/solid/crack_length_m");
   const auto pressure = h5.column("history/solid/crack_pressure_pa");
+  const auto inserted = h5.column("history/solid/inserted");
   ASSERT_GT(length.size(), 10u);
-  for (std::size_t i = 1; i < length.size(); ++i) {
-    EXPECT_GE(length[i], length[i - 1] - 1e-12) << "window " << i;
-    EXPECT_GT(pressure[i], pressure[i - 1]) << "window " << i;
-  }
+  for (std::size_t i = 1; i < length.size(); ++i) EXPECT_GE(length[i], length[i - 1] - 1e-12) << "window " << i;
   EXPECT_DOUBLE_EQ(length.front(), 0.2);
-  EXPECT_GT(length.back(), 0.4);
+
+  // When the first facet breaks: between the exact elastic tip stress's bound (0.28 MPa) and
+  // the strength (tests/support/notch_growth_bounds.hpp). Measured: 0.60 MPa, above the LEFM
+  // breakdown K_Ic / sqrt(pi a) = 0.58 MPa — the insertion lag of the KGD-accuracy issue.
+  const double a = 0.1, h = 0.01;
+  const PressureBracket bracket = first_break_pressure(a, h, 1e6);
+  const auto first = std::find_if(inserted.begin(), inserted.end(), [](double n) { return n > 0; });
+  ASSERT_NE(first, inserted.end()) << "no facet broke up to " << pressure.back() << " Pa";
+  const double p_first = pressure[static_cast<std::size_t>(first - inserted.begin())];
+  EXPECT_GT(p_first, bracket.lower_pa);
+  EXPECT_LE(p_first, bracket.upper_pa);
+
+  // Past the peak the pressure-controlled crack runs (PHYSICS §5 trap 8), as fast as insertion
+  // lets it: far beyond the notch by the end, symmetrically — both tips of the last snapshot
+  // within one element of each other, on the notch's axis (openings ~0.1 mm).
+  EXPECT_GT(length.back(), 2 * (2 * a));
+  const auto xy = last_crack_nodes(h5);
+  double x_min = 0, x_max = 0, y_abs = 0;
+  for (std::size_t i = 0; i + 1 < xy.size(); i += 2) {
+    x_min = std::min(x_min, xy[i]);
+    x_max = std::max(x_max, xy[i]);
+    y_abs = std::max(y_abs, std::abs(xy[i + 1]));
+  }
+  EXPECT_NEAR(x_max, -x_min, h);
+  EXPECT_NEAR(x_max - x_min, length.back(), h) << "the crack is the span between its tips";
+  EXPECT_LT(y_abs, 1e-3);
 }
 
 }  // namespace

@@ -56,11 +56,18 @@ TEST(Session, LateHeartbeatOfAFinalizedParticipantIsIgnored) {
   RemoteParticipant(session, Role::Solid).finalize("done");
   session.forget(Role::Solid);
   solid_thread.join();
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // the late heartbeat is in flight
+  // The late heartbeat is in flight; 200 ms lets ZeroMQ's I/O thread queue it at the router even
+  // on a loaded machine.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   std::thread fluid_thread(serve, std::ref(fluid), nullptr, nullptr);
+  EXPECT_EQ(session.late_frames_ignored(), 0u) << "nothing is read between the two finalizes";
   EXPECT_NO_THROW(RemoteParticipant(session, Role::Fluid).finalize("done"));
   fluid_thread.join();
   EXPECT_TRUE(solid_done);
+  // The race happened: the late heartbeat was queued before the fluid's Finalize went out, so
+  // the session read it while it waited for the fluid's Ack — and dropped it. Without this
+  // check the test would pass as well if the heartbeat had never arrived.
+  EXPECT_EQ(session.late_frames_ignored(), 1u);
 }
 
 }  // namespace

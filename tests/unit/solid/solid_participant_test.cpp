@@ -12,6 +12,7 @@
 
 #include "hydrofrac/messages/wall_geometry.hpp"
 #include "support/bitwise_equal.hpp"
+#include "support/notch_growth_bounds.hpp"
 #include "support/subprocess.hpp"
 
 namespace hydrofrac::solid {
@@ -63,10 +64,12 @@ TEST(SolidParticipant, NotchGrowsAlongItsLineSymmetricallyUnderRisingPressure) {
     length = l;
   }
   ASSERT_GT(length, 0.25) << "the notch (0.2 m) did not grow";
-  // Growth starts between the cohesive estimate and the LEFM breakdown of 0.8 MPa (the
-  // cohesive length 0.1 m equals the notch half-length, so it starts a little before).
-  EXPECT_GT(first_growth_pressure, 0.4e6);
-  EXPECT_LT(first_growth_pressure, 1.0e6);
+  // The crack grows between the exact tip stress's bound and the strength
+  // (tests/support/notch_growth_bounds.hpp: 0.28 .. 1 MPa for a = 0.1 m, h = 0.01 m). Measured
+  // 0.82 MPa, above the LEFM breakdown K_Ic / sqrt(pi a) = 0.58 MPa: the insertion lag.
+  const testing::PressureBracket bracket = testing::first_break_pressure(0.1, 0.01, 1e6);
+  EXPECT_GT(first_growth_pressure, bracket.lower_pa);
+  EXPECT_LE(first_growth_pressure, bracket.upper_pa);
   // Every interface of the connected crack lies on y = 0, and the crack is symmetric in x.
   const SolidModel& m = solid.model();
   double left = 0, right = 0;

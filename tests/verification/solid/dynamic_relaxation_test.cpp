@@ -89,10 +89,39 @@ TEST(DynamicRelaxation, StableStepIsSafeButNotWasteful) {
   EXPECT_GT(model->stable_time_step(), 0.5 * critical);
 }
 
-TEST(DynamicRelaxation, FixedSubstepCountIsHonoured) {
+TEST(DynamicRelaxation, FixedStepsFollowTheDampedCentralDifferenceRecurrence) {
+  // An independent march of the header's recurrence with the assembled stiffness (dense), the
+  // lumped masses and a given damping c, from rest: after exactly 37 steps (the coupled
+  // schedule's n_sc) the displacement must be the same. The DR computes r from the element
+  // loop, the reference from K u, so agreement is to round-off (1e-10 of ||u||), not bit for bit.
   auto model = loaded_plate(8, 4);
-  DynamicRelaxation dr(*model, {});
-  EXPECT_EQ(dr.run(37).iterations, 37u);
+  const Eigen::MatrixXd K(model->stiffness_matrix());
+  const Eigen::VectorXd m = model->mass(), f = model->f_ext;
+  RelaxationSettings s;
+  s.damping = Damping::Fixed;
+  s.damping_per_s = 0.3 / model->stable_time_step();
+  DynamicRelaxation dr(*model, s);
+  const double h = dr.time_step(), c = s.damping_per_s;
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(f.size()), v = u;
+  for (int n = 0; n < 37; ++n) {
+    const Eigen::VectorXd r = f - K * u;
+    for (int d = 0; d < u.size(); ++d) {
+      v[d] = model->fixed[d] ? 0.0 : ((2 - c * h) * v[d] + 2 * h * r[d] / m[d]) / (2 + c * h);
+      u[d] += h * v[d];
+    }
+  }
+  const RelaxationResult result = dr.run(37);
+  ASSERT_GT(u.norm(), 0);
+  EXPECT_LT((model->u - u).norm(), 1e-10 * u.norm());
+  // And 37 steps are not equilibrium yet: the residual the run reports is the reference's,
+  // ||r|| / max(||f_ext||, ||K u||) over the free dofs.
+  Eigen::VectorXd r = f - K * u, ku = K * u, ff = f;
+  for (int d = 0; d < u.size(); ++d)
+    if (model->fixed[d]) r[d] = ku[d] = ff[d] = 0;
+  EXPECT_GT(result.residual, 1e-3);
+  EXPECT_EQ(result.iterations, 37u);
+  const double reference = r.norm() / std::max(ff.norm(), ku.norm());
+  EXPECT_NEAR(result.residual, reference, 1e-8 * reference);
 }
 
 TEST(DynamicRelaxation, IsTheSameBitForBitOnOneAndTwoThreads) {

@@ -1,6 +1,7 @@
 // The extrinsic PPR law on a single integration point: strength at insertion, dissipated energy
-// equal to phi_n / phi_t (0.5 %), consistency with its potential, the three energy-constant
-// cases, conjugate widths, unloading/reloading, contact and complete failure.
+// equal to phi_n / phi_t less the penalty branch's closed-form share (to 1e-6 of phi), the
+// potential's values that define the energy constants, consistency with its potential,
+// conjugate widths, unloading/reloading, contact and complete failure.
 #include "hydrofrac/solid/ppr_law.hpp"
 
 #include <gtest/gtest.h>
@@ -25,19 +26,43 @@ struct EnergyCase {
 
 class PprEnergy : public ::testing::TestWithParam<EnergyCase> {};
 
-TEST_P(PprEnergy, ModeIWorkToFailureEqualsPhiN) {
-  const auto c = GetParam();
-  const auto p = props(c.phi_n, c.phi_t, c.alpha, c.beta);
-  const PprLaw law(p, ppr_penalty(p));
-  EXPECT_NEAR(work_along(law, 1.01 * law.normal_width_m(), 0.0), c.phi_n, 5e-3 * c.phi_n);
+// The work to failure in one mode, in closed form. In pure mode I (or II) the softening
+// traction is T = (alpha phi / dc)(1 - d/dc)^(alpha-1) in all three energy-constant cases
+// (eq. 5 with Gamma_t + <phi_t - phi_n> = -phi_n / Gamma_n), whose integral to dc is phi. Below
+// the floor d0 = strength / k_p the law is the secant to T(d0) instead (ppr_law.cpp), so
+//   W = phi (1 - d0/dc)^alpha + T(d0) d0 / 2 = phi - alpha d0 / (2 dc) phi + O((d0/dc)^2) phi,
+// i.e. 1e-4 .. 2e-4 of phi below phi for alpha = 2 .. 4 with the test's penalty.
+double single_mode_work(double phi, double exponent, double final_width, double floor) {
+  const double a0 = floor / final_width;
+  const double t0 = exponent * phi / final_width * std::pow(1 - a0, exponent - 1);
+  return phi * std::pow(1 - a0, exponent) + 0.5 * t0 * floor;
 }
 
-TEST_P(PprEnergy, ModeIIWorkToFailureEqualsPhiT) {
+// The trapezoid rule's error on 200 000 increments of 1.01 dc (h = 5e-6 dc): the slope jump
+// at d0 (about k_p = 1e4 sigma / dn_c) contributes at most h^2 k_p / 8 — 3e-8 sigma dn_c =
+// 1.3e-7 phi_n in mode I (phi_n >= sigma dn_c / 4), up to ~3x that in mode II where k_p is
+// larger against tau / dt_c — the smooth parts (b - a) h^2 max|T''| / 12 < 1e-9 phi. Bound
+// 1e-6 phi (measured 4e-8 .. 2.7e-7 phi).
+constexpr double kTrapezoidBound = 1e-6;
+
+TEST_P(PprEnergy, ModeIWorkToFailureEqualsPhiNLessThePenaltyBranch) {
   const auto c = GetParam();
   const auto p = props(c.phi_n, c.phi_t, c.alpha, c.beta);
   const PprLaw law(p, ppr_penalty(p));
-  EXPECT_NEAR(work_along(law, 0.0, 1.01 * law.tangential_width_m()), c.phi_t, 5e-3 * c.phi_t);
-  EXPECT_NEAR(work_along(law, 0.0, -1.01 * law.tangential_width_m()), c.phi_t, 5e-3 * c.phi_t);
+  const double expected =
+      single_mode_work(c.phi_n, c.alpha, law.normal_width_m(), p.sigma_max_pa / ppr_penalty(p));
+  EXPECT_NEAR(work_along(law, 1.01 * law.normal_width_m(), 0.0), expected, kTrapezoidBound * c.phi_n);
+  EXPECT_NEAR(expected, c.phi_n, c.alpha / 2e4 * c.phi_n * 1.01);  // the penalty's share, stated above
+}
+
+TEST_P(PprEnergy, ModeIIWorkToFailureEqualsPhiTLessThePenaltyBranch) {
+  const auto c = GetParam();
+  const auto p = props(c.phi_n, c.phi_t, c.alpha, c.beta);
+  const PprLaw law(p, ppr_penalty(p));
+  const double expected =
+      single_mode_work(c.phi_t, c.beta, law.tangential_width_m(), p.tau_max_pa / ppr_penalty(p));
+  EXPECT_NEAR(work_along(law, 0.0, 1.01 * law.tangential_width_m()), expected, kTrapezoidBound * c.phi_t);
+  EXPECT_NEAR(work_along(law, 0.0, -1.01 * law.tangential_width_m()), expected, kTrapezoidBound * c.phi_t);
 }
 
 TEST_P(PprEnergy, PotentialIsZeroAtTheOriginAndTractionsAreItsGradient) {
@@ -81,13 +106,21 @@ INSTANTIATE_TEST_SUITE_P(EnergyConstantCases, PprEnergy,
                                            EnergyCase{30, 10, 2, 3},   // phi_n > phi_t
                                            EnergyCase{10, 30, 4, 2})); // phi_n < phi_t
 
-TEST(PprLaw, EnergyConstantsFollowTheThreeCases) {
-  EXPECT_EQ(PprLaw(props(20, 20), 1e12).gamma_n(), -20.0);
-  EXPECT_EQ(PprLaw(props(20, 20), 1e12).gamma_t(), 1.0);  // not -phi_t (beta/n)^n: PHYSICS §1 trap
-  EXPECT_EQ(PprLaw(props(30, 10), 1e12).gamma_n(), -30.0);
-  EXPECT_EQ(PprLaw(props(30, 10), 1e12).gamma_t(), 1.0);
-  EXPECT_EQ(PprLaw(props(10, 30), 1e12).gamma_n(), 1.0);
-  EXPECT_EQ(PprLaw(props(10, 30), 1e12).gamma_t(), -30.0);
+TEST(PprLaw, PotentialAtCompleteSeparationIsEachModesFractureEnergy) {
+  // The conditions that define Gamma_n and Gamma_t (Park, Paulino & Roesler 2009, eq. 11; the
+  // phi_n = phi_t case is PHYSICS §1's trap): Psi(0, 0) = 0, Psi(dn_c, 0) = phi_n and
+  // Psi(0, dt_c) = phi_t, in each of the three cases phi_n =, >, < phi_t. A wrong constant in
+  // any case (e.g. Gamma_t = -phi_t when phi_n = phi_t) breaks one of them by O(phi).
+  for (const auto& [phi_n, phi_t] : {std::pair{20.0, 20.0}, std::pair{30.0, 10.0}, std::pair{10.0, 30.0}}) {
+    for (const auto& [alpha, beta] : {std::pair{2.0, 2.0}, std::pair{3.0, 5.0}}) {
+      const PprLaw law(props(phi_n, phi_t, alpha, beta), 1e12);
+      const std::string at = std::to_string(phi_n) + "/" + std::to_string(phi_t) + " a=" + std::to_string(alpha);
+      EXPECT_NEAR(law.potential(0, 0), 0.0, 1e-12 * phi_n) << at;
+      EXPECT_NEAR(law.potential(law.normal_width_m(), 0), phi_n, 1e-12 * phi_n) << at;
+      EXPECT_NEAR(law.potential(0, law.tangential_width_m()), phi_t, 1e-12 * phi_t) << at;
+      EXPECT_NEAR(law.potential(0, -law.tangential_width_m()), phi_t, 1e-12 * phi_t) << at;
+    }
+  }
 }
 
 TEST(PprLaw, StrengthIsReachedAtInsertion) {
@@ -106,7 +139,10 @@ TEST(PprLaw, MixedModeWorkEqualsPhiOnAProportionalPath) {
   const PprLaw law(p, ppr_penalty(p));
   for (double angle : {0.3, 0.8, 1.2}) {
     const double scale = 1.01 / std::max(std::cos(angle) / law.normal_width_m(), std::sin(angle) / law.tangential_width_m());
-    EXPECT_NEAR(work_along(law, scale * std::cos(angle), scale * std::sin(angle)), 20.0, 0.1) << angle;
+    // Off the pure modes the penalty branch is path-dependent: it changes the work by at most
+    // the work of the strengths over the floors, sigma d0_n + tau d0_t (4e-4 of phi here).
+    const double bound = (p.sigma_max_pa * p.sigma_max_pa + p.tau_max_pa * p.tau_max_pa) / ppr_penalty(p);
+    EXPECT_NEAR(work_along(law, scale * std::cos(angle), scale * std::sin(angle)), 20.0, bound) << angle;
   }
 }
 

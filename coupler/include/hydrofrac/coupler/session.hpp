@@ -74,6 +74,8 @@ class Session {
   // The participant of `role` has been finalized: it is no longer watched or told anything.
   // Its connections' late messages (a heartbeat sent while it was exiting) are dropped.
   void forget(protocol::Role role);
+  // Frames from forgotten participants' connections, dropped unread so far.
+  std::uint64_t late_frames_ignored() const { return late_ignored_; }
 
   // Frames dropped so far: from connections that never said Hello, undecodable ones from
   // strangers, Hellos for a taken role (each logged with its source, the first kDropLogLimit).
@@ -99,6 +101,7 @@ class Session {
   static constexpr int kDrainOnExitMs = 100;
   std::optional<Clock::time_point> exit_seen_;
   std::set<std::string> forgotten_;  // routing ids of finalized participants
+  std::uint64_t late_ignored_ = 0;
   void send(protocol::Role role, std::span<const std::uint8_t> command, std::uint64_t seq, std::string_view what,
             std::uint64_t step);
   // Replies that arrived while another peer's was awaited, with their arrival time.
