@@ -89,8 +89,9 @@ TEST(Curve, ListedKeysRunAcrossLoopbackAddressesAndStrangersAreRefused) {
   const std::string out = coupler.output();
   EXPECT_TRUE(std::regex_search(out, std::regex("configured solid \\(pid [0-9]+ on [^,]+, from 127\\.0\\.0\\.3\\)"))) << out;
   EXPECT_NE(out.find("refused a CURVE connection from 127.0.0.5"), std::string::npos) << out;
-  // The same answer as without CURVE: coupled_reference_test's bound (first order, 3e-3).
-  EXPECT_LT(max_pressure_error(dir + "/run.h5"), 3e-3);
+  // The same answer as on one host without CURVE: the serial explicit scheme's own history,
+  // marched by hand (reference_run.hpp), to round-off.
+  EXPECT_LT(max_deviation_from_serial_explicit(dir + "/run.h5", o), kReplicaRoundOff);
   // The strangers never got in: they gave up on their own timeout.
   EXPECT_NE(intruder.wait_for(10).value_or(0), 0);
   EXPECT_NE(plaintext.wait_for(10).value_or(0), 0);

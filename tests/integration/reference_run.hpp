@@ -2,6 +2,7 @@
 // Integration-test support: writes a reference-problem scene into a scratch folder and runs
 // the real coupler executable on it (which starts the real participant executables).
 #include <string>
+#include <vector>
 
 #include "support/subprocess.hpp"
 
@@ -40,5 +41,21 @@ CouplerRun run_coupler(const std::string& dir, const SceneOptions& o, double tim
 
 // Largest |p - p_exact| / p_exact(end) over the history of a finished run.
 double max_pressure_error(const std::string& result_path, double bulk_modulus_pa = 1e6);
+
+// The serial explicit scheme on the reference problem, marched here by hand from the
+// participants' documented updates (compressible_reservoir.hpp, compliant_slot.hpp) and the
+// scheme's order (serial_explicit_scheme.hpp: the fluid first on the last walls, then the solid
+// under those loads): the state after every window. Shares no code with the coupler.
+struct ReplicaWindow {
+  double pressure_pa, opening_m, solid_residual;
+};
+std::vector<ReplicaWindow> serial_explicit_replica(const SceneOptions& o);
+
+// The largest |p_run - p_replica| over the windows, relative to the replica's last pressure.
+double max_deviation_from_serial_explicit(const std::string& result_path, const SceneOptions& o);
+// Its bound for a run of the scheme: doubles cross the transport unchanged, and the fluid sums
+// the slot's volume and volume rate over its wall segments where the replica multiplies L w
+// (~1e-15 per window; measured 1e-15 over 500 windows). 1e-10 of p(T).
+constexpr double kReplicaRoundOff = 1e-10;
 
 }  // namespace hydrofrac::testing

@@ -40,9 +40,9 @@ TEST(SeparateHosts, SolversOnOtherLoopbackAddressesRunTheCoupledProblem) {
   EXPECT_TRUE(std::regex_search(out, std::regex("configured fluid \\(pid [0-9]+ on [^,]+, from 127\\.0\\.0\\.4\\)"))) << out;
   EXPECT_TRUE(solid.wait_for(5).has_value());
   EXPECT_TRUE(fluid.wait_for(5).has_value());
-  // Same answer as on one host: the reference problem's closed form, with the tolerance of
-  // coupled_reference_test (first-order splitting error 1.1e-3 at this dt, bound 3e-3).
-  EXPECT_LT(max_pressure_error(dir + "/run.h5"), 3e-3);
+  // The same answer as on one host without CURVE: the serial explicit scheme's own history,
+  // marched by hand (reference_run.hpp), to round-off.
+  EXPECT_LT(max_deviation_from_serial_explicit(dir + "/run.h5", o), kReplicaRoundOff);
 }
 
 }  // namespace
