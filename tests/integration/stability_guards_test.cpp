@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <regex>
 
 #include "support/subprocess.hpp"
 
@@ -32,20 +33,46 @@ void expect_stop_naming(const Stopped& s, const std::vector<std::string>& fragme
   for (const std::string& f : fragments) EXPECT_NE(s.output.find(f), std::string::npos) << f << "\n" << s.output;
 }
 
+// The sub-step advice follows the rule, whatever the mesh: with dt, the n_sc in use and the
+// stable step S the message names, the advised M is the least count whose step dt / M is
+// stable — M S >= dt and (M - 1) S < dt, to the 6 digits printed — and it is above n_sc.
+void expect_substep_advice_follows_the_rule(const std::string& output) {
+  // At Configure: "dt / n_sc = A s / N = B s is above the stable step S s ...";
+  // after an insertion: "fell to S s, below dt / n_sc = A s / N = B s ...".
+  static const std::regex at_configure(R"(dt / n_sc = ([0-9.e+-]+) s / ([0-9]+) = [0-9.e+-]+ s is above the stable step ([0-9.e+-]+) s)");
+  static const std::regex after_insertion(R"(fell to ([0-9.e+-]+) s, below dt / n_sc = ([0-9.e+-]+) s / ([0-9]+))");
+  static const std::regex advice(R"(raise coupling.substeps to at least ([0-9]+))");
+  std::smatch m, a;
+  double stable = 0, dt = 0, n_sc = 0;
+  if (std::regex_search(output, m, at_configure)) {
+    dt = std::stod(m[1].str()), n_sc = std::stod(m[2].str()), stable = std::stod(m[3].str());
+  } else {
+    ASSERT_TRUE(std::regex_search(output, m, after_insertion)) << output;
+    stable = std::stod(m[1].str()), dt = std::stod(m[2].str()), n_sc = std::stod(m[3].str());
+  }
+  ASSERT_TRUE(std::regex_search(output, a, advice)) << output;
+  const double advised = std::stod(a[1].str());
+  EXPECT_GE(advised * stable, dt * (1 - 1e-5)) << output;
+  EXPECT_LT((advised - 1) * stable, dt * (1 + 1e-5)) << output;
+  EXPECT_GT(advised, n_sc) << output;
+}
+
 TEST(StabilityGuards, StiffGraniteOnAFineMeshStopsAtConfigureWithTheSubstepCount) {
   std::string scene = replace_all(read_config("granite.toml"), "element_size_m = 0.0005", "element_size_m = 0.00025");
   scene = replace_all(scene, "end_time_s = 2.4e-3", "end_time_s = 2.0e-4");
   scene = replace_all(scene, "path = \"configs/granite_minerals.png\"",
                       "path = \"" + std::string(HYDROFRAC_CONFIGS_DIR) + "/granite_minerals.png\"");
-  expect_stop_naming(run(scene, "StiffGraniteFineMesh"),
-                     {"is above the stable step", "raise coupling.substeps to at least 1611"});
+  const Stopped stopped = run(scene, "StiffGraniteFineMesh");
+  expect_stop_naming(stopped, {"is above the stable step", "raise coupling.substeps to at least"});
+  expect_substep_advice_follows_the_rule(stopped.output);
 }
 
 TEST(StabilityGuards, StiffContactPenaltyStopsAtConfigureNamingThePenalty) {
   const std::string scene =
       replace_all(read_config("notch_growth.toml"), "\n[solid]\n", "\n[solid]\ncontact_stiffness_pa_per_m = 1.0e16\n");
-  expect_stop_naming(run(scene, "StiffContactPenalty"),
-                     {"raise coupling.substeps to at least", "solid.contact_stiffness_pa_per_m = 1e+16"});
+  const Stopped stopped = run(scene, "StiffContactPenalty");
+  expect_stop_naming(stopped, {"raise coupling.substeps to at least", "solid.contact_stiffness_pa_per_m = 1e+16"});
+  expect_substep_advice_follows_the_rule(stopped.output);
 }
 
 TEST(StabilityGuards, InsertionNextToAHundredTimesStifferInclusionStopsWithTheSubstepCount) {
@@ -54,8 +81,9 @@ TEST(StabilityGuards, InsertionNextToAHundredTimesStifferInclusionStopsWithTheSu
   scene = replace_all(scene, "start_in_equilibrium = true", "start_in_equilibrium = true\npressure_rate_pa_per_s = 4000.0");
   scene = replace_all(scene, "youngs_modulus_pa = 9.6e5", "youngs_modulus_pa = 9.6e6");
   scene = replace_all(scene, "end_time_s = 3.0", "end_time_s = 0.2");
-  expect_stop_naming(run(scene, "StiffInclusionInsertion"),
-                     {"after inserting", "the stable DR step of the mesh fell to", "raise coupling.substeps to at least"});
+  const Stopped stopped = run(scene, "StiffInclusionInsertion");
+  expect_stop_naming(stopped, {"after inserting", "the stable DR step of the mesh fell to", "raise coupling.substeps to at least"});
+  expect_substep_advice_follows_the_rule(stopped.output);
 }
 
 TEST(StabilityGuards, InjectionFarAboveTheLatticeSoundSpeedStopsAtTheMachLimit) {
