@@ -141,11 +141,16 @@ TEST(FluidParticipant, SegmentLoadsMakeConservativeNodalForcesOfPTimesLength) {
     }
   EXPECT_GT(integral, 0);
   EXPECT_NEAR(top, integral, 1e-12 * integral);
-  // And the mean pressure on the wall is the slot's mean pressure (nearly uniform by now).
+  // And the mean pressure on the wall is the slot's mean pressure. The wall and the cells sample
+  // every column of the slot alike, so the two means differ only by the pressure's variation
+  // across the slot: a lubrication flow's is (w / L)^2 of its drop along it,
+  // 12 mu (Q/2) (L/2) / w^3, i.e. at most 3 mu Q / (w L) = 7.5e-6 Pa here (3e-4 of the mean;
+  // measured 1e-15 of it).
   double mean = 0;
   for (int c : fluid.lattice().active_cells()) mean += fluid.lattice().pressure(c);
   mean = fluid.units().pressure_to_pa(mean / fluid.lattice().active_cells().size());
-  EXPECT_NEAR(integral / 2e-3, mean, 0.01 * mean);
+  const double mu = 1e-3, Q = 1e-9, w = 2e-4, L = 2e-3;
+  EXPECT_NEAR(integral / L, mean, 3 * mu * Q / (w * L));
 }
 
 TEST(FluidParticipant, WallsAtFractionalPositionsRasteriseToTheExactArea) {

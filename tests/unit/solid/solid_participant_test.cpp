@@ -96,8 +96,17 @@ TEST(SolidParticipant, WallMeshIsClosedAndCounterClockwiseAroundTheCrack) {
   const double area = protocol::enclosed_area(w);
   EXPECT_GT(area, 0);
   const double wellbore = scalar(r.diagnostics, "wellbore_opening_m");
-  // Sneddon-like profile: area = pi/2 w0 a for an ellipse of half-length a = 0.1 m.
-  EXPECT_NEAR(area, M_PI / 2 * wellbore * 0.1, 0.15 * area);
+  // Sneddon's profile w = w_c sqrt(1 - x^2/a^2), a = 0.1 m, sampled at the nodes (h = a/10) as
+  // the walls are, with the wellbore opening taken at the midpoint of the element next to the
+  // injection point as the participant does: this ratio area / (pi/2 w a) is 0.9907. The FEM's
+  // profile differs from Sneddon's by the T3 error at h = a/10 (3.9 % at the centre in
+  // tests/verification/solid/sneddon_test.cpp): 4 % around the sampled ratio. Measured 0.969.
+  const double half = 0.1, h = 0.01;
+  auto ellipse = [&](double x) { return std::sqrt(std::max(0.0, 1 - x * x / (half * half))); };
+  double sampled = 0;
+  for (int i = -10; i < 10; ++i) sampled += 0.5 * h * (ellipse(i * h) + ellipse((i + 1) * h));
+  const double ratio = sampled / (M_PI / 2 * half * 0.5 * (ellipse(0) + ellipse(h)));
+  EXPECT_NEAR(area / (M_PI / 2 * wellbore * half), ratio, 0.04);
   // Every node appears in exactly two segments: the wall is a closed loop.
   std::map<std::uint32_t, int> uses;
   for (const auto& s : w.segments) ++uses[s.n1], ++uses[s.n2];
