@@ -1,7 +1,7 @@
 // A small KGD with three real processes (configs/kgd_small.toml, started closer to breakdown
 // and cut to 1 s so that it takes ~30 s): the crack grows symmetrically along the notch axis,
-// the injection pressure peaks before each growth step and falls after it, the crack length
-// never shrinks, and the fluid's mass balance closes. The result file's crack snapshots and
+// the injection pressure peaks at each growth episode and falls after it by the fixed-mass
+// drop, the crack length never shrinks, and the fluid's mass balance closes. The result file's crack snapshots and
 // XDMF are read back.
 #include <gtest/gtest.h>
 
@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <utility>
+#include <vector>
 
 #include "support/h5_reader.hpp"
 #include "support/subprocess.hpp"
@@ -38,14 +40,33 @@ TEST(CoupledKgd, CrackGrowsSymmetricallyWithPressurePeaksAndClosedMassBalance) {
   EXPECT_GT(length.back(), length.front() + 0.005) << "the crack grew past the notch";
   for (std::size_t i = 1; i < length.size(); ++i) ASSERT_GE(length[i], length[i - 1] - 1e-12) << "window " << i;
 
-  // The pressure peaks before the first growth step and falls after it.
-  const auto first_growth = std::find_if(length.begin(), length.end(), [&](double l) { return l > length.front() + 1e-9; });
-  ASSERT_NE(first_growth, length.end());
-  const std::size_t g = static_cast<std::size_t>(first_growth - length.begin());
-  const double peak = *std::max_element(p.begin(), p.begin() + static_cast<long>(g) + 1);
-  EXPECT_GT(peak, p.front()) << "the pressure rose under injection";
-  const double after = *std::min_element(p.begin() + static_cast<long>(g), std::min(p.end(), p.begin() + static_cast<long>(g) + 40));
-  EXPECT_LT(after, 0.97 * peak) << "the pressure falls when the crack grows";
+  // The pressure peaks at each growth episode (growth windows less than 10 windows apart) and
+  // falls after it. At fixed fluid mass a crack growing from a to a + da drops the pressure by
+  //   dp / p = -2 (da / a) (K + p) / (K + 2 p)
+  // (V = 2 pi p a^2 / E' for the toughness crack; the He-Luo lattice's mass is
+  // rho0 (1 + p / K) V with K = rho dx^2 / (3 dt^2) = 853 Pa here). The test asks for at least
+  // half that drop within 40 windows of the episode — the injection over those windows and the
+  // cohesive zone's compliance take some of it (measured 82-88 % of it) — and for the peak to
+  // lie within the 5 windows before the episode's first growth or during it.
+  const double K = 1000 * 4e-4 * 4e-4 / (3 * 2.5e-4 * 2.5e-4);
+  std::vector<std::pair<std::size_t, std::size_t>> episodes;  // first and last growth window
+  for (std::size_t i = 1; i < length.size(); ++i)
+    if (length[i] > length[i - 1] + 1e-9) {
+      if (!episodes.empty() && i - episodes.back().second < 10) episodes.back().second = i;
+      else episodes.push_back({i, i});
+    }
+  ASSERT_GE(episodes.size(), 2u) << "two growth episodes in 1 s (measured at 5 ms and 0.92 s)";
+  std::size_t since = 0;
+  for (const auto& [first, last] : episodes) {
+    const auto peak_at = std::max_element(p.begin() + static_cast<long>(since), p.begin() + static_cast<long>(last) + 1);
+    const std::size_t k = static_cast<std::size_t>(peak_at - p.begin());
+    EXPECT_GE(k + 5, first) << "the pressure peaks at the growth episode from window " << first << ", not at " << k;
+    const double a0 = 0.5 * length[first - 1], da = 0.5 * (length[last] - length[first - 1]), peak = *peak_at;
+    const double drop = 2 * (da / a0) * (K + peak) / (K + 2 * peak);
+    const double after = *std::min_element(p.begin() + static_cast<long>(last), std::min(p.end(), p.begin() + static_cast<long>(last) + 40));
+    EXPECT_LT(after, peak * (1 - 0.5 * drop)) << "episode at window " << first << ": fixed-mass drop " << drop;
+    since = last + 1;
+  }
 
   // Mass balance: injected = fracture volume change + stored by compression + error. The
   // lattice keeps the fluid's volume in partially saturated cells by their fluid fraction and
@@ -93,7 +114,10 @@ TEST(CoupledKgd, CrackGrowsSymmetricallyWithPressurePeaksAndClosedMassBalance) {
   EXPECT_EQ(p_field.size(), 1500u * 40u) << "the whole window, nx x ny";
   const double p_max = *std::max_element(p_field.begin(), p_field.end());
   EXPECT_GT(p_max, 0.9 * p.front());
-  EXPECT_LT(p_max, 1.1 * peak) << "the field holds the pressures of the history";
+  // The injection pressure is the mean over the source's cells; a single cell there may exceed
+  // it by the source's own pressure rise: 10 % (measured: the snapshot's largest pressure is
+  // 0.91 of the history's peak — the snapshot is taken between peaks).
+  EXPECT_LT(p_max, 1.1 * *std::max_element(p.begin(), p.end())) << "the field holds the pressures of the history";
 
   // The three XDMF files parse, and every array they name is in its HDF5 file with that shape.
   Subprocess xdmf({"/usr/bin/python3", std::string(HYDROFRAC_SOURCE_DIR) + "/scripts/check_xdmf.py", dir + "/run.xdmf",
