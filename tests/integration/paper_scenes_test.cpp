@@ -54,23 +54,21 @@ TEST(PaperScenes, WeakDiscontinuityCapturesTheCrackAndAStrongOneIsCrossed) {
   auto strong = start_dry("discontinuity_strong", strong_dir, 0.5);
   expect_completed(*weak);
   expect_completed(*strong);
+  // Weak: the same outcome as with the fluid (crack_paths.hpp: along both discontinuities to
+  // within two elements of their ends, nothing beyond them on the axis, opened over their length).
+  const H5Reader w(weak_dir + "/run.h5"), s(strong_dir + "/run.h5");
+  expect_capture_by_both_weak_discontinuities(w);
+  // Strong: the crack crosses on both sides — wall nodes on the axis at least two elements
+  // (2 x 2.5 mm) beyond the discontinuity — and does not turn into it: no crack node on it
+  // beyond |y| = 0.02 m. Crossing may open discontinuity facets next to the crossing point only,
+  // inside that band: at most 2 sides x 2 x 0.02 m = 0.08 m of them (measured 0.03 m).
+  const double h = 0.0025;
+  const auto xs = last_crack_nodes(s);
   for (double side : {1.0, -1.0}) {
-    H5Reader w(weak_dir + "/run.h5");
-    const auto xy = last_crack_nodes(w);
-    EXPECT_GT(count_nodes(xy, side, 0.07, 0.09, 0.02, 1.0), 4) << "weak: the crack runs along the discontinuity, side " << side;
-    EXPECT_EQ(count_nodes(xy, side, 0.10, 1.0, 0.0, 0.015), 0) << "weak: nothing crosses it on the axis, side " << side;
-    H5Reader s(strong_dir + "/run.h5");
-    const auto xs = last_crack_nodes(s);
-    EXPECT_GT(count_nodes(xs, side, 0.10, 1.0, 0.0, 0.015), 4) << "strong: the crack crosses, side " << side;
+    EXPECT_GT(count_nodes(xs, side, 0.08 + 2 * h, 1.0, 0.0, 0.015), 0) << "strong: the crack crosses, side " << side;
     EXPECT_EQ(count_nodes(xs, side, 0.07, 0.09, 0.02, 1.0), 0) << "strong: it does not turn into it, side " << side;
   }
-  H5Reader w(weak_dir + "/run.h5"), s(strong_dir + "/run.h5");
-  // Crossing may open a few discontinuity facets next to the crossing point (measured 0.03 m,
-  // within |y| < 0.02 m, checked above); capture runs along it.
-  const double on_weak = last(w, "history/solid/crack_by_law_m/discontinuity");
-  const double on_strong = last(s, "history/solid/crack_by_law_m/discontinuity");
-  EXPECT_GT(on_weak, 0.1) << "weak: crack length on the discontinuities";
-  EXPECT_LT(on_strong, 0.25 * on_weak) << on_strong << " m on the strong discontinuities against " << on_weak << " m";
+  EXPECT_LE(last(s, "history/solid/crack_by_law_m/discontinuity"), 2 * 2 * 0.02) << "strong: opened only at the crossing";
 }
 
 TEST(PaperScenes, CrackGoesAroundStiffInclusionsAlongTheirContacts) {
@@ -80,9 +78,13 @@ TEST(PaperScenes, CrackGoesAroundStiffInclusionsAlongTheirContacts) {
   expect_completed(*run);
   H5Reader h5(dir + "/run.h5");
   EXPECT_EQ(last(h5, "history/solid/crack_by_law_m/inclusion"), 0.0) << "no interface element inside an inclusion";
+  // To pass an inclusion along its contact the crack runs from the pole facing it to the far
+  // one on at least one side: half the contact, less an element (2.5 mm) at each pole — for both
+  // inclusions, half of all contact facets less four elements (measured 0.19 of 0.25 m).
   const double contact = last(h5, "history/solid/crack_by_law_m/contact");
   const double contact_total = last(h5, "history/solid/facets_by_law_m/contact");
-  EXPECT_GT(contact, 0.25 * contact_total) << "the crack follows the contacts (" << contact << " of " << contact_total << " m)";
+  EXPECT_GT(contact, 0.5 * contact_total - 4 * 0.0025)
+      << "the crack follows the contacts (" << contact << " of " << contact_total << " m)";
   const auto xy = last_crack_nodes(h5);
   for (double side : {1.0, -1.0})
     EXPECT_GT(count_nodes(xy, side, 0.085 + 0.02, 1.0, 0.0, 1.0), 0) << "past the inclusion, side " << side;
