@@ -47,6 +47,22 @@ void expect_completed(Subprocess& run) {
 
 double last(const H5Reader& h5, const std::string& column) { return h5.column(column).back(); }
 
+// The LB's mass balance over the run: the largest |error| of any window over the fracture volume
+// in the lattice then. docs/results.md reports 0.06 % (discontinuity_weak) and 0.01 %
+// (inclusions), a remainder not traced yet (kgd_small's is round-off); held at 0.1 %, the
+// documented figure's order, so that the claim is checked rather than restated.
+void expect_mass_balance_as_documented(const H5Reader& h5) {
+  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  const auto volume = h5.column("history/fluid/fracture_volume_m2");
+  double worst = 0;
+  for (std::size_t i = 0; i < error.size(); ++i) {
+    const double relative = std::abs(error[i]) / volume[i];
+    ASSERT_TRUE(std::isfinite(relative)) << "window " << i << ": error " << error[i] << ", volume " << volume[i];
+    worst = std::max(worst, relative);
+  }
+  EXPECT_LT(worst, 1e-3) << "largest |mass balance error| / fracture volume";
+}
+
 TEST(PaperScenes, WeakDiscontinuityCapturesTheCrackAndAStrongOneIsCrossed) {
   // Discontinuities at x = +-0.08 m, |y| <= 0.06 m; 2.5 mm elements; openings ~6 mm.
   const std::string weak_dir = scratch_dir("discontinuity_weak"), strong_dir = scratch_dir("discontinuity_strong");
@@ -98,6 +114,7 @@ TEST(PaperScenes, WithTheLbFluidAWeakDiscontinuityCapturesTheCrack) {
   expect_completed(*run);
   const H5Reader h5(dir + "/run.h5");
   expect_capture_by_both_weak_discontinuities(h5);  // measured: 0.24 m opened, |y| up to 0.061 m
+  expect_mass_balance_as_documented(h5);
 }
 
 TEST(PaperScenes, WithTheLbFluidTheCrackDeflectsAlongAnInclusionsContact) {
@@ -111,6 +128,7 @@ TEST(PaperScenes, WithTheLbFluidTheCrackDeflectsAlongAnInclusionsContact) {
   const H5Reader h5(dir + "/run.h5");
   EXPECT_EQ(last(h5, "history/solid/crack_by_law_m/inclusion"), 0.0) << "no interface element inside an inclusion";
   EXPECT_GT(last(h5, "history/solid/crack_by_law_m/contact"), M_PI * 0.02 / 2) << "along the contact";
+  expect_mass_balance_as_documented(h5);
 }
 
 TEST(PaperScenes, GraniteFracturesStartAtBothFlawsRunAlongWeakGrainsAndJoin) {
