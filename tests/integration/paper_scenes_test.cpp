@@ -121,13 +121,18 @@ TEST(PaperScenes, WithTheLbFluidTheCrackDeflectsAlongAnInclusionsContact) {
   // Inclusions of radius r = 0.02 m at x = +-0.085 m on the path. In 3 s the crack reaches the
   // right inclusion only (the Gmsh mesh is not symmetric; docs/results.md): no element inside
   // an inclusion, and the crack runs along the contact over at least a quarter of the
-  // circumference, pi r / 2 = 0.031 m (measured 0.079 m).
+  // circumference, pi r / 2 = 0.031 m (measured 0.079 m); the left tip grows too.
   const std::string dir = scratch_dir("inclusions_lb");
   auto run = start(replace_all(read_scene("inclusions"), "end_time_s = 3.0", "end_time_s = 3.0\nfields = false"), dir);
   expect_completed(*run);
   const H5Reader h5(dir + "/run.h5");
   EXPECT_EQ(last(h5, "history/solid/crack_by_law_m/inclusion"), 0.0) << "no interface element inside an inclusion";
   EXPECT_GT(last(h5, "history/solid/crack_by_law_m/contact"), M_PI * 0.02 / 2) << "along the contact";
+  // Growth on both sides of the injection point: crack nodes at least two elements (2.5 mm)
+  // beyond each end of the notch (|x| = 0.05 m; measured: the left tip at x = -0.062 m).
+  const auto xy = last_crack_nodes(h5);
+  for (double side : {1.0, -1.0})
+    EXPECT_GT(count_nodes(xy, side, 0.05 + 2 * 0.0025, 1.0, 0.0, 1.0), 0) << "grown past the notch, side " << side;
   expect_mass_balance_as_documented(h5);
 }
 
