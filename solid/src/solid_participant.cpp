@@ -61,7 +61,20 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
     // (fluid.initial_pressure_pa) instead of chasing a crack that is still opening.
     SolidModel& m = *built_.model;
     for (int i : connected_interfaces()) m.interfaces()[i].pressure_pa = scene_.initial_pressure_pa;
-    m.u = solve_linear_static(m);
+    if (built_.path_interfaces.empty()) {
+      m.u = solve_linear_static(m);
+    } else {
+      // Cohesive paths carry load through their penalty branch: not a linear solve.
+      if (!scene_.newton)
+        throw protocol::SceneError("solid.start_in_equilibrium with [[solid.cohesive_path]] needs solid.solver = \"newton\" "
+                         "(the paths' cohesive elements take part in the initial equilibrium)");
+      make_solver(dt_s_, substeps_);
+      const RelaxationResult r = newton_->solve(scene_.newton_tolerance);
+      if (!r.converged)
+        throw std::runtime_error("solid: the initial equilibrium with the cohesive paths did not converge (residual " +
+                                 std::to_string(r.residual) + ")");
+      m.commit();
+    }
     m.v.setZero();
   }
   make_solver(dt_s_, substeps_);
@@ -87,8 +100,19 @@ void SolidParticipant::find_connected() {
     for (int n : topo.facets()[m.interfaces()[i].facet].origin_nodes) by_node[n].push_back(i);
   // One breadth-first pass from each notch not yet reached: their union is the connected crack,
   // their count the number of separate cracks (1 once cracks from all flaws have met).
+  // A pre-inserted path interface is part of the crack once its accepted traction has reached
+  // the strength at a point (the law's history starts there: ppr_law.cpp); until then the
+  // breadth-first pass goes around it.
+  std::set<int> dormant;
+  for (int i : built_.path_interfaces) {
+    bool active = false;
+    for (const CohesiveHistory& h : m.interfaces()[i].history)
+      active = active || h.failed || h.max_normal_m > 0 || h.max_tangential_m > 0;
+    if (!active) dormant.insert(i);
+  }
+  activated_paths_ = built_.path_interfaces.size() - dormant.size();
   crack_groups_ = 0;
-  std::set<int> reached;
+  std::set<int> reached(dormant);
   for (int start : built_.notch_interfaces) {
     if (!reached.insert(start).second) continue;
     ++crack_groups_;
@@ -101,6 +125,7 @@ void SolidParticipant::find_connected() {
           if (reached.insert(j).second) todo.push_back(j);
     }
   }
+  for (int i : dormant) reached.erase(i);
   connected_.assign(reached.begin(), reached.end());
 }
 
@@ -146,6 +171,7 @@ void SolidParticipant::apply_pressures(const protocol::Advance& request) {
 int SolidParticipant::insert_at_strength(std::uint64_t step) {
   SolidModel& m = *built_.model;
   int inserted = 0;
+  if (!built_.path_interfaces.empty()) find_connected();  // path interfaces that reached strength
   if (!scene_.insertion_enabled) return 0;
   // One insertion pass per window: the facets at the largest ratio above strength; the next
   // window's sub-steps relax them (the schedule's form of the insert-relax loop).
@@ -238,7 +264,7 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
 protocol::WallMesh SolidParticipant::wall_mesh(const Eigen::VectorXd* u_start, double window_s) {
   const SolidModel& m = *built_.model;
   protocol::WallMesh mesh;
-  mesh.topology_version = m.topology_version();
+  mesh.topology_version = m.topology_version() + activated_paths_;
   published_.clear();
   std::map<int, std::uint32_t> node_index;
   auto node = [&](int n) {
@@ -349,6 +375,7 @@ void SolidParticipant::load(const Saved& s) {
     m.interfaces()[i].history = m.interfaces()[i].trial = s.history[i];
     m.interfaces()[i].pressure_pa = s.pressure[i];
   }
+  if (!built_.path_interfaces.empty()) find_connected();  // which path interfaces had joined
   published_ = s.published;
   published_version_ = s.published_version;
   dt_s_ = s.dt_s;

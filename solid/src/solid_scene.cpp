@@ -142,6 +142,10 @@ SolidScene read_solid_scene(const SceneTable& s) {
     scene.notches.push_back({point(n, "from"), point(n, "to")});
     lines.push_back(scene.notches.back());
   }
+  for (const SceneTable& c : s.tables("cohesive_path")) {
+    scene.cohesive_paths.push_back({point(c, "from"), point(c, "to")});
+    lines.push_back(scene.cohesive_paths.back());
+  }
   scene.injection_point = s.has("injection_point") ? point(s, "injection_point")
                           : scene.notches.empty()  ? Vec2(0, 0)
                                                    : 0.5 * (scene.notches[0].a + scene.notches[0].b);
@@ -246,6 +250,26 @@ BuiltModel build_model(const SolidScene& scene) {
       std::ostringstream os;
       os << "the notch from (" << notch.a.x() << ", " << notch.a.y() << ") to (" << notch.b.x() << ", " << notch.b.y()
          << ") lies on no mesh edge: put it on a grid line (structured mesh) or use the gmsh generator";
+      throw SceneError(os.str());
+    }
+  }
+  // Cohesive paths: every interior facet on the line, not already a notch, gets a cohesive
+  // interface element now.
+  for (const Segment& path : scene.cohesive_paths) {
+    int count = 0;
+    for (int f = 0; f < m.topology().facet_count(); ++f) {
+      const Facet& facet = m.topology().facets()[f];
+      if (facet.boundary() || facet.cracked()) continue;
+      if (distance_to_segment(mesh.nodes[facet.origin_nodes[0]], path) <= tol &&
+          distance_to_segment(mesh.nodes[facet.origin_nodes[1]], path) <= tol) {
+        out.path_interfaces.push_back(m.insert_interface(f));
+        ++count;
+      }
+    }
+    if (count == 0) {
+      std::ostringstream os;
+      os << "the cohesive path from (" << path.a.x() << ", " << path.a.y() << ") to (" << path.b.x() << ", "
+         << path.b.y() << ") lies on no mesh edge: put it on a grid line (structured mesh) or use the gmsh generator";
       throw SceneError(os.str());
     }
   }

@@ -84,6 +84,64 @@ TEST(SolidParticipant, NotchGrowsAlongItsLineSymmetricallyUnderRisingPressure) {
   EXPECT_NEAR(left, -right, 1e-9);
 }
 
+TEST(SolidParticipant, CohesivePathsCarryLoadUntilStrengthThenJoinTheCrack) {
+  // notch_growth with cohesive paths from both notch tips to x = +-0.3 m: 20 facets each get an
+  // interface element at Configure. They are not part of the crack (no walls, no pressure)
+  // until their accepted traction reaches the strength; then they join it from the tips out,
+  // and the wall mesh's topology_version rises each time the walls change.
+  protocol::Configure c = configure_request(1e-3, 500);
+  c.scene += "\n[[cohesive_path]]\nfrom = [0.1, 0.0]\nto = [0.3, 0.0]\n"
+             "\n[[cohesive_path]]\nfrom = [-0.3, 0.0]\nto = [-0.1, 0.0]\n"
+             "\n[insertion]\nenabled = false\n";  // the paths alone
+  SolidParticipant solid;
+  const protocol::Ack ack = solid.configure(c);
+  ASSERT_EQ(solid.model().interfaces().size(), 20u + 40u) << "the notch's 20 and the paths' 40";
+  EXPECT_EQ(solid.connected_interfaces().size(), 20u);
+  EXPECT_EQ(ack.output.wall_mesh->segments.size(), 2u * 20u);
+  std::uint64_t version = ack.output.wall_mesh->topology_version;
+  double length = 0.2;
+  bool joined = false;
+  for (std::uint64_t k = 0; k < 60; ++k) {
+    const protocol::AdvanceResult r = solid.advance(step(k, 1e-3, 500));
+    const std::uint64_t v = r.output.wall_mesh->topology_version;
+    const double l = scalar(r.diagnostics, "crack_length_m");
+    EXPECT_GE(v, version) << "step " << k;
+    EXPECT_EQ(r.output.wall_mesh->segments.size(), 2 * solid.connected_interfaces().size()) << "step " << k;
+    if (l > length + 1e-12) {
+      EXPECT_GT(v, version) << "the walls grew at step " << k << " without a new topology_version";
+      joined = true;
+    }
+    length = l, version = v;
+  }
+  EXPECT_TRUE(joined) << "no path interface reached strength by 1.2 MPa";
+  // With adaptive insertion off, everything that joined lies on the paths, and every connected
+  // path interface has left its penalty branch.
+  const SolidModel& m = solid.model();
+  for (int i : solid.connected_interfaces()) {
+    const auto o = m.topology().facets()[m.interfaces()[i].facet].origin_nodes;
+    EXPECT_NEAR(m.mesh().nodes[o[0]].y(), 0.0, 1e-12);
+    if (i >= 20) {
+      bool softened = false;
+      for (const auto& h : m.interfaces()[i].history) softened = softened || h.max_normal_m > 0 || h.failed;
+      EXPECT_TRUE(softened) << "interface " << i;
+    }
+  }
+}
+
+TEST(SolidParticipant, ACohesivePathOffTheMeshIsRefusedWithItsEnds) {
+  protocol::Configure c = configure_request(1e-3, 500);
+  c.scene += "\n[[cohesive_path]]\nfrom = [0.1, 0.0033]\nto = [0.3, 0.0033]\n";
+  SolidParticipant solid;
+  try {
+    solid.configure(c);
+    FAIL() << "a path on no mesh edge was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("the cohesive path from (0.1, 0.0033) to (0.3, 0.0033) lies on no mesh edge"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(SolidParticipant, WallMeshIsClosedAndCounterClockwiseAroundTheCrack) {
   SolidParticipant solid;
   solid.configure(configure_request(1e-3, 500));

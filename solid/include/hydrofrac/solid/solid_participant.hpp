@@ -76,6 +76,10 @@ class SolidParticipant final : public protocol::Solver {
   void make_solver(double dt_s, std::uint32_t substeps);
   std::vector<int> inserted_;
   std::vector<int> connected_;
+  // Pre-inserted path interfaces that have joined the crack (their accepted history left the
+  // penalty branch): added to the published wall mesh's topology_version, which must change
+  // whenever the walls do.
+  std::uint64_t activated_paths_ = 0;
   std::vector<std::pair<int, int>> published_;  // (interface, side) of each published segment
   std::uint64_t published_version_ = 0;
   double dt_s_ = 0;

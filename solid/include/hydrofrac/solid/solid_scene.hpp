@@ -32,6 +32,12 @@ struct SolidScene {
   FacetPropertyRules facet_rules;
   SolidSettings settings;
   std::vector<Segment> notches;
+  // [[solid.cohesive_path]]: facets on these lines carry an interface element from the start
+  // (the intrinsic limit of the extrinsic law: its penalty branch, then softening), so a crack
+  // runs along them with no insertion criterion — for measuring what the criterion costs
+  // (docs/solid.md, "Apparent toughness"). They join the crack once their traction has reached
+  // the strength.
+  std::vector<Segment> cohesive_paths;
   Vec2 injection_point{0, 0};
   std::vector<Support> supports;
   RelaxationSettings relaxation;
@@ -61,6 +67,7 @@ SolidScene read_solid_scene(const protocol::SceneTable& section);
 struct BuiltModel {
   std::unique_ptr<SolidModel> model;
   std::vector<int> notch_interfaces;
+  std::vector<int> path_interfaces;  // pre-inserted along the cohesive paths
 };
 BuiltModel build_model(const SolidScene& scene);
 
