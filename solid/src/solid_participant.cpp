@@ -64,12 +64,11 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
     if (built_.path_interfaces.empty()) {
       m.u = solve_linear_static(m);
     } else {
-      // Cohesive paths carry load through their penalty branch: not a linear solve.
-      if (!scene_.newton)
-        throw protocol::SceneError("solid.start_in_equilibrium with [[solid.cohesive_path]] needs solid.solver = \"newton\" "
-                         "(the paths' cohesive elements take part in the initial equilibrium)");
-      make_solver(dt_s_, substeps_);
-      const RelaxationResult r = newton_->solve(scene_.newton_tolerance);
+      // Cohesive paths carry load through their penalty branch: not a linear solve, a Newton
+      // solve (below the strength the paths are linear springs, so it converges), whichever
+      // solver the windows use.
+      NewtonSolver initial(m, scene_.newton_settings);
+      const RelaxationResult r = initial.solve(scene_.newton_tolerance);
       if (!r.converged)
         throw std::runtime_error("solid: the initial equilibrium with the cohesive paths did not converge (residual " +
                                  std::to_string(r.residual) + ")");
