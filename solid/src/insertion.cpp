@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "hydrofrac/solid/tip_force_traction.hpp"
+
 namespace hydrofrac::solid {
 
 namespace {
@@ -35,13 +37,16 @@ std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double t
   const auto& facets = model.topology().facets();
   const std::vector<Eigen::Vector3d> at_node =
       estimate == TractionEstimate::NodalAverage ? nodal_stress(model) : std::vector<Eigen::Vector3d>{};
+  const std::vector<Eigen::Vector2d> tip_force =
+      estimate == TractionEstimate::TipForce ? tip_force_tractions(model) : std::vector<Eigen::Vector2d>{};
   for (int f = 0; f < static_cast<int>(facets.size()); ++f) {
     if (facets[f].boundary() || facets[f].cracked()) continue;
     const FractureProperties& p = model.fracture_properties(model.facet_properties(f));
     auto ratio_of = [&](const Eigen::Vector2d& t) {
       return std::max(std::max(t[0], 0.0) / p.sigma_max_pa, std::abs(t[1]) / p.tau_max_pa);
     };
-    Eigen::Vector2d t = model.facet_traction(f);  // (sigma_n, tau), PHYSICS §2
+    Eigen::Vector2d t = estimate == TractionEstimate::TipForce ? tip_force[f]
+                                                                       : model.facet_traction(f);  // (sigma_n, tau), PHYSICS §2
     if (estimate == TractionEstimate::NodalAverage) {
       // The facet's current end nodes, from its first triangle (origin nodes may have copies).
       const Triangle& tri = model.mesh().triangles[facets[f].triangle[0]];

@@ -97,6 +97,27 @@ void SolidModel::update_masses() {
   }
 }
 
+namespace {
+// Fluid on the walls (eq. 26, fig. 5d): the pressure pushes each face into its own triangle
+// (face 0 along -n, face 1 along +n), half of p L on each node of the face; the shear drags
+// both along the tangent.
+Eigen::Matrix<double, 8, 1> wall_load(const InterfaceElement& ie) {
+  const Vec2 push = 0.5 * ie.geometry.length_m * ie.pressure_pa * ie.geometry.normal;
+  const Vec2 drag = 0.5 * ie.geometry.length_m * ie.shear_pa * ie.geometry.tangent;
+  Eigen::Matrix<double, 8, 1> w;
+  for (int k = 0; k < 2; ++k) w.segment<2>(2 * k) = -push + drag;
+  for (int k = 2; k < 4; ++k) w.segment<2>(2 * k) = push + drag;
+  return w;
+}
+}  // namespace
+
+Eigen::Matrix<double, 8, 1> SolidModel::interface_load(int i, const Eigen::VectorXd& x) const {
+  const InterfaceElement& ie = interfaces_[i];
+  const InterfaceResult r =
+      cohesive_forces(ie.geometry, interface_displacement(interface_nodes(i), x), *laws_[ie.properties], ie.history);
+  return r.nodal_force + wall_load(ie);
+}
+
 InterfaceNodes SolidModel::interface_nodes(int i) const {
   const int f = interfaces_[i].facet;
   return {topology_->face_nodes(f, 0), topology_->face_nodes(f, 1)};
@@ -159,13 +180,9 @@ void SolidModel::evaluate(const Eigen::VectorXd& x, Forces& out) {
     out.max_cohesive_stiffness = std::max(out.max_cohesive_stiffness, r.max_stiffness_pa_per_m);
     const int ids[4] = {nodes.face0[0], nodes.face0[1], nodes.face1[0], nodes.face1[1]};
     for (int k = 0; k < 4; ++k) out.residual.segment<2>(2 * ids[k]) += r.nodal_force.segment<2>(2 * k);
-    // Fluid on the walls (eq. 26, fig. 5d): the pressure pushes each face into its own
-    // triangle (face 0 along -n, face 1 along +n), half of p L on each node of the face.
     if (ie.pressure_pa != 0 || ie.shear_pa != 0) {
-      const Vec2 push = 0.5 * ie.geometry.length_m * ie.pressure_pa * ie.geometry.normal;
-      const Vec2 drag = 0.5 * ie.geometry.length_m * ie.shear_pa * ie.geometry.tangent;
-      for (int k = 0; k < 2; ++k) fluid.segment<2>(2 * ids[k]) += -push + drag;
-      for (int k = 2; k < 4; ++k) fluid.segment<2>(2 * ids[k]) += push + drag;
+      const Eigen::Matrix<double, 8, 1> w = wall_load(ie);
+      for (int k = 0; k < 4; ++k) fluid.segment<2>(2 * ids[k]) += w.segment<2>(2 * k);
     }
   }
   out.residual += fluid;

@@ -201,10 +201,13 @@ SolidScene read_solid_scene(const SceneTable& s) {
     scene.insertion.max_passes = static_cast<int>(ins->integer_or("max_passes", scene.insertion.max_passes, {1, 1e6}));
     scene.connected_insertion_only = ins->boolean_or("connected_only", false);
     const std::string traction = ins->string_or("traction", "facet");
-    if (traction != "facet" && traction != "nodal")
+    if (traction != "facet" && traction != "nodal" && traction != "tip-force")
       throw SceneError("scene '" + s.source() + "': key '" + ins->full_key("traction") + "' = \"" + traction +
-                       "\" must be \"facet\" (mean of the facet's two triangles) or \"nodal\" (fan-averaged at its ends)");
-    scene.insertion.traction = traction == "nodal" ? TractionEstimate::NodalAverage : TractionEstimate::FacetAverage;
+                       "\" must be \"facet\" (mean of the facet's two triangles), \"nodal\" (fan-averaged at its "
+                       "ends) or \"tip-force\" (at a tip, from the nodal forces across the facet)");
+    scene.insertion.traction = traction == "nodal"          ? TractionEstimate::NodalAverage
+                               : traction == "tip-force" ? TractionEstimate::TipForce
+                                                            : TractionEstimate::FacetAverage;
   }
   if (auto load = s.optional_section("loading")) {
     scene.initial_pressure_pa = load->number_or("initial_pressure_pa", 0.0, Bounds::at_least(0));

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
+#include <utility>
 
 #include "support/solid_fixtures.hpp"
 
@@ -65,6 +67,67 @@ TEST(Insertion, NodalAndFacetTractionsAgreeInAUniformField) {
   for (const FacetCandidate& c : nodal) EXPECT_NEAR(c.normal_pa, by_facet.at(c.facet), 1e-6 * testing::strong().sigma_max_pa);
   const double nu = testing::rock().poisson_ratio;
   EXPECT_NEAR(facet.front().ratio, 0.5 / (1 - nu * nu), 1e-9);
+}
+
+TEST(Insertion, TipForceTractionIsExactInAUniformFieldAroundALoadedCrack) {
+  // A uniform stress (sigma_xx, sigma_yy) from a linear displacement field is exact around a
+  // crack on y = H/2 whose faces carry the matching traction: a wall load of
+  // pressure_pa = -sigma_yy (a negative pressure pulls the faces). The tip-force estimate on the
+  // facet ahead of the tip must then return sigma_yy and no shear, to round-off — the wedge's
+  // internal forces at the tip node are the consistent shares of sigma n on its two cut edges.
+  // The mesh is perturbed off the crack line so that no regularity helps.
+  Mesh mesh = structured_rectangle(0, 0, kL, kH, kNx, kNy);
+  testing::perturb_interior(mesh, 0, 0, kL, kH, kH / kNy, 0.2);
+  for (Vec2& p : mesh.nodes)
+    if (std::abs(p.y() - kH / 2) < 0.3 * kH / kNy) p.y() = kH / 2;  // the crack line stays straight
+  auto model = testing::make_model(std::move(mesh), SolidSettings{PlaneModel::Strain, 0});
+  const double x_tip = kL / 2;
+  std::vector<int> crack;
+  double tip_x = 0;  // the crack's end nearest x_tip from below (nodes move in x too)
+  for (int f = 0; f < model->topology().facet_count(); ++f) {
+    const auto o = model->topology().facets()[f].origin_nodes;
+    const Vec2 &p = model->mesh().nodes[o[0]], &q = model->mesh().nodes[o[1]];
+    if (std::abs(p.y() - kH / 2) < 1e-12 && std::abs(q.y() - kH / 2) < 1e-12 && std::max(p.x(), q.x()) <= x_tip + 1e-9) {
+      crack.push_back(model->insert_open_crack(f));
+      tip_x = std::max({tip_x, p.x(), q.x()});
+    }
+  }
+  ASSERT_GE(crack.size(), 4u);
+  const double exx = 2e-4, eyy = 3e-4;
+  for (int n = 0; n < model->mesh().node_count(); ++n) {
+    model->u[2 * n] = exx * model->mesh().nodes[n].x();
+    model->u[2 * n + 1] = eyy * model->mesh().nodes[n].y();
+  }
+  const Eigen::Vector3d sigma = model->stress(0);
+  // The facet ahead of the tip and the crack facet behind it, with their lengths.
+  auto ahead = [&](const std::vector<FacetCandidate>& all) {
+    for (const FacetCandidate& c : all) {
+      const auto o = model->topology().facets()[c.facet].origin_nodes;
+      const Vec2 &p = model->mesh().nodes[o[0]], &q = model->mesh().nodes[o[1]];
+      if (std::abs(p.y() - kH / 2) < 1e-12 && std::abs(q.y() - kH / 2) < 1e-12 &&
+          std::abs(std::min(p.x(), q.x()) - tip_x) < 1e-12)
+        return std::pair{c, (p - q).norm()};
+    }
+    ADD_FAILURE() << "no facet ahead of the tip";
+    return std::pair{FacetCandidate{}, 0.0};
+  };
+  double behind = 0;
+  for (int i : crack) {
+    const auto o = model->topology().facets()[model->interfaces()[i].facet].origin_nodes;
+    const Vec2 &p = model->mesh().nodes[o[0]], &q = model->mesh().nodes[o[1]];
+    if (std::abs(std::max(p.x(), q.x()) - tip_x) < 1e-12) behind = (p - q).norm();
+  }
+  for (int i : crack) model->interfaces()[i].pressure_pa = -sigma[1];
+  const auto [loaded, length] = ahead(facets_at_strength(*model, 0.0, TractionEstimate::TipForce));
+  EXPECT_NEAR(loaded.normal_pa, sigma[1], 1e-9 * sigma[1]);
+  EXPECT_NEAR(loaded.shear_pa, 0.0, 1e-9 * sigma[1]);
+  // Unloaded faces (out of equilibrium there): the wedge's force at the tip is then the shares of
+  // both cut edges, sigma_yy (|f| + |f_behind|) / 2, all read as traction across f — which shows
+  // the estimate is the tip's (the facet average would still say sigma_yy).
+  for (int i : crack) model->interfaces()[i].pressure_pa = 0;
+  const auto [unloaded, same] = ahead(facets_at_strength(*model, 0.0, TractionEstimate::TipForce));
+  ASSERT_GT(behind, 0);
+  EXPECT_NEAR(unloaded.normal_pa, sigma[1] * (length + behind) / length, 1e-9 * sigma[1]);
 }
 
 TEST(Insertion, NodalTractionSeesMoreOfAStressConcentration) {

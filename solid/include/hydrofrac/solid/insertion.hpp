@@ -21,8 +21,10 @@ struct FacetCandidate {
 //   FacetAverage  the mean stress of its two triangles (the paper's);
 //   NodalAverage  at each end node the area-weighted mean stress of the node's fan, the end
 //                 with the larger ratio counting: it sees more of a crack tip's singular field,
-//                 so insertion fires closer to K_Ic (option; measured in docs/results.md).
-enum class TractionEstimate { FacetAverage, NodalAverage };
+//                 so insertion fires closer to K_Ic (option; measured in docs/results.md);
+//   TipForce      at a crack tip, the force the tip node's wedge transmits across the facet,
+//                 over half its length (tip_force_traction.hpp); elsewhere the facet average.
+enum class TractionEstimate { FacetAverage, NodalAverage, TipForce };
 
 // Interior, uncracked facets whose ratio is at least `threshold`, largest ratio first.
 std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double threshold = 1.0,

@@ -103,6 +103,11 @@ class SolidModel {
   // An interface element with no cohesion (a pre-existing open crack, e.g. Sneddon's).
   int insert_open_crack(int facet);
 
+  // The forces interface `i` applies on its nodes (face 0 a, b, face 1 a, b; x and y each) at
+  // displacement `x` with its accepted history: cohesive (eq. 8) plus the fluid's pressure and
+  // shear on its faces (eq. 26) — what evaluate() adds to the residual for it.
+  Eigen::Matrix<double, 8, 1> interface_load(int i, const Eigen::VectorXd& x) const;
+
   // Tangent -d f_coh / d x of interface `i` at displacement `x` (8 x 8 over face 0 (a, b),
   // face 1 (a, b), x and y each), by central differences of the cohesive forces with the
   // accepted history — the history evaluate() uses. For the Newton solver.
