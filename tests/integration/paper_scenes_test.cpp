@@ -149,7 +149,9 @@ TEST(PaperScenes, GraniteFracturesStartAtBothFlawsRunAlongWeakGrainsAndJoin) {
   EXPECT_EQ(groups.front(), 2.0) << "two separate flaws at the start";
   EXPECT_EQ(groups.back(), 1.0) << "the cracks from the two flaws have joined";
 
-  // Cracks started at both flaws: crack nodes off each flaw's line, within 3 mm of it.
+  // Cracks started at both flaws: crack nodes off each flaw's line, within 3 mm of it. A new crack
+  // of k elements (h = 0.5 mm) puts about 2k - 1 wall nodes (both faces, one tip) beyond 0.5 mm
+  // from its flaw: more than 4 means at least three elements, 1.5 mm, grown at each flaw.
   const auto xy = last_crack_nodes(h5);
   for (const auto& [x0, x1, y] : {std::tuple{-0.007, -0.002, 0.001}, std::tuple{0.002, 0.007, -0.001}}) {
     int grown = 0;
