@@ -45,8 +45,8 @@ std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double t
     auto ratio_of = [&](const Eigen::Vector2d& t) {
       return std::max(std::max(t[0], 0.0) / p.sigma_max_pa, std::abs(t[1]) / p.tau_max_pa);
     };
-    Eigen::Vector2d t = estimate == TractionEstimate::TipForce ? tip_force[f]
-                                                                       : model.facet_traction(f);  // (sigma_n, tau), PHYSICS §2
+    // (sigma_n, tau), PHYSICS §2
+    Eigen::Vector2d t = estimate == TractionEstimate::TipForce ? tip_force[f] : model.facet_traction(f);
     if (estimate == TractionEstimate::NodalAverage) {
       // The facet's current end nodes, from its first triangle (origin nodes may have copies).
       const Triangle& tri = model.mesh().triangles[facets[f].triangle[0]];

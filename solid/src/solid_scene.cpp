@@ -205,9 +205,9 @@ SolidScene read_solid_scene(const SceneTable& s) {
       throw SceneError("scene '" + s.source() + "': key '" + ins->full_key("traction") + "' = \"" + traction +
                        "\" must be \"facet\" (mean of the facet's two triangles), \"nodal\" (fan-averaged at its "
                        "ends) or \"tip-force\" (at a tip, from the nodal forces across the facet)");
-    scene.insertion.traction = traction == "nodal"          ? TractionEstimate::NodalAverage
+    scene.insertion.traction = traction == "nodal"       ? TractionEstimate::NodalAverage
                                : traction == "tip-force" ? TractionEstimate::TipForce
-                                                            : TractionEstimate::FacetAverage;
+                                                         : TractionEstimate::FacetAverage;
   }
   if (auto load = s.optional_section("loading")) {
     scene.initial_pressure_pa = load->number_or("initial_pressure_pa", 0.0, Bounds::at_least(0));
