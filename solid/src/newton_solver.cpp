@@ -1,6 +1,7 @@
 #include "hydrofrac/solid/newton_solver.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -106,6 +107,72 @@ RelaxationResult NewtonSolver::solve(double tolerance) {
   if (!std::isfinite(result.residual))
     throw std::runtime_error("Newton solver: the residual is not finite after " + std::to_string(result.iterations) +
                              " iterations; check the loads");
+  result.converged = result.residual <= tolerance;
+  return result;
+}
+
+RelaxationResult NewtonSolver::solve_at_volume(double tolerance, const std::vector<int>& interfaces, double volume_m2,
+                                               double& pressure_pa) {
+  RelaxationResult result;
+  const int nf = static_cast<int>(free_.size());
+  const Eigen::VectorXd fp_all = model_.unit_pressure_load(interfaces);
+  Eigen::VectorXd fp(nf);
+  for (int k = 0; k < nf; ++k) fp[k] = fp_all[free_[k]];
+  auto set_pressure = [&](double p) {
+    for (int i : interfaces) model_.interfaces()[i].pressure_pa = p;
+  };
+  auto residual_free = [&](const Forces& f) {
+    Eigen::VectorXd r(nf);
+    for (int k = 0; k < nf; ++k) r[k] = f.residual[free_[k]];
+    return r;
+  };
+  auto volume_error = [&]() { return volume_m2 - fp_all.dot(model_.u); };
+  const double volume_scale = std::max(std::abs(volume_m2), 1e-300);
+  set_pressure(pressure_pa);
+  model_.evaluate(model_.u, forces_);
+  double e = volume_error();
+  for (std::uint32_t it = 0; it < settings_.max_iterations; ++it) {
+    if (forces_.relative_residual() <= tolerance && std::abs(e) <= tolerance * volume_scale) break;
+    assemble(false);
+    if (!factorize()) {
+      ++stats_.modified_tangents;  // softening: the modified tangent (header)
+      assemble(true);
+      if (!factorize() && ldlt_.info() != Eigen::Success)
+        throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
+    }
+    const Eigen::VectorXd r = residual_free(forces_);
+    const Eigen::VectorXd a = ldlt_.solve(r), b = ldlt_.solve(fp);
+    const double fb = fp.dot(b);
+    if (!(fb > 0) || !a.allFinite() || !b.allFinite())
+      throw std::runtime_error("Newton solver: the volume-controlled step is singular (f_p . J^-1 f_p = " +
+                               std::to_string(fb) + "): is any crack face loaded?");
+    const double dp = (e - fp.dot(a)) / fb;
+    const Eigen::VectorXd du = a + dp * b;
+    // Backtracking on the residual with the volume error as a force: |e| ||f_p|| / (f_p . b).
+    const double volume_weight = fp.norm() / fb;
+    const Eigen::VectorXd u0 = model_.u;
+    const double p0 = pressure_pa;
+    const double merit0 = std::hypot(r.norm(), volume_weight * e);
+    double alpha = 1.0;
+    for (std::uint32_t j = 0;; ++j) {
+      for (int k = 0; k < nf; ++k) model_.u[free_[k]] = u0[free_[k]] + alpha * du[k];
+      pressure_pa = p0 + alpha * dp;
+      set_pressure(pressure_pa);
+      model_.evaluate(model_.u, forces_);
+      e = volume_error();
+      const double merit = std::hypot(residual_free(forces_).norm(), volume_weight * e);
+      if ((std::isfinite(merit) && merit < (1.0 - 1e-4 * alpha) * merit0) || j >= settings_.max_halvings) break;
+      alpha *= 0.5;
+    }
+    ++result.iterations;
+    ++stats_.iterations;
+  }
+  model_.v.setZero();
+  result.residual = std::max(forces_.relative_residual(), std::abs(e) / volume_scale);
+  if (!std::isfinite(result.residual) || !std::isfinite(pressure_pa))
+    throw std::runtime_error("Newton solver: the volume-controlled solve is not finite after " +
+                             std::to_string(result.iterations) + " iterations (pressure " + std::to_string(pressure_pa) +
+                             " Pa)");
   result.converged = result.residual <= tolerance;
   return result;
 }

@@ -118,6 +118,20 @@ Eigen::Matrix<double, 8, 1> SolidModel::interface_load(int i, const Eigen::Vecto
   return r.nodal_force + wall_load(ie);
 }
 
+Eigen::VectorXd SolidModel::unit_pressure_load(const std::vector<int>& interfaces) const {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(dofs());
+  for (int i : interfaces) {
+    InterfaceElement unit = interfaces_[i];
+    unit.pressure_pa = 1.0;
+    unit.shear_pa = 0.0;
+    const Eigen::Matrix<double, 8, 1> w = wall_load(unit);
+    const InterfaceNodes nodes = interface_nodes(i);
+    const int ids[4] = {nodes.face0[0], nodes.face0[1], nodes.face1[0], nodes.face1[1]};
+    for (int k = 0; k < 4; ++k) f.segment<2>(2 * ids[k]) += w.segment<2>(2 * k);
+  }
+  return f;
+}
+
 InterfaceNodes SolidModel::interface_nodes(int i) const {
   const int f = interfaces_[i].facet;
   return {topology_->face_nodes(f, 0), topology_->face_nodes(f, 1)};

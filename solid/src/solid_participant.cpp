@@ -76,6 +76,9 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
     }
     m.v.setZero();
   }
+  initial_volume_m2_ = crack_volume();
+  volume_start_s_ = request.start_time_s;
+  controlled_pressure_pa_ = scene_.initial_pressure_pa;
   make_solver(dt_s_, substeps_);
   fields_.reset();
   fields_path_ = request.fields_path;
@@ -136,6 +139,9 @@ void SolidParticipant::apply_pressures(const protocol::Advance& request) {
   bool wetted = false;
   if (request.input.wall_loads)
     for (const auto& seg : request.input.wall_loads->segments) wetted = wetted || seg.wetted;
+  if (scene_.volume_rate_m2_per_s > 0 && wetted)
+    throw std::runtime_error("solid: solid.loading.volume_rate_m2_per_s controls the crack's volume, but a fluid sends "
+                             "wetted wall loads: drop the key, or the [fluid] section");
   if (wetted) {
     const protocol::WallLoads& loads = *request.input.wall_loads;
     if (loads.topology_version != published_version_ && loads.segments.size() != published_.size())
@@ -163,8 +169,15 @@ void SolidParticipant::apply_pressures(const protocol::Advance& request) {
       }
     return;
   }
-  const double p = scene_.initial_pressure_pa + scene_.pressure_rate_pa_per_s * request.t_start_s;
+  const double p = scene_.volume_rate_m2_per_s > 0
+                       ? controlled_pressure_pa_
+                       : scene_.initial_pressure_pa + scene_.pressure_rate_pa_per_s * request.t_start_s;
   for (int i : connected_interfaces()) m.interfaces()[i].pressure_pa = p;
+}
+
+double SolidParticipant::crack_volume() const {
+  const SolidModel& m = *built_.model;
+  return m.unit_pressure_load(connected_).dot(m.u);
 }
 
 int SolidParticipant::insert_at_strength(std::uint64_t step) {
@@ -335,6 +348,7 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
                {"dr_step_s", dr_ ? dr_->time_step() : 0.0},
                {"newton_modified_tangents", static_cast<double>(window_modified_tangents_)},
                {"kinetic_energy_j_per_m", kinetic_j}};
+  if (scene_.volume_rate_m2_per_s > 0) d.scalars.push_back({"crack_volume_m2", crack_volume()});
   // Where the crack runs: its length on each fracture law (matrix, contacts, discontinuities,
   // minerals) next to that law's share of all interior facets.
   for (std::size_t k = 0; k < length_by_law.size(); ++k) {
@@ -375,6 +389,8 @@ void SolidParticipant::load(const Saved& s) {
     m.interfaces()[i].pressure_pa = s.pressure[i];
   }
   if (!built_.path_interfaces.empty()) find_connected();  // which path interfaces had joined
+  if (scene_.volume_rate_m2_per_s > 0 && !connected_.empty())
+    controlled_pressure_pa_ = m.interfaces()[connected_.front()].pressure_pa;  // the found pressure, carried
   published_ = s.published;
   published_version_ = s.published_version;
   dt_s_ = s.dt_s;
@@ -413,6 +429,8 @@ void SolidParticipant::write_restart(const std::string& path) {
   w.put_integer("solid/substeps", s.substeps);
   w.put("solid/dr_damping_per_s", s.dr_damping_per_s);
   w.put("solid/time_s", s.time_s);
+  // Volume control's reference (the start state's volume and time), so that V(t) continues.
+  w.put("solid/volume_control", std::vector<double>{initial_volume_m2_, volume_start_s_});
   w.write(path);
 }
 
@@ -446,7 +464,14 @@ void SolidParticipant::read_restart(const std::string& path) {
   s.substeps = static_cast<std::uint32_t>(r.integer("solid/substeps"));
   s.dr_damping_per_s = r.scalar("solid/dr_damping_per_s");
   s.time_s = r.scalar("solid/time_s");
+  // Files from before volume control have no entry; a run under volume control needs it.
+  const std::vector<double> volume_control =
+      r.has("solid/volume_control") ? r.doubles("solid/volume_control") : std::vector<double>{};
+  if (scene_.volume_rate_m2_per_s > 0 && volume_control.size() != 2)
+    throw std::runtime_error("solid: the restart file '" + path + "' has " + std::to_string(volume_control.size()) +
+                             " numbers under solid/volume_control, not the 2 a volume-controlled run needs");
   load(s);
+  if (volume_control.size() == 2) initial_volume_m2_ = volume_control[0], volume_start_s_ = volume_control[1];
   // The field file Configure opened starts with the restored state, not the scene's initial one.
   if (fields_) {
     fields_.reset();
@@ -472,6 +497,11 @@ void SolidParticipant::solver_model_changed() {
 }
 
 RelaxationResult SolidParticipant::equilibrate(const protocol::Advance& request) {
+  if (newton_ && scene_.volume_rate_m2_per_s > 0) {
+    const double t_end = request.t_start_s + request.dt_s * request.n_steps;
+    const double target = initial_volume_m2_ + scene_.volume_rate_m2_per_s * (t_end - volume_start_s_);
+    return newton_->solve_at_volume(scene_.newton_tolerance, connected_, target, controlled_pressure_pa_);
+  }
   if (newton_) return newton_->solve(scene_.newton_tolerance);
   const std::uint64_t fixed_steps = static_cast<std::uint64_t>(request.n_steps) * request.substeps;
   RelaxationResult r = dr_->run(fixed_steps);

@@ -213,6 +213,15 @@ SolidScene read_solid_scene(const SceneTable& s) {
     scene.initial_pressure_pa = load->number_or("initial_pressure_pa", 0.0, Bounds::at_least(0));
     scene.pressure_rate_pa_per_s = load->number_or("pressure_rate_pa_per_s", 0.0, Bounds::at_least(0));
     scene.start_in_equilibrium = load->boolean_or("start_in_equilibrium", false);
+    scene.volume_rate_m2_per_s = load->number_or("volume_rate_m2_per_s", 0.0, Bounds::at_least(0));
+    if (scene.volume_rate_m2_per_s > 0 && !scene.newton)
+      throw SceneError("scene '" + s.source() + "': key '" + load->full_key("volume_rate_m2_per_s") + "' = " +
+                       std::to_string(scene.volume_rate_m2_per_s) +
+                       " (volume control) needs solid.solver = \"newton\": the pressure is an unknown of its solve");
+    if (scene.volume_rate_m2_per_s > 0 && scene.pressure_rate_pa_per_s > 0)
+      throw SceneError("scene '" + s.source() + "': keys '" + load->full_key("volume_rate_m2_per_s") + "' and '" +
+                       load->full_key("pressure_rate_pa_per_s") + "' both set: the crack is either volume- or "
+                       "pressure-controlled");
   }
   return scene;
 }

@@ -142,6 +142,67 @@ TEST(SolidParticipant, ACohesivePathOffTheMeshIsRefusedWithItsEnds) {
   }
 }
 
+// notch_growth's [solid] section under volume control: the Newton solver, and the crack's
+// volume rising at Q instead of its pressure.
+std::string volume_controlled_section(double rate_m2_per_s, const std::string& traction = "facet",
+                                      const std::string& solver = "newton") {
+  std::ifstream in(std::string(HYDROFRAC_SOURCE_DIR) + "/configs/notch_growth.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scene = text.str();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = scene.find(from);
+    EXPECT_NE(at, std::string::npos) << from;
+    if (at != std::string::npos) scene.replace(at, from.size(), to);
+  };
+  replace("executable = \"hydrofrac-solid\"", "executable = \"hydrofrac-solid\"\nsolver = \"" + solver + "\"");
+  replace("pressure_rate_pa_per_s = 2.0e7", "volume_rate_m2_per_s = " + std::to_string(rate_m2_per_s));
+  replace("[solid.loading]", "[solid.insertion]\nconnected_only = true\ntraction = \"" + traction + "\"\n\n[solid.loading]");
+  return protocol::SceneTable::parse(scene, "notch_growth.toml").section("solid").to_toml();
+}
+
+TEST(SolidParticipant, VolumeControlHoldsTheCrackVolumeAndFollowsTheGrowthPastThePeak) {
+  // Q = 4e-4 m^2/s for 60 windows of 1 ms: to 2.4e-5 m^2, about twice the LEFM breakdown volume
+  // 2 pi a^2 p_c / E' = 7e-6 m^2 (a = 0.1 m, p_c = 0.58 MPa).
+  const double Q = 4e-4, dt = 1e-3;
+  SolidParticipant solid;
+  solid.configure({volume_controlled_section(Q), 0, dt, 1, 1, 0.1, 5});
+  double peak = 0, length = 0.2, compliance = 0;
+  bool fell = false;
+  for (std::uint64_t k = 0; k < 60; ++k) {
+    const protocol::AdvanceResult r = solid.advance(step(k, dt, 1));
+    const double V = scalar(r.diagnostics, "crack_volume_m2"), p = scalar(r.diagnostics, "crack_pressure_pa");
+    const double l = scalar(r.diagnostics, "crack_length_m");
+    // The constraint holds every window, to the Newton tolerance (1e-8 of V).
+    ASSERT_NEAR(V, Q * dt * (k + 1), 1e-8 * V) << "window " << k;
+    ASSERT_LE(r.diagnostics.residual, 1e-8) << "window " << k;
+    ASSERT_GE(l, length - 1e-12) << "window " << k;
+    // Before any growth the notch is linear elastic: p / V is its compliance's inverse, the same
+    // in every window (to the solve's tolerance).
+    if (l < 0.2 + 1e-9 && scalar(r.diagnostics, "interfaces") == 20) {
+      if (compliance == 0) compliance = p / V;
+      EXPECT_NEAR(p / V, compliance, 1e-6 * compliance) << "window " << k;
+    }
+    if (p < peak * (1 - 1e-3) && l > 0.2 + 1e-9) fell = true;
+    peak = std::max(peak, p);
+    length = l;
+  }
+  EXPECT_GT(length, 0.3) << "the crack grew under the rising volume";
+  EXPECT_TRUE(fell) << "past the peak the pressure falls while the crack grows: what pressure control cannot follow";
+}
+
+TEST(SolidParticipant, VolumeControlWithoutTheNewtonSolverIsRefused) {
+  const std::string section = volume_controlled_section(4e-4, "facet", "dynamic-relaxation");
+  SolidParticipant solid;
+  try {
+    solid.configure({section, 0, 1e-3, 1, 1, 0.1, 5});
+    FAIL() << "volume control with dynamic relaxation was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("volume_rate_m2_per_s"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("needs solid.solver = \"newton\""), std::string::npos) << e.what();
+  }
+}
+
 TEST(SolidParticipant, WallMeshIsClosedAndCounterClockwiseAroundTheCrack) {
   SolidParticipant solid;
   solid.configure(configure_request(1e-3, 500));

@@ -41,6 +41,16 @@ class NewtonSolver {
   // u is the result (v is left at zero: a static solve has no velocity). Throws on a residual
   // that is not finite.
   RelaxationResult solve(double tolerance);
+  // Volume control: equilibrium and crack volume f_p . u = `volume_m2` together, with the
+  // uniform pressure p on `interfaces` as a second unknown (a bordered Newton system,
+  //   J du - f_p dp = r,   f_p . du = V - f_p . u,
+  // solved with the one factorisation of J: J a = r, J b = f_p, dp = (e - f_p . a) / (f_p . b),
+  // du = a + dp b). A crack past its peak under prescribed pressure has no equilibrium nearby;
+  // under a prescribed volume it has. `pressure_pa` is the start value and the result; the
+  // interfaces carry it on return. Converged when the relative residual is at most
+  // `tolerance` and |V - f_p . u| at most tolerance x V.
+  RelaxationResult solve_at_volume(double tolerance, const std::vector<int>& interfaces, double volume_m2,
+                                   double& pressure_pa);
   // The topology changed (insertion): the dof map and the symbolic analysis are redone.
   void model_changed();
   const NewtonStatistics& statistics() const { return stats_; }

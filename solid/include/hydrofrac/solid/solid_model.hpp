@@ -107,6 +107,10 @@ class SolidModel {
   // displacement `x` with its accepted history: cohesive (eq. 8) plus the fluid's pressure and
   // shear on its faces (eq. 26) — what evaluate() adds to the residual for it.
   Eigen::Matrix<double, 8, 1> interface_load(int i, const Eigen::VectorXd& x) const;
+  // The nodal forces of a unit pressure on both faces of `interfaces` (global dofs): the
+  // pressure's load vector f_p, and, being work-conjugate, the crack volume is f_p . u (the
+  // opening integrated along them, small strains).
+  Eigen::VectorXd unit_pressure_load(const std::vector<int>& interfaces) const;
 
   // Tangent -d f_coh / d x of interface `i` at displacement `x` (8 x 8 over face 0 (a, b),
   // face 1 (a, b), x and y each), by central differences of the cohesive forces with the

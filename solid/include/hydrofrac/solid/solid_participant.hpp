@@ -80,6 +80,9 @@ class SolidParticipant final : public protocol::Solver {
   // penalty branch): added to the published wall mesh's topology_version, which must change
   // whenever the walls do.
   std::uint64_t activated_paths_ = 0;
+  // Volume control (solid_scene.hpp): the crack volume at the start and the pressure found.
+  double initial_volume_m2_ = 0, volume_start_s_ = 0, controlled_pressure_pa_ = 0;
+  double crack_volume() const;
   std::vector<std::pair<int, int>> published_;  // (interface, side) of each published segment
   std::uint64_t published_version_ = 0;
   double dt_s_ = 0;

@@ -50,6 +50,10 @@ struct SolidScene {
   InsertionSettings insertion;
   double initial_pressure_pa = 0;     // crack pressure while no fluid wets the walls ...
   double pressure_rate_pa_per_s = 0;  // ... rising at this rate
+  // Volume control with no fluid process ([solid.loading] volume_rate_m2_per_s): the crack's
+  // volume f_p . u is V0 + Q t, V0 that of the start state, and the uniform crack pressure is
+  // the unknown of a bordered Newton solve (newton_solver.hpp). Needs solid.solver = "newton".
+  double volume_rate_m2_per_s = 0;
   // Start from the static equilibrium under initial_pressure_pa (a direct solve) instead of
   // from rest: a pre-pressurised notch that the fluid fills at that pressure.
   bool start_in_equilibrium = false;
