@@ -133,36 +133,59 @@ RelaxationResult NewtonSolver::solve_at_volume(double tolerance, const std::vect
   double e = volume_error();
   for (std::uint32_t it = 0; it < settings_.max_iterations; ++it) {
     if (forces_.relative_residual() <= tolerance && std::abs(e) <= tolerance * volume_scale) break;
-    assemble(false);
-    if (!factorize()) {
-      ++stats_.modified_tangents;  // softening: the modified tangent (header)
-      assemble(true);
-      if (!factorize() && ldlt_.info() != Eigen::Success)
-        throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
-    }
     const Eigen::VectorXd r = residual_free(forces_);
-    const Eigen::VectorXd a = ldlt_.solve(r), b = ldlt_.solve(fp);
-    const double fb = fp.dot(b);
-    if (!(fb > 0) || !a.allFinite() || !b.allFinite())
-      throw std::runtime_error("Newton solver: the volume-controlled step is singular (f_p . J^-1 f_p = " +
-                               std::to_string(fb) + "): is any crack face loaded?");
-    const double dp = (e - fp.dot(a)) / fb;
-    const Eigen::VectorXd du = a + dp * b;
-    // Backtracking on the residual with the volume error as a force: |e| ||f_p|| / (f_p . b).
-    const double volume_weight = fp.norm() / fb;
     const Eigen::VectorXd u0 = model_.u;
     const double p0 = pressure_pa;
-    const double merit0 = std::hypot(r.norm(), volume_weight * e);
-    double alpha = 1.0;
-    for (std::uint32_t j = 0;; ++j) {
-      for (int k = 0; k < nf; ++k) model_.u[free_[k]] = u0[free_[k]] + alpha * du[k];
-      pressure_pa = p0 + alpha * dp;
-      set_pressure(pressure_pa);
-      model_.evaluate(model_.u, forces_);
-      e = volume_error();
-      const double merit = std::hypot(residual_free(forces_).norm(), volume_weight * e);
-      if ((std::isfinite(merit) && merit < (1.0 - 1e-4 * alpha) * merit0) || j >= settings_.max_halvings) break;
-      alpha *= 0.5;
+    // One bordered step with the tangent as it is, factorised (softening makes it indefinite,
+    // which the volume constraint tolerates: the constrained problem is stable past the peak);
+    // if that step does not reduce the residual, or cannot be factorised, the positive
+    // semi-definite modified tangent instead (header).
+    bool accepted = false;
+    for (int attempt = 0; attempt < 2 && !accepted; ++attempt) {
+      const bool modified = attempt == 1;
+      assemble(modified);
+      const bool definite = factorize();
+      if (modified) ++stats_.modified_tangents;
+      if (!definite && ldlt_.info() != Eigen::Success) {
+        if (modified) throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
+        continue;
+      }
+      const Eigen::VectorXd a = ldlt_.solve(r), b = ldlt_.solve(fp);
+      const double fb = fp.dot(b);
+      if (!(std::abs(fb) > 0) || !std::isfinite(fb) || !a.allFinite() || !b.allFinite()) {
+        if (modified)
+          throw std::runtime_error("Newton solver: the volume-controlled step is singular (f_p . J^-1 f_p = " +
+                                   std::to_string(fb) + "): is any crack face loaded?");
+        continue;
+      }
+      const double dp = (e - fp.dot(a)) / fb;
+      const Eigen::VectorXd du = a + dp * b;
+      // Backtracking on the residual with the volume error as a force: |e| ||f_p|| / |f_p . b|.
+      const double volume_weight = fp.norm() / std::abs(fb);
+      const double merit0 = std::hypot(r.norm(), volume_weight * e);
+      double alpha = 1.0;
+      for (std::uint32_t j = 0;; ++j) {
+        for (int k = 0; k < nf; ++k) model_.u[free_[k]] = u0[free_[k]] + alpha * du[k];
+        pressure_pa = p0 + alpha * dp;
+        set_pressure(pressure_pa);
+        model_.evaluate(model_.u, forces_);
+        e = volume_error();
+        const double merit = std::hypot(residual_free(forces_).norm(), volume_weight * e);
+        if (std::isfinite(merit) && merit < (1.0 - 1e-4 * alpha) * merit0) {
+          accepted = true;
+          break;
+        }
+        if (j >= settings_.max_halvings) break;
+        alpha *= 0.5;
+      }
+      if (!accepted && modified) accepted = true;  // the modified step's last try stands
+      if (!accepted) {  // back to the iteration's start for the modified tangent
+        model_.u = u0;
+        pressure_pa = p0;
+        set_pressure(p0);
+        model_.evaluate(model_.u, forces_);
+        e = volume_error();
+      }
     }
     ++result.iterations;
     ++stats_.iterations;

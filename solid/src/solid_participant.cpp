@@ -496,11 +496,31 @@ void SolidParticipant::solver_model_changed() {
   else dr_->model_changed();
 }
 
+// Volume-controlled equilibrium at `target`: where the Newton solve does not converge (a
+// softening step with no equilibrium near the last one), the state is restored and the volume
+// increment halved, each half accepted (history committed) before the next, up to 6 levels
+// (1/64 of the window's increment).
+RelaxationResult SolidParticipant::equilibrate_at_volume(double target, int depth) {
+  SolidModel& m = *built_.model;
+  const Eigen::VectorXd u0 = m.u;
+  const double p0 = controlled_pressure_pa_, v0 = crack_volume();
+  RelaxationResult r = newton_->solve_at_volume(scene_.newton_tolerance, connected_, target, controlled_pressure_pa_);
+  if (r.converged || depth >= kMaxVolumeHalvings) return r;
+  m.u = u0;
+  controlled_pressure_pa_ = p0;
+  for (int i : connected_) m.interfaces()[i].pressure_pa = p0;
+  RelaxationResult first = equilibrate_at_volume(0.5 * (v0 + target), depth + 1);
+  m.commit();
+  RelaxationResult second = equilibrate_at_volume(target, depth + 1);
+  second.iterations += first.iterations + r.iterations;
+  return second;
+}
+
 RelaxationResult SolidParticipant::equilibrate(const protocol::Advance& request) {
   if (newton_ && scene_.volume_rate_m2_per_s > 0) {
     const double t_end = request.t_start_s + request.dt_s * request.n_steps;
     const double target = initial_volume_m2_ + scene_.volume_rate_m2_per_s * (t_end - volume_start_s_);
-    return newton_->solve_at_volume(scene_.newton_tolerance, connected_, target, controlled_pressure_pa_);
+    return equilibrate_at_volume(target, 0);
   }
   if (newton_) return newton_->solve(scene_.newton_tolerance);
   const std::uint64_t fixed_steps = static_cast<std::uint64_t>(request.n_steps) * request.substeps;

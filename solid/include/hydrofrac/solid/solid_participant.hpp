@@ -73,6 +73,8 @@ class SolidParticipant final : public protocol::Solver {
   void solver_model_changed();
   // Equilibrium for this window: the DR sub-steps of the schedule, or a Newton solve.
   RelaxationResult equilibrate(const protocol::Advance& request);
+  RelaxationResult equilibrate_at_volume(double target_m2, int depth);
+  static constexpr int kMaxVolumeHalvings = 6;
   void make_solver(double dt_s, std::uint32_t substeps);
   std::vector<int> inserted_;
   std::vector<int> connected_;
