@@ -191,6 +191,31 @@ TEST(SolidParticipant, VolumeControlHoldsTheCrackVolumeAndFollowsTheGrowthPastTh
   EXPECT_TRUE(fell) << "past the peak the pressure falls while the crack grows: what pressure control cannot follow";
 }
 
+TEST(SolidParticipant, AVolumeControlledRunContinuesFromARestartFileBitForBit) {
+  // The restart file carries V0 and its time: the volume keeps rising from where it was, across
+  // the growth (windows 20..40 insert facets).
+  const double Q = 4e-4, dt = 1e-3;
+  const protocol::Configure conf{volume_controlled_section(Q), 0, dt, 1, 1, 0.1, 5};
+  const std::string path = testing::scratch_dir("solid_restart_volume") + "/solid.state";
+  SolidParticipant original;
+  original.configure(conf);
+  for (std::uint64_t k = 0; k < 20; ++k) original.advance(step(k, dt, 1));
+  original.write_restart(path);
+  std::vector<protocol::AdvanceResult> reference, again;
+  for (std::uint64_t k = 20; k < 40; ++k) reference.push_back(original.advance(step(k, dt, 1)));
+  ASSERT_GT(scalar(reference.back().diagnostics, "crack_length_m"), 0.2 + 1e-9) << "no growth after the restart point";
+  // Configured at the restart time (as a coupler may): the file, not Configure, says where the
+  // volume's clock started.
+  protocol::Configure at_restart = conf;
+  at_restart.start_time_s = 20 * dt;
+  SolidParticipant restarted;
+  restarted.configure(at_restart);
+  restarted.read_restart(path);
+  for (std::uint64_t k = 20; k < 40; ++k) again.push_back(restarted.advance(step(k, dt, 1)));
+  for (std::size_t i = 0; i < reference.size(); ++i)
+    EXPECT_TRUE(testing::bitwise_equal(reference[i], again[i])) << "window " << 20 + i;
+}
+
 TEST(SolidParticipant, VolumeControlWithoutTheNewtonSolverIsRefused) {
   const std::string section = volume_controlled_section(4e-4, "facet", "dynamic-relaxation");
   SolidParticipant solid;
