@@ -1,8 +1,8 @@
 // A small KGD with three real processes (configs/kgd_small.toml, started closer to breakdown
 // and cut to 1 s so that it takes ~30 s): the crack grows symmetrically along the notch axis,
 // the injection pressure peaks at each growth episode and falls after it by the fixed-mass
-// drop, the crack length never shrinks, and the fluid's mass balance closes. The result file's crack snapshots and
-// XDMF are read back.
+// drop, the crack length never shrinks, and the fluid's mass balance closes. The result file's
+// crack snapshots and XDMF are read back.
 #include <gtest/gtest.h>
 
 #include <algorithm>
