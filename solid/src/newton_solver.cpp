@@ -147,7 +147,8 @@ RelaxationResult NewtonSolver::solve_at_volume(double tolerance, const std::vect
       const bool definite = factorize();
       if (modified) ++stats_.modified_tangents;
       if (!definite && ldlt_.info() != Eigen::Success) {
-        if (modified) throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
+        if (modified)
+          throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
         continue;
       }
       const Eigen::VectorXd a = ldlt_.solve(r), b = ldlt_.solve(fp);
@@ -194,8 +195,8 @@ RelaxationResult NewtonSolver::solve_at_volume(double tolerance, const std::vect
   result.residual = std::max(forces_.relative_residual(), std::abs(e) / volume_scale);
   if (!std::isfinite(result.residual) || !std::isfinite(pressure_pa))
     throw std::runtime_error("Newton solver: the volume-controlled solve is not finite after " +
-                             std::to_string(result.iterations) + " iterations (pressure " + std::to_string(pressure_pa) +
-                             " Pa)");
+                             std::to_string(result.iterations) + " iterations (pressure " +
+                             std::to_string(pressure_pa) + " Pa)");
   result.converged = result.residual <= tolerance;
   return result;
 }
