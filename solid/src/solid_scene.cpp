@@ -234,6 +234,26 @@ double distance_to_segment(const Vec2& p, const Segment& s) {
   return (p - (s.a + t * ab)).norm();
 }
 
+// The interior, uncracked facets whose ends lie on `line` (within tol); none is an error that
+// names the line as `what`.
+std::vector<int> facets_on_line(const SolidModel& m, const Segment& line, double tol, const std::string& what) {
+  std::vector<int> out;
+  for (int f = 0; f < m.topology().facet_count(); ++f) {
+    const Facet& facet = m.topology().facets()[f];
+    if (facet.boundary() || facet.cracked()) continue;
+    if (distance_to_segment(m.mesh().nodes[facet.origin_nodes[0]], line) <= tol &&
+        distance_to_segment(m.mesh().nodes[facet.origin_nodes[1]], line) <= tol)
+      out.push_back(f);
+  }
+  if (out.empty()) {
+    std::ostringstream os;
+    os << "the " << what << " from (" << line.a.x() << ", " << line.a.y() << ") to (" << line.b.x() << ", "
+       << line.b.y() << ") lies on no mesh edge: put it on a grid line (structured mesh) or use the gmsh generator";
+    throw SceneError(os.str());
+  }
+  return out;
+}
+
 }  // namespace
 
 BuiltModel build_model(const SolidScene& scene) {
@@ -246,45 +266,12 @@ BuiltModel build_model(const SolidScene& scene) {
   for (const Vec2& p : mesh.nodes) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const double tol = 1e-6 * (hi - lo).norm();
 
-  // Notches: every interior facet lying on a notch line becomes an open crack.
-  for (const Segment& notch : scene.notches) {
-    int count = 0;
-    for (int f = 0; f < m.topology().facet_count(); ++f) {
-      const Facet& facet = m.topology().facets()[f];
-      if (facet.boundary() || facet.cracked()) continue;
-      if (distance_to_segment(mesh.nodes[facet.origin_nodes[0]], notch) <= tol &&
-          distance_to_segment(mesh.nodes[facet.origin_nodes[1]], notch) <= tol) {
-        out.notch_interfaces.push_back(m.insert_open_crack(f));
-        ++count;
-      }
-    }
-    if (count == 0) {
-      std::ostringstream os;
-      os << "the notch from (" << notch.a.x() << ", " << notch.a.y() << ") to (" << notch.b.x() << ", " << notch.b.y()
-         << ") lies on no mesh edge: put it on a grid line (structured mesh) or use the gmsh generator";
-      throw SceneError(os.str());
-    }
-  }
-  // Cohesive paths: every interior facet on the line, not already a notch, gets a cohesive
-  // interface element now.
-  for (const Segment& path : scene.cohesive_paths) {
-    int count = 0;
-    for (int f = 0; f < m.topology().facet_count(); ++f) {
-      const Facet& facet = m.topology().facets()[f];
-      if (facet.boundary() || facet.cracked()) continue;
-      if (distance_to_segment(mesh.nodes[facet.origin_nodes[0]], path) <= tol &&
-          distance_to_segment(mesh.nodes[facet.origin_nodes[1]], path) <= tol) {
-        out.path_interfaces.push_back(m.insert_interface(f));
-        ++count;
-      }
-    }
-    if (count == 0) {
-      std::ostringstream os;
-      os << "the cohesive path from (" << path.a.x() << ", " << path.a.y() << ") to (" << path.b.x() << ", "
-         << path.b.y() << ") lies on no mesh edge: put it on a grid line (structured mesh) or use the gmsh generator";
-      throw SceneError(os.str());
-    }
-  }
+  // Notches: every interior facet lying on a notch line becomes an open crack. Cohesive paths:
+  // every interior facet on the line, not already a notch, gets a cohesive interface element.
+  for (const Segment& notch : scene.notches)
+    for (int f : facets_on_line(m, notch, tol, "notch")) out.notch_interfaces.push_back(m.insert_open_crack(f));
+  for (const Segment& path : scene.cohesive_paths)
+    for (int f : facets_on_line(m, path, tol, "cohesive path")) out.path_interfaces.push_back(m.insert_interface(f));
   // Supports on the bounding box's edges.
   for (int n = 0; n < mesh.node_count(); ++n) {
     const Vec2& p = mesh.nodes[n];
