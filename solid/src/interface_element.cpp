@@ -26,6 +26,21 @@ Eigen::Vector2d mid_separation(const InterfaceGeometry& g, const std::array<Vec2
   return {d.dot(g.normal), d.dot(g.tangent)};
 }
 
+std::array<CohesiveHistory, kInterfacePoints> loading_history(const InterfaceGeometry& g, const std::array<Vec2, 4>& u,
+                                                             const std::array<CohesiveHistory, kInterfacePoints>& history) {
+  static const double xi[kInterfacePoints] = {-1.0 / std::sqrt(3.0), 1.0 / std::sqrt(3.0)};
+  // At a state just accepted the loading points sit exactly on their maxima; the margin keeps
+  // them there against the round-off of recomputing the separation.
+  constexpr double kOnSurface = 1e-9;
+  std::array<CohesiveHistory, kInterfacePoints> h = history;
+  for (int q = 0; q < kInterfacePoints; ++q) {
+    const Vec2 d = separation(u, xi[q]);
+    if (d.dot(g.normal) >= h[q].max_normal_m * (1 - kOnSurface)) h[q].max_normal_m = 0;
+    if (std::abs(d.dot(g.tangent)) >= h[q].max_tangential_m * (1 - kOnSurface)) h[q].max_tangential_m = 0;
+  }
+  return h;
+}
+
 InterfaceResult cohesive_forces(const InterfaceGeometry& g, const std::array<Vec2, 4>& u, const CohesiveLaw& law,
                                 const std::array<CohesiveHistory, kInterfacePoints>& history) {
   InterfaceResult r;

@@ -26,6 +26,7 @@ void NewtonSolver::model_changed() {
     for (Eigen::SparseMatrix<double>::InnerIterator it(K, col); it; ++it)
       if (map_[it.row()] >= 0 && map_[col] >= 0) bulk_.emplace_back(map_[it.row()], map_[col], it.value());
   analysed_ = false;
+  lu_analysed_ = false;
 }
 
 void NewtonSolver::assemble(bool modified) {
@@ -64,6 +65,18 @@ bool NewtonSolver::factorize() {
   ldlt_.factorize(J_);
   ++stats_.factorizations;
   return ldlt_.info() == Eigen::Success && ldlt_.vectorD().minCoeff() > 0;
+}
+
+bool NewtonSolver::factorize_pivoted() {
+  J_.makeCompressed();
+  if (!lu_analysed_) {
+    lu_.analyzePattern(J_);
+    lu_analysed_ = true;
+    ++stats_.symbolic_analyses;
+  }
+  lu_.factorize(J_);
+  ++stats_.pivoted_factorizations;
+  return lu_.info() == Eigen::Success;
 }
 
 RelaxationResult NewtonSolver::solve(double tolerance) {
@@ -146,12 +159,12 @@ RelaxationResult NewtonSolver::solve_at_volume(double tolerance, const std::vect
       assemble(modified);
       const bool definite = factorize();
       if (modified) ++stats_.modified_tangents;
-      if (!definite && ldlt_.info() != Eigen::Success) {
-        if (modified)
-          throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
-        continue;
-      }
-      const Eigen::VectorXd a = ldlt_.solve(r), b = ldlt_.solve(fp);
+      const bool pivoted = !modified && !definite;
+      if (pivoted && !factorize_pivoted()) continue;
+      if (modified && !definite && ldlt_.info() != Eigen::Success)
+        throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
+      const Eigen::VectorXd a = pivoted ? Eigen::VectorXd(lu_.solve(r)) : Eigen::VectorXd(ldlt_.solve(r));
+      const Eigen::VectorXd b = pivoted ? Eigen::VectorXd(lu_.solve(fp)) : Eigen::VectorXd(ldlt_.solve(fp));
       const double fb = fp.dot(b);
       if (!(std::abs(fb) > 0) || !std::isfinite(fb) || !a.allFinite() || !b.allFinite()) {
         if (modified)

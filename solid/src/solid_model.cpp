@@ -234,13 +234,14 @@ Eigen::Matrix<double, 8, 8> SolidModel::interface_tangent(int i, const Eigen::Ve
   std::array<Vec2, 4> d = interface_displacement(nodes, x);
   // The step: small against the element (small strains) and far above round-off of d.
   const double h = 1e-7 * ie.geometry.length_m;
+  const std::array<CohesiveHistory, kInterfacePoints> history = loading_history(ie.geometry, d, ie.history);
   Eigen::Matrix<double, 8, 8> k;
   for (int c = 0; c < 8; ++c) {
     const double keep = d[c / 2][c % 2];
     d[c / 2][c % 2] = keep + h;
-    const auto plus = cohesive_forces(ie.geometry, d, *laws_[ie.properties], ie.history).nodal_force;
+    const auto plus = cohesive_forces(ie.geometry, d, *laws_[ie.properties], history).nodal_force;
     d[c / 2][c % 2] = keep - h;
-    const auto minus = cohesive_forces(ie.geometry, d, *laws_[ie.properties], ie.history).nodal_force;
+    const auto minus = cohesive_forces(ie.geometry, d, *laws_[ie.properties], history).nodal_force;
     d[c / 2][c % 2] = keep;
     k.col(c) = -(plus - minus) / (2 * h);
   }

@@ -191,6 +191,35 @@ TEST(SolidParticipant, VolumeControlHoldsTheCrackVolumeAndFollowsTheGrowthPastTh
   EXPECT_TRUE(fell) << "past the peak the pressure falls while the crack grows: what pressure control cannot follow";
 }
 
+TEST(SolidParticipant, VolumeControlledGrowthTakesTheExactNewtonStepThroughSoftening) {
+  // The tip-force criterion breaks the facet ahead while the tip's process zone softens, so
+  // the tangent is indefinite in most growth windows. Under volume control that is still a
+  // well-posed step, and with J factorised by a pivoting LU every window converges like Newton
+  // (a few iterations per insertion pass). LDL^T without pivoting gave a step that did not
+  // even match J (|J du - r| > |r|), and windows stalled at the iteration cap with volume
+  // halvings (docs/solid.md, "the Newton stall").
+  const double Q = 4e-4, dt = 1e-3;
+  std::string section = volume_controlled_section(Q, "tip-force");
+  // sigma_max 2 MPa: l_ch = E' phi / sigma^2 = 26 mm = 2.6 elements, a zone over one or two
+  // facets, like lefm_prenotch's 2 mm mesh where the stall was found.
+  section.replace(section.find("sigma_max_pa = 1000000"), 22, "sigma_max_pa = 2000000");
+  SolidParticipant solid;
+  solid.configure({section, 0, dt, 1, 1, 0.1, 5});
+  double length = 0.2;
+  std::uint32_t most = 0;
+  for (std::uint64_t k = 0; k < 40; ++k) {
+    const protocol::AdvanceResult r = solid.advance(step(k, dt, 1));
+    ASSERT_LE(r.diagnostics.residual, 1e-8) << "window " << k;
+    const double inserted = scalar(r.diagnostics, "inserted");
+    // Newton iterations per equilibrium solved: the window's first and one per insertion pass.
+    most = std::max(most, static_cast<std::uint32_t>(r.diagnostics.substeps / (1 + inserted)));
+    length = scalar(r.diagnostics, "crack_length_m");
+  }
+  EXPECT_GT(length, 0.3) << "the crack grew under the rising volume";
+  // Measured: at most 6 per solve; without the pivoted LU 121 (window 32: 365 iterations).
+  EXPECT_LE(most, 15u) << "iterations per solve: a stalled solve takes 50 (the cap) and halves the volume step";
+}
+
 TEST(SolidParticipant, AVolumeControlledRunContinuesFromARestartFileBitForBit) {
   // The restart file carries V0 and its time: the volume keeps rising from where it was, across
   // the growth (windows 20..40 insert facets).

@@ -37,6 +37,16 @@ struct InterfaceResult {
 InterfaceResult cohesive_forces(const InterfaceGeometry& g, const std::array<Vec2, 4>& displacement,
                                 const CohesiveLaw& law, const std::array<CohesiveHistory, kInterfacePoints>& history);
 
+// The history under which the law's branch at each Gauss point is the one a further opening
+// follows, for a tangent (Newton): a point at (or past) its largest separation is on the
+// loading surface, so its history is cleared to the penalty floor and both sides of a
+// difference lie on the softening curve; a point inside it (unloading) keeps its history. A
+// tangent straddling the kink instead averages the softening and unloading slopes, a
+// direction that reduces neither side's residual (docs/solid.md, "the Newton stall").
+std::array<CohesiveHistory, kInterfacePoints> loading_history(const InterfaceGeometry& g,
+                                                             const std::array<Vec2, 4>& displacement,
+                                                             const std::array<CohesiveHistory, kInterfacePoints>& history);
+
 // Separations (Dn, Dt) at the element's mid point.
 Eigen::Vector2d mid_separation(const InterfaceGeometry& g, const std::array<Vec2, 4>& displacement);
 

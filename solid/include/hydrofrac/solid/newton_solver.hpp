@@ -9,13 +9,17 @@
 // with a sparse LDL^T of the free dofs (Eigen's SimplicialLDLT), its symbolic analysis kept
 // until the topology changes, and a backtracking line search on |r|.
 //
-// Fallback where softening makes J indefinite (a non-positive pivot): each interface
+// Under volume control (solve_at_volume) an indefinite J is what a crack past its peak has,
+// and the bordered system is still well posed: J is then factorised by a pivoting sparse LU
+// and the exact Newton step taken. Fallback where that step does not reduce the residual,
+// and in solve() wherever softening makes J indefinite (a non-positive pivot): each interface
 // element's tangent is replaced by its symmetric part with the negative eigenvalues set to
 // zero — a positive semi-definite modified tangent, so the step stays a descent direction and
 // the iteration converges (linearly) through softening; the count is reported.
 #include <Eigen/Core>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
+#include <Eigen/SparseLU>
 #include <cstdint>
 #include <vector>
 
@@ -31,6 +35,7 @@ struct NewtonSettings {
 
 struct NewtonStatistics {
   std::uint64_t iterations = 0, factorizations = 0, symbolic_analyses = 0, modified_tangents = 0;
+  std::uint64_t pivoted_factorizations = 0;  // indefinite tangents factorised by LU (volume control)
 };
 
 class NewtonSolver {
@@ -58,6 +63,10 @@ class NewtonSolver {
  private:
   void assemble(bool modified);
   bool factorize();
+  // J itself, indefinite and not quite symmetric (the unloading secants' mode coupling), by a
+  // pivoting LU: LDL^T without pivoting is not backward stable on an indefinite J, and it
+  // reads one triangle only. Returns false where J is singular.
+  bool factorize_pivoted();
 
   SolidModel& model_;
   NewtonSettings settings_;
@@ -66,7 +75,8 @@ class NewtonSolver {
   std::vector<Eigen::Triplet<double>> bulk_;  // K_bulk over the free dofs
   Eigen::SparseMatrix<double> J_;
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
-  bool analysed_ = false;
+  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
+  bool analysed_ = false, lu_analysed_ = false;
   Forces forces_;
   NewtonStatistics stats_;
 };
