@@ -1,6 +1,8 @@
 #include "hydrofrac/solid/tip_force_traction.hpp"
 
 #include <algorithm>
+#include <optional>
+#include <utility>
 
 namespace hydrofrac::solid {
 
@@ -21,78 +23,134 @@ Vec2 triangle_force_at(const SolidModel& model, int t, int k) {
   return area * Vec2(dndx * s[0] + dndy * s[2], dndy * s[1] + dndx * s[2]);
 }
 
+double triangle_area(const Mesh& mesh, int t) {
+  const Triangle& tri = mesh.triangles[t];
+  const Vec2 &p0 = mesh.nodes[tri[0]], &p1 = mesh.nodes[tri[1]], &p2 = mesh.nodes[tri[2]];
+  return 0.5 * ((p1 - p0).x() * (p2 - p0).y() - (p2 - p0).x() * (p1 - p0).y());
+}
+
+// The facet's geometry from its current end nodes (those of its first triangle).
+InterfaceGeometry facet_geometry(const SolidModel& model, int f) {
+  const Mesh& mesh = model.mesh();
+  const Facet& facet = model.topology().facets()[f];
+  const Triangle& t0 = mesh.triangles[facet.triangle[0]];
+  return InterfaceGeometry::from_nodes(mesh.nodes[t0[facet.local_edge[0]]], mesh.nodes[t0[(facet.local_edge[0] + 1) % 3]]);
+}
+
 int local_index(const Triangle& tri, int node) {
   for (int k = 0; k < 3; ++k)
     if (tri[k] == node) return k;
   return -1;
 }
 
-}  // namespace
-
-std::vector<Eigen::Vector2d> tip_force_tractions(const SolidModel& model) {
-  const auto& facets = model.topology().facets();
-  const Mesh& mesh = model.mesh();
-  const int n_facets = static_cast<int>(facets.size());
-  std::vector<Eigen::Vector2d> out(n_facets);
-  for (int f = 0; f < n_facets; ++f) out[f] = model.facet_traction(f);
-  // Interfaces at each current node (a tip node is shared by both faces of the one behind it).
-  std::vector<std::vector<int>> interfaces_at(mesh.node_count());
+// Interfaces at each current node (a tip node is shared by both faces of the one behind it).
+std::vector<std::vector<int>> interfaces_at_nodes(const SolidModel& model) {
+  std::vector<std::vector<int>> at(model.mesh().node_count());
   for (int i = 0; i < static_cast<int>(model.interfaces().size()); ++i) {
     const InterfaceNodes nodes = model.interface_nodes(i);
     for (int n : {nodes.face0[0], nodes.face0[1], nodes.face1[0], nodes.face1[1]})
-      if (std::find(interfaces_at[n].begin(), interfaces_at[n].end(), i) == interfaces_at[n].end())
-        interfaces_at[n].push_back(i);
+      if (std::find(at[n].begin(), at[n].end(), i) == at[n].end()) at[n].push_back(i);
   }
-  for (int f = 0; f < n_facets; ++f) {
-    const Facet& facet = facets[f];
-    if (facet.boundary() || facet.cracked()) continue;
-    // The facet's current end nodes, from its first triangle.
-    const Triangle& t0 = mesh.triangles[facet.triangle[0]];
-    const int a = t0[facet.local_edge[0]], b = t0[(facet.local_edge[0] + 1) % 3];
-    const bool at_a = interfaces_at[a].size() == 1, at_b = interfaces_at[b].size() == 1;
-    if (at_a == at_b) continue;  // no tip here, or a crack at both ends
-    const int n = at_a ? a : b, far = at_a ? b : a;
-    const int behind = interfaces_at[n].front();
-    const InterfaceNodes in = model.interface_nodes(behind);
-    if (!(in.face0[0] == in.face1[0] && in.face0[0] == n) && !(in.face0[1] == in.face1[1] && in.face0[1] == n))
-      continue;  // n is not the closed end of the interface behind: not a tip
-    // The wedge S of n's fan on the side of f's first triangle: across edges through n other
-    // than f (cracked edges separate by themselves: their nodes are duplicated).
-    const std::vector<int>& fan = model.topology().fan(n);
-    std::vector<int> wedge{facet.triangle[0]};
-    for (std::size_t q = 0; q < wedge.size(); ++q) {
-      const Triangle& t = mesh.triangles[wedge[q]];
-      for (int u : fan) {
-        if (std::find(wedge.begin(), wedge.end(), u) != wedge.end()) continue;
-        const Triangle& v = mesh.triangles[u];
-        for (int k = 0; k < 3; ++k) {
-          const int x = t[k];
-          if (x == n || x == far || local_index(v, x) < 0) continue;
-          wedge.push_back(u);  // shares the edge (n, x), which is not f
-          break;
-        }
+  return at;
+}
+
+// The force across facet f on the wedge of its triangle `side` at the crack tip, and f's
+// outward normal from that wedge; nullopt where f does not start at a tip.
+std::optional<std::pair<Vec2, Vec2>> force_across(const SolidModel& model, int f, int side,
+                                                  const std::vector<std::vector<int>>& interfaces_at) {
+  const Mesh& mesh = model.mesh();
+  const Facet& facet = model.topology().facets()[f];
+  if (facet.boundary() || facet.cracked()) return std::nullopt;
+  // The facet's current end nodes, from its first triangle.
+  const Triangle& t0 = mesh.triangles[facet.triangle[0]];
+  const int a = t0[facet.local_edge[0]], b = t0[(facet.local_edge[0] + 1) % 3];
+  const bool at_a = interfaces_at[a].size() == 1, at_b = interfaces_at[b].size() == 1;
+  if (at_a == at_b) return std::nullopt;  // no tip here, or a crack at both ends
+  const int n = at_a ? a : b, far = at_a ? b : a;
+  const int behind = interfaces_at[n].front();
+  const InterfaceNodes in = model.interface_nodes(behind);
+  if (!(in.face0[0] == in.face1[0] && in.face0[0] == n) && !(in.face0[1] == in.face1[1] && in.face0[1] == n))
+    return std::nullopt;  // n is not the closed end of the interface behind: not a tip
+  // The wedge S of n's fan on the side of f's triangle `side`: across edges through n other
+  // than f (cracked edges separate by themselves: their nodes are duplicated).
+  const std::vector<int>& fan = model.topology().fan(n);
+  std::vector<int> wedge{facet.triangle[side]};
+  for (std::size_t q = 0; q < wedge.size(); ++q) {
+    const Triangle& t = mesh.triangles[wedge[q]];
+    for (int u : fan) {
+      if (std::find(wedge.begin(), wedge.end(), u) != wedge.end()) continue;
+      const Triangle& v = mesh.triangles[u];
+      for (int k = 0; k < 3; ++k) {
+        const int x = t[k];
+        if (x == n || x == far || local_index(v, x) < 0) continue;
+        wedge.push_back(u);  // shares the edge (n, x), which is not f
+        break;
       }
     }
-    if (std::find(wedge.begin(), wedge.end(), facet.triangle[1]) != wedge.end()) continue;  // fan not split
-    Vec2 internal(0, 0);
-    for (int t : wedge) internal += triangle_force_at(model, t, local_index(mesh.triangles[t], n));
-    // The interface behind acts on S through the face whose triangle lies in S.
-    const Facet& cracked = facets[model.interfaces()[behind].facet];
-    const int face = std::find(wedge.begin(), wedge.end(), cracked.triangle[0]) != wedge.end() ? 0 : 1;
-    const Eigen::Matrix<double, 8, 1> load = model.interface_load(behind, model.u);
-    const int k = (face == 0 ? in.face0[0] : in.face1[0]) == n ? 0 : 1;
-    const Vec2 on_face = load.segment<2>(2 * (2 * face + k));
-    // Residual form r = f_ext - f_int + f_interface: at equilibrium of S at n, the force
-    // across f on S is f_int,S(n) - f_interface,S(n).
-    const Vec2 across = internal - on_face;
-    // Outward normal of S on f: away from S's first triangle.
-    const InterfaceGeometry g = InterfaceGeometry::from_nodes(mesh.nodes[a], mesh.nodes[b]);
-    const Vec2 centroid = (mesh.nodes[t0[0]] + mesh.nodes[t0[1]] + mesh.nodes[t0[2]]) / 3.0;
-    const Vec2 outward = (0.5 * (mesh.nodes[a] + mesh.nodes[b]) - centroid).dot(g.normal) > 0 ? g.normal : Vec2(-g.normal);
-    const Vec2 traction = across / (0.5 * g.length_m);
-    out[f] = {traction.dot(outward), traction.dot(g.tangent)};
+  }
+  if (std::find(wedge.begin(), wedge.end(), facet.triangle[1 - side]) != wedge.end()) return std::nullopt;
+  Vec2 internal(0, 0);
+  for (int t : wedge) internal += triangle_force_at(model, t, local_index(mesh.triangles[t], n));
+  // The interface behind acts on S through the face whose triangle lies in S.
+  const Facet& cracked = model.topology().facets()[model.interfaces()[behind].facet];
+  const int face = std::find(wedge.begin(), wedge.end(), cracked.triangle[0]) != wedge.end() ? 0 : 1;
+  const Eigen::Matrix<double, 8, 1> load = model.interface_load(behind, model.u);
+  const int k = (face == 0 ? in.face0[0] : in.face1[0]) == n ? 0 : 1;
+  const Vec2 on_face = load.segment<2>(2 * (2 * face + k));
+  // Residual form r = f_ext - f_int + f_interface: at equilibrium of S at n, the force
+  // across f on S is f_int,S(n) - f_interface,S(n). Out of equilibrium (a few DR sub-steps)
+  // n moves as one point, m_n a = r_n, and S's share of its mass m_S a is the rest of S's
+  // balance: F = f_int,S - f_interface,S + (m_S / m_n) r_n — exact for the lumped-mass
+  // equations of motion, damped or not (m (a + c v) = r splits the same way), and the two
+  // wedges' forces are then equal and opposite, as the facet's must be.
+  Vec2 across = internal - on_face;
+  if (model.mass()[2 * n] > 0) {
+    Vec2 r_n(0, 0);
+    double m_s = 0;
+    for (int t : fan) {
+      r_n -= triangle_force_at(model, t, local_index(mesh.triangles[t], n));
+      if (std::find(wedge.begin(), wedge.end(), t) != wedge.end())
+        m_s += model.material_of(t).density_kg_per_m3 * triangle_area(mesh, t) / 3.0;
+    }
+    for (int i : interfaces_at[n]) {
+      const InterfaceNodes nodes = model.interface_nodes(i);
+      const Eigen::Matrix<double, 8, 1> fi = model.interface_load(i, model.u);
+      const int ids[4] = {nodes.face0[0], nodes.face0[1], nodes.face1[0], nodes.face1[1]};
+      for (int q = 0; q < 4; ++q)
+        if (ids[q] == n) r_n += fi.segment<2>(2 * q);
+    }
+    r_n += Vec2(model.f_ext[2 * n], model.f_ext[2 * n + 1]);
+    across += (m_s / model.mass()[2 * n]) * r_n;
+  }
+  // Outward normal of S on f: away from S's triangle.
+  const InterfaceGeometry g = InterfaceGeometry::from_nodes(mesh.nodes[a], mesh.nodes[b]);
+  const Triangle& ts = mesh.triangles[facet.triangle[side]];
+  const Vec2 centroid = (mesh.nodes[ts[0]] + mesh.nodes[ts[1]] + mesh.nodes[ts[2]]) / 3.0;
+  const Vec2 outward = (0.5 * (mesh.nodes[a] + mesh.nodes[b]) - centroid).dot(g.normal) > 0 ? g.normal : Vec2(-g.normal);
+  return std::pair{across, outward};
+}
+
+}  // namespace
+
+std::vector<Eigen::Vector2d> tip_force_tractions(const SolidModel& model) {
+  const int n_facets = static_cast<int>(model.topology().facets().size());
+  std::vector<Eigen::Vector2d> out(n_facets);
+  const std::vector<std::vector<int>> interfaces_at = interfaces_at_nodes(model);
+  for (int f = 0; f < n_facets; ++f) {
+    out[f] = model.facet_traction(f);
+    const auto force = force_across(model, f, 0, interfaces_at);
+    if (!force) continue;
+    const InterfaceGeometry g = facet_geometry(model, f);
+    const Vec2 traction = force->first / (0.5 * g.length_m);
+    out[f] = {traction.dot(force->second), traction.dot(g.tangent)};
   }
   return out;
+}
+
+std::optional<Vec2> tip_force_on_wedge(const SolidModel& model, int facet, int side) {
+  const auto force = force_across(model, facet, side, interfaces_at_nodes(model));
+  if (!force) return std::nullopt;
+  return force->first;
 }
 
 }  // namespace hydrofrac::solid

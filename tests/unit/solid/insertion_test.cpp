@@ -2,6 +2,7 @@
 // weakened facets when some are weaker; a block in shear cracks on tau_max; the inserted
 // cracks then open and soften.
 #include "hydrofrac/solid/insertion.hpp"
+#include "hydrofrac/solid/tip_force_traction.hpp"
 
 #include <gtest/gtest.h>
 
@@ -69,6 +70,51 @@ TEST(Insertion, NodalAndFacetTractionsAgreeInAUniformField) {
   EXPECT_NEAR(facet.front().ratio, 0.5 / (1 - nu * nu), 1e-9);
 }
 
+// A crack on y = H/2 up to x = L/2 in a perturbed mesh under a uniform strain (exx, eyy):
+// the model, the crack's interfaces and the facet ahead of its tip with its length, and the
+// length of the crack facet behind the tip.
+struct CrackInUniformField {
+  std::unique_ptr<SolidModel> model;
+  std::vector<int> crack;
+  int ahead = -1;
+  double ahead_length = 0, behind_length = 0;
+};
+
+CrackInUniformField crack_in_uniform_field() {
+  Mesh mesh = structured_rectangle(0, 0, kL, kH, kNx, kNy);
+  testing::perturb_interior(mesh, 0, 0, kL, kH, kH / kNy, 0.2);
+  for (Vec2& p : mesh.nodes)
+    if (std::abs(p.y() - kH / 2) < 0.3 * kH / kNy) p.y() = kH / 2;  // the crack line stays straight
+  CrackInUniformField c;
+  c.model = testing::make_model(std::move(mesh), SolidSettings{PlaneModel::Strain, 0});
+  SolidModel& model = *c.model;
+  const double x_tip = kL / 2;
+  double tip_x = 0;  // the crack's end nearest x_tip from below (nodes move in x too)
+  auto on_line = [&](int f, Vec2& p, Vec2& q) {
+    const auto o = model.topology().facets()[f].origin_nodes;
+    p = model.mesh().nodes[o[0]], q = model.mesh().nodes[o[1]];
+    return std::abs(p.y() - kH / 2) < 1e-12 && std::abs(q.y() - kH / 2) < 1e-12;
+  };
+  Vec2 p, q;
+  for (int f = 0; f < model.topology().facet_count(); ++f)
+    if (on_line(f, p, q) && std::max(p.x(), q.x()) <= x_tip + 1e-9) {
+      c.crack.push_back(model.insert_open_crack(f));
+      tip_x = std::max({tip_x, p.x(), q.x()});
+    }
+  for (int f = 0; f < model.topology().facet_count(); ++f)
+    if (on_line(f, p, q) && std::abs(std::min(p.x(), q.x()) - tip_x) < 1e-12 && !model.topology().facets()[f].cracked())
+      c.ahead = f, c.ahead_length = (p - q).norm();
+  for (int i : c.crack)
+    if (on_line(model.interfaces()[i].facet, p, q) && std::abs(std::max(p.x(), q.x()) - tip_x) < 1e-12)
+      c.behind_length = (p - q).norm();
+  const double exx = 2e-4, eyy = 3e-4;
+  for (int n = 0; n < model.mesh().node_count(); ++n) {
+    model.u[2 * n] = exx * model.mesh().nodes[n].x();
+    model.u[2 * n + 1] = eyy * model.mesh().nodes[n].y();
+  }
+  return c;
+}
+
 TEST(Insertion, TipForceTractionIsExactInAUniformFieldAroundALoadedCrack) {
   // A uniform stress (sigma_xx, sigma_yy) from a linear displacement field is exact around a
   // crack on y = H/2 whose faces carry the matching traction: a wall load of
@@ -76,58 +122,51 @@ TEST(Insertion, TipForceTractionIsExactInAUniformFieldAroundALoadedCrack) {
   // facet ahead of the tip must then return sigma_yy and no shear, to round-off — the wedge's
   // internal forces at the tip node are the consistent shares of sigma n on its two cut edges.
   // The mesh is perturbed off the crack line so that no regularity helps.
-  Mesh mesh = structured_rectangle(0, 0, kL, kH, kNx, kNy);
-  testing::perturb_interior(mesh, 0, 0, kL, kH, kH / kNy, 0.2);
-  for (Vec2& p : mesh.nodes)
-    if (std::abs(p.y() - kH / 2) < 0.3 * kH / kNy) p.y() = kH / 2;  // the crack line stays straight
-  auto model = testing::make_model(std::move(mesh), SolidSettings{PlaneModel::Strain, 0});
-  const double x_tip = kL / 2;
-  std::vector<int> crack;
-  double tip_x = 0;  // the crack's end nearest x_tip from below (nodes move in x too)
-  for (int f = 0; f < model->topology().facet_count(); ++f) {
-    const auto o = model->topology().facets()[f].origin_nodes;
-    const Vec2 &p = model->mesh().nodes[o[0]], &q = model->mesh().nodes[o[1]];
-    if (std::abs(p.y() - kH / 2) < 1e-12 && std::abs(q.y() - kH / 2) < 1e-12 && std::max(p.x(), q.x()) <= x_tip + 1e-9) {
-      crack.push_back(model->insert_open_crack(f));
-      tip_x = std::max({tip_x, p.x(), q.x()});
-    }
-  }
-  ASSERT_GE(crack.size(), 4u);
-  const double exx = 2e-4, eyy = 3e-4;
-  for (int n = 0; n < model->mesh().node_count(); ++n) {
-    model->u[2 * n] = exx * model->mesh().nodes[n].x();
-    model->u[2 * n + 1] = eyy * model->mesh().nodes[n].y();
-  }
-  const Eigen::Vector3d sigma = model->stress(0);
-  // The facet ahead of the tip and the crack facet behind it, with their lengths.
+  CrackInUniformField c = crack_in_uniform_field();
+  SolidModel& model = *c.model;
+  ASSERT_GE(c.crack.size(), 4u);
+  ASSERT_GE(c.ahead, 0) << "no facet ahead of the tip";
+  ASSERT_GT(c.behind_length, 0);
+  const Eigen::Vector3d sigma = model.stress(0);
   auto ahead = [&](const std::vector<FacetCandidate>& all) {
-    for (const FacetCandidate& c : all) {
-      const auto o = model->topology().facets()[c.facet].origin_nodes;
-      const Vec2 &p = model->mesh().nodes[o[0]], &q = model->mesh().nodes[o[1]];
-      if (std::abs(p.y() - kH / 2) < 1e-12 && std::abs(q.y() - kH / 2) < 1e-12 &&
-          std::abs(std::min(p.x(), q.x()) - tip_x) < 1e-12)
-        return std::pair{c, (p - q).norm()};
-    }
-    ADD_FAILURE() << "no facet ahead of the tip";
-    return std::pair{FacetCandidate{}, 0.0};
+    for (const FacetCandidate& x : all)
+      if (x.facet == c.ahead) return x;
+    ADD_FAILURE() << "the facet ahead of the tip is not a candidate";
+    return FacetCandidate{};
   };
-  double behind = 0;
-  for (int i : crack) {
-    const auto o = model->topology().facets()[model->interfaces()[i].facet].origin_nodes;
-    const Vec2 &p = model->mesh().nodes[o[0]], &q = model->mesh().nodes[o[1]];
-    if (std::abs(std::max(p.x(), q.x()) - tip_x) < 1e-12) behind = (p - q).norm();
-  }
-  for (int i : crack) model->interfaces()[i].pressure_pa = -sigma[1];
-  const auto [loaded, length] = ahead(facets_at_strength(*model, 0.0, TractionEstimate::TipForce));
+  for (int i : c.crack) model.interfaces()[i].pressure_pa = -sigma[1];
+  const FacetCandidate loaded = ahead(facets_at_strength(model, 0.0, TractionEstimate::TipForce));
   EXPECT_NEAR(loaded.normal_pa, sigma[1], 1e-9 * sigma[1]);
   EXPECT_NEAR(loaded.shear_pa, 0.0, 1e-9 * sigma[1]);
-  // Unloaded faces (out of equilibrium there): the wedge's force at the tip is then the shares of
-  // both cut edges, sigma_yy (|f| + |f_behind|) / 2, all read as traction across f — which shows
-  // the estimate is the tip's (the facet average would still say sigma_yy).
-  for (int i : crack) model->interfaces()[i].pressure_pa = 0;
-  const auto [unloaded, same] = ahead(facets_at_strength(*model, 0.0, TractionEstimate::TipForce));
-  ASSERT_GT(behind, 0);
-  EXPECT_NEAR(unloaded.normal_pa, sigma[1] * (length + behind) / length, 1e-9 * sigma[1]);
+  // Unloaded faces (S out of balance, the tip node not: the fan's forces still cancel in a
+  // uniform field): the wedge's force at the tip is then the shares of both cut edges,
+  // sigma_yy (|f| + |f_behind|) / 2, all read as traction across f — which shows the estimate
+  // is the tip's (the facet average would still say sigma_yy).
+  for (int i : c.crack) model.interfaces()[i].pressure_pa = 0;
+  const FacetCandidate unloaded = ahead(facets_at_strength(model, 0.0, TractionEstimate::TipForce));
+  EXPECT_NEAR(unloaded.normal_pa, sigma[1] * (c.ahead_length + c.behind_length) / c.ahead_length, 1e-9 * sigma[1]);
+}
+
+TEST(Insertion, TipForceOnBothWedgesIsEqualAndOppositeOutOfEquilibrium) {
+  // The tip node pulled off its equilibrium (as between a few DR sub-steps): its out-of-balance
+  // force r_n is then a sizeable fraction of the force across the facet ahead. Each wedge's
+  // free body alone would be off by r_n between the two sides; with each wedge's mass share of
+  // r_n (the node moves as one point) the two forces across the facet are equal and opposite.
+  CrackInUniformField c = crack_in_uniform_field();
+  SolidModel& model = *c.model;
+  ASSERT_GE(c.ahead, 0);
+  const Eigen::Vector3d sigma = model.stress(0);
+  for (int i : c.crack) model.interfaces()[i].pressure_pa = -sigma[1];
+  const auto o = model.topology().facets()[c.ahead].origin_nodes;
+  const int tip = model.mesh().nodes[o[0]].x() < model.mesh().nodes[o[1]].x() ? o[0] : o[1];
+  model.u[2 * tip + 1] += 0.2 * 3e-4 * kH;  // a fifth of the field's opening over H, at one node
+  Forces forces;
+  model.evaluate(model.u, forces);
+  const Vec2 r_tip(forces.residual[2 * tip], forces.residual[2 * tip + 1]);
+  const auto s0 = tip_force_on_wedge(model, c.ahead, 0), s1 = tip_force_on_wedge(model, c.ahead, 1);
+  ASSERT_TRUE(s0 && s1) << "the facet ahead is a tip facet from both sides";
+  EXPECT_GT(r_tip.norm(), 0.1 * s0->norm()) << "the tip node is visibly out of balance";
+  EXPECT_LT((*s0 + *s1).norm(), 1e-9 * s0->norm());
 }
 
 TEST(Insertion, NodalTractionSeesMoreOfAStressConcentration) {
