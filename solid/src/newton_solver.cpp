@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -90,6 +91,7 @@ RelaxationResult NewtonSolver::solve(double tolerance) {
   model_.evaluate(model_.u, forces_);
   for (std::uint32_t it = 0; it < settings_.max_iterations; ++it) {
     if (forces_.relative_residual() <= tolerance) break;
+    const std::uint64_t modified_before = stats_.modified_tangents;
     assemble(false);
     if (!factorize()) {
       // Softening: the tangent is indefinite. Modified tangent (header).
@@ -112,6 +114,10 @@ RelaxationResult NewtonSolver::solve(double tolerance) {
       if ((std::isfinite(r1) && r1 < (1.0 - 1e-4 * alpha) * r0) || j >= settings_.max_halvings) break;
       alpha *= 0.5;
     }
+    if (settings_.trace)
+      std::fprintf(stderr, "[solid] newton iteration %u: %s tangent, step %.4g, residual %.3e -> %.3e\n", it,
+                   stats_.modified_tangents > modified_before ? "modified" : "definite", alpha, r0,
+                   residual_free(forces_).norm());
     ++result.iterations;
     ++stats_.iterations;
   }
@@ -192,6 +198,13 @@ RelaxationResult NewtonSolver::solve_at_volume(double tolerance, const std::vect
         if (j >= settings_.max_halvings) break;
         alpha *= 0.5;
       }
+      if (settings_.trace)
+        std::fprintf(stderr,
+                     "[solid] newton (volume) iteration %u: %s tangent, step %.4g%s, residual %.3e -> %.3e, "
+                     "volume error %.3e, pressure %.6e Pa\n",
+                     it, modified ? "modified" : (pivoted ? "indefinite (LU)" : "definite"), alpha,
+                     accepted ? "" : " (rejected)", r.norm(), residual_free(forces_).norm(), e / volume_scale,
+                     pressure_pa);
       if (!accepted && modified) accepted = true;  // the modified step's last try stands
       if (!accepted) {  // back to the iteration's start for the modified tangent
         model_.u = u0;

@@ -1,6 +1,7 @@
 #include "hydrofrac/solid/solid_participant.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -255,6 +256,9 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
       if (pass >= scene_.insertion.max_passes) break;
       more = insert_at_strength(request.step);
       inserted += more;
+      if (scene_.newton_settings.trace && more > 0)
+        std::fprintf(stderr, "[solid] window %llu: insertion pass %d inserted %d\n",
+                     static_cast<unsigned long long>(request.step), pass + 1, more);
     }
   }
   window_modified_tangents_ = newton_ ? newton_->statistics().modified_tangents - modified_before : 0;
@@ -506,6 +510,9 @@ RelaxationResult SolidParticipant::equilibrate_at_volume(double target, int dept
   const double p0 = controlled_pressure_pa_, v0 = crack_volume();
   RelaxationResult r = newton_->solve_at_volume(scene_.newton_tolerance, connected_, target, controlled_pressure_pa_);
   if (r.converged || depth >= kMaxVolumeHalvings) return r;
+  if (scene_.newton_settings.trace)
+    std::fprintf(stderr, "[solid] volume step not converged (residual %.3e): halved, depth %d\n", r.residual,
+                 depth + 1);
   m.u = u0;
   controlled_pressure_pa_ = p0;
   for (int i : connected_) m.interfaces()[i].pressure_pa = p0;

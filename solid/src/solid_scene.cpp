@@ -194,6 +194,7 @@ SolidScene read_solid_scene(const SceneTable& s) {
     scene.newton_settings.max_iterations =
         static_cast<std::uint32_t>(nw->integer_or("max_iterations", scene.newton_settings.max_iterations, {1, 1e6}));
     scene.newton_tolerance = nw->number_or("tolerance", scene.newton_tolerance, Bounds::positive());
+    scene.newton_settings.trace = nw->boolean_or("trace", false);
   }
   if (auto ins = s.optional_section("insertion")) {
     scene.insertion_enabled = ins->boolean_or("enabled", true);

@@ -31,6 +31,7 @@ namespace hydrofrac::solid {
 struct NewtonSettings {
   std::uint32_t max_iterations = 50;
   std::uint32_t max_halvings = 8;  // line search: step 1, 1/2, ... 1/256
+  bool trace = false;              // one line per iteration on stderr ([solid.newton] trace)
 };
 
 struct NewtonStatistics {
