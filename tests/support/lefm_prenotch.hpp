@@ -3,7 +3,10 @@
 // read from a run's result file: before breakdown p = E' V / (2 pi a0^2); after it the crack
 // grows at K = p sqrt(pi a) = K_Ic (p = (2 E' G_c^2 / (pi V))^(1/3), a = (E' V^2 / (4 pi G_c))^(1/3)).
 // The apparent toughness of the cohesive crack on this mesh is K_app = p sqrt(pi a) over the
-// growth windows.
+// growth windows, with a the half span of the inserted crack (process zone included), and
+// K_V = p sqrt(pi a_V) with the LEFM crack of the same volume and pressure, a_V =
+// sqrt(E' V / (2 pi p)) (no span needed). A coupled run's pressure and volume are the
+// fluid's; a solid-only run (volume control in the solid) has them in history/solid.
 #include <string>
 #include <vector>
 
@@ -18,6 +21,10 @@ struct LefmComparison {
   double pre_breakdown_error = 0;        // max |p / (E' V / (2 pi a0^2)) - 1| before growth
   double growth_volume_ratio = 0;        // V at the first growth window / Vc
   double k_app_mean = 0, k_app_spread = 0;  // mean of p sqrt(pi a) / K_Ic over the growth windows, max deviation from it
+  double k_volume_mean = 0;                 // the same for K_V / K_Ic
+  // Per growth window (all of them, transient included): crack half-length (half span),
+  // K_app / K_Ic and K_V / K_Ic.
+  std::vector<double> growth_half_length_m, growth_k_app, growth_k_volume;
   double max_volume_error = 0;           // the fluid's |V - V_target| / V_target
   double mean_iterations = 0;
 };
