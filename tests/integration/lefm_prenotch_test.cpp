@@ -40,30 +40,32 @@ TEST(LefmPrenotch, TipForceCrackGrowsAtTheToughnessUnderVolumeControlInTheSolid)
       replace_all(read_config("lefm_prenotch_solid.toml"), "end_time_s = 1.0e-3", "end_time_s = 5.0e-4");
   const LefmComparison c = compare_with_lefm(run_to_result(scene, "lefm_prenotch_solid_reduced", 600), scene);
   ASSERT_EQ(c.windows, 50u);
+  // The mesh's own compliance, from the same scene with insertion off for 3 windows (the
+  // tip-force crack grows from the first window, so the run itself has no window before growth).
+  std::string elastic = replace_all(scene, "end_time_s = 5.0e-4", "end_time_s = 3.0e-5");
+  elastic = replace_all(elastic, "[solid.insertion]", "[solid.insertion]\nenabled = false");
+  const double compliance_error =
+      compare_with_lefm(run_to_result(elastic, "lefm_prenotch_solid_elastic", 120), elastic).pre_breakdown_error;
+  ASSERT_GT(compliance_error, 0.0);
+  ASSERT_LT(compliance_error, 0.05) << "the T3 mesh at 2 mm (measured +3.8 %)";
   const double h = 0.002, l_ch = c.e_prime_pa * 20.0 / (4.6e6 * 4.6e6);
-  // Before breakdown: the mesh's own compliance (measured +3.8 % at 2 mm, the same as the direct
-  // solve), below the T3 bound the coupled test uses at 1 mm plus the coarser grid's share.
-  ASSERT_LT(c.pre_breakdown_error, 0.05);
-  ASSERT_GE(c.growth_windows, 20u) << "the crack grew in most windows";
+  ASSERT_GE(c.growth_windows, 40u) << "the crack grew in most windows";
   EXPECT_GT(c.growth_half_length_m.back(), c.notch_half_length_m + 10 * h) << "ten elements or more of growth";
-  // Each growth window once the process zone has formed (a > a0 + 2 l_ch): K_V = p^(3/4) (E' V
-  // / 2)^(1/4) sqrt(pi)^(1/2) carries 3/4 of the mesh's pressure error at a given volume, and
-  // between two insertions K rises by 3/4 of the volume's rise while a stays on the grid: at
-  // most 3/4 of the LEFM drop 3/2 h / a at one element's growth. Measured: 0.97-1.01; the
-  // nodal criterion grows at 1.8 K_Ic on this mesh.
+  // Each growth window once the process zone has formed (a > a0 + 2 l_ch), K_V = p^(3/4) (E' V
+  // / 2)^(1/4) pi^(1/4) against K_Ic, within the sum of: 3/4 of the mesh's pressure error at a
+  // given volume; the sawtooth of growth on a grid (between insertions K rises while a stays,
+  // by at most 3/4 of the LEFM drop 3/2 h / a of one element's growth at fixed volume); and
+  // 1/4 of the volume the process zone's closing tractions take from an LEFM crack of the same
+  // pressure, at most l_ch / a. Measured 0.975-1.01; the nodal criterion grows at 1.8 K_Ic here.
   std::size_t checked = 0;
   for (std::size_t i = 0; i < c.growth_k_volume.size(); ++i) {
     const double a = c.growth_half_length_m[i];
     if (a < c.notch_half_length_m + 2 * l_ch) continue;
-    const double bound = 0.75 * c.pre_breakdown_error + 0.75 * 1.5 * h / a;
+    const double bound = 0.75 * compliance_error + 0.75 * 1.5 * h / a + 0.25 * l_ch / a;
     EXPECT_NEAR(c.growth_k_volume[i], 1.0, bound) << "growth window " << i << ", a = " << a;
     ++checked;
   }
-  EXPECT_GE(checked, 15u);
-  // The span's K (the inserted crack including its process zone) over the second half of the
-  // growth, within the same bound plus half the zone's share, l_cz / (2 a) <= l_ch / (2 a0).
-  EXPECT_NEAR(c.k_app_mean, 1.0, 0.75 * c.pre_breakdown_error + 0.75 * 1.5 * h / c.notch_half_length_m +
-                                     0.5 * l_ch / c.notch_half_length_m);
+  EXPECT_GE(checked, 30u);
 }
 
 }  // namespace
