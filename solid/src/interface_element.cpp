@@ -26,50 +26,19 @@ Eigen::Vector2d mid_separation(const InterfaceGeometry& g, const std::array<Vec2
   return {d.dot(g.normal), d.dot(g.tangent)};
 }
 
-namespace {
-const double kGauss[kInterfacePoints] = {-1.0 / std::sqrt(3.0), 1.0 / std::sqrt(3.0)};
-// At a state just accepted the loading points sit exactly on their maxima; the margin keeps
-// them there against the round-off of recomputing the separation.
-constexpr double kOnSurface = 1e-9;
-}  // namespace
-
-PointFlags on_loading_surface(const InterfaceGeometry& g, const std::array<Vec2, 4>& u,
-                              const std::array<CohesiveHistory, kInterfacePoints>& history) {
-  // At the kink itself, not past it: a point opened beyond its largest separation stays on
-  // the softening curve for a step that closes it a little.
-  auto at = [](double value, double largest) {
-    return largest > 0 && std::abs(value - largest) <= kOnSurface * largest;
-  };
-  PointFlags on{};
-  for (int q = 0; q < kInterfacePoints; ++q) {
-    const Vec2 d = separation(u, kGauss[q]);
-    on[q] = at(d.dot(g.normal), history[q].max_normal_m) || at(std::abs(d.dot(g.tangent)), history[q].max_tangential_m);
-  }
-  return on;
-}
-
 std::array<CohesiveHistory, kInterfacePoints> loading_history(const InterfaceGeometry& g, const std::array<Vec2, 4>& u,
-                                                             const std::array<CohesiveHistory, kInterfacePoints>& history,
-                                                             const PointFlags& unloading) {
-  // Just past the point, far beyond the difference step (1e-7 of the element's length).
-  constexpr double kPast = 1e-6;
+                                                             const std::array<CohesiveHistory, kInterfacePoints>& history) {
+  static const double xi[kInterfacePoints] = {-1.0 / std::sqrt(3.0), 1.0 / std::sqrt(3.0)};
+  // At a state just accepted the loading points sit exactly on their maxima; the margin keeps
+  // them there against the round-off of recomputing the separation.
+  constexpr double kOnSurface = 1e-9;
   std::array<CohesiveHistory, kInterfacePoints> h = history;
   for (int q = 0; q < kInterfacePoints; ++q) {
-    const Vec2 d = separation(u, kGauss[q]);
-    const double dn = d.dot(g.normal), dt = std::abs(d.dot(g.tangent));
-    const double step = kPast * g.length_m;
-    if (dn >= h[q].max_normal_m * (1 - kOnSurface))
-      h[q].max_normal_m = unloading[q] ? std::max(h[q].max_normal_m, dn) + step : 0.0;
-    if (dt >= h[q].max_tangential_m * (1 - kOnSurface))
-      h[q].max_tangential_m = unloading[q] ? std::max(h[q].max_tangential_m, dt) + step : 0.0;
+    const Vec2 d = separation(u, xi[q]);
+    if (d.dot(g.normal) >= h[q].max_normal_m * (1 - kOnSurface)) h[q].max_normal_m = 0;
+    if (std::abs(d.dot(g.tangent)) >= h[q].max_tangential_m * (1 - kOnSurface)) h[q].max_tangential_m = 0;
   }
   return h;
-}
-
-std::array<double, kInterfacePoints> point_normal_separations(const InterfaceGeometry& g, const std::array<Vec2, 4>& u) {
-  std::array<double, kInterfacePoints> dn{};
-  for (int q = 0; q < kInterfacePoints; ++q) dn[q] = separation(u, kGauss[q]).dot(g.normal);
-  return dn;
 }
 
 InterfaceResult cohesive_forces(const InterfaceGeometry& g, const std::array<Vec2, 4>& u, const CohesiveLaw& law,

@@ -28,15 +28,13 @@ void NewtonSolver::model_changed() {
       if (map_[it.row()] >= 0 && map_[col] >= 0) bulk_.emplace_back(map_[it.row()], map_[col], it.value());
   analysed_ = false;
   lu_analysed_ = false;
-  unloading_.clear();
 }
 
 void NewtonSolver::assemble(bool modified) {
   std::vector<Eigen::Triplet<double>> entries = bulk_;
   entries.reserve(bulk_.size() + 64 * model_.interfaces().size());
   for (int i = 0; i < static_cast<int>(model_.interfaces().size()); ++i) {
-    Eigen::Matrix<double, 8, 8> k =
-        model_.interface_tangent(i, model_.u, i < static_cast<int>(unloading_.size()) ? unloading_[i] : PointFlags{});
+    Eigen::Matrix<double, 8, 8> k = model_.interface_tangent(i, model_.u);
     if (modified) {
       const Eigen::Matrix<double, 8, 8> sym = 0.5 * (k + k.transpose());
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 8, 8>> eig(sym);
@@ -82,25 +80,8 @@ bool NewtonSolver::factorize_pivoted() {
   return lu_.info() == Eigen::Success;
 }
 
-bool NewtonSolver::close_loading_points(const Eigen::VectorXd& du_free) {
-  Eigen::VectorXd du = Eigen::VectorXd::Zero(model_.dofs());
-  for (int k = 0; k < static_cast<int>(free_.size()); ++k) du[free_[k]] = du_free[k];
-  bool changed = false;
-  for (int i = 0; i < static_cast<int>(model_.interfaces().size()); ++i) {
-    const PointFlags on = model_.interface_on_loading_surface(i, model_.u);
-    const auto rate = model_.interface_normal_separations(i, du);
-    for (int q = 0; q < kInterfacePoints; ++q) {
-      // A loading point the step closes unloads; one set to unload that the step opens loads.
-      const bool unload = on[q] && rate[q] < 0;
-      if (on[q] && unload != unloading_[i][q]) unloading_[i][q] = unload, changed = true;
-    }
-  }
-  return changed;
-}
-
 RelaxationResult NewtonSolver::solve(double tolerance) {
   RelaxationResult result;
-  unloading_.clear();  // pressure control: kink points as loading (header)
   const int nf = static_cast<int>(free_.size());
   auto residual_free = [&](const Forces& f) {
     Eigen::VectorXd r(nf);
@@ -181,39 +162,24 @@ RelaxationResult NewtonSolver::solve_at_volume(double tolerance, const std::vect
     bool accepted = false;
     for (int attempt = 0; attempt < 2 && !accepted; ++attempt) {
       const bool modified = attempt == 1;
-      // The exact step's branches: Gauss points on their loading surface are differentiated as
-      // loading; where the step closes one of them (its opening rate along du < 0) that point
-      // unloads instead, and the step is recomputed with its unloading tangent — at most
-      // kBranchRounds times (an active-set iteration on the law's kinks).
-      unloading_.assign(model_.interfaces().size(), PointFlags{});
-      bool pivoted = false;
-      double dp = 0, fb = 0;
-      Eigen::VectorXd du;
-      bool solved = false;
-      for (int round = 0; round < (modified ? 1 : kBranchRounds); ++round) {
-        assemble(modified);
-        const bool definite = factorize();
-        if (modified) ++stats_.modified_tangents;
-        pivoted = !modified && !definite;
-        if (pivoted && !factorize_pivoted()) break;
-        if (modified && !definite && ldlt_.info() != Eigen::Success)
-          throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
-        const Eigen::VectorXd a = pivoted ? Eigen::VectorXd(lu_.solve(r)) : Eigen::VectorXd(ldlt_.solve(r));
-        const Eigen::VectorXd b = pivoted ? Eigen::VectorXd(lu_.solve(fp)) : Eigen::VectorXd(ldlt_.solve(fp));
-        fb = fp.dot(b);
-        if (!(std::abs(fb) > 0) || !std::isfinite(fb) || !a.allFinite() || !b.allFinite()) {
-          if (modified)
-            throw std::runtime_error("Newton solver: the volume-controlled step is singular (f_p . J^-1 f_p = " +
-                                     std::to_string(fb) + "): is any crack face loaded?");
-          break;
-        }
-        dp = (e - fp.dot(a)) / fb;
-        du = a + dp * b;
-        solved = true;
-        if (modified || !close_loading_points(du)) break;
-        ++stats_.branch_corrections;
+      assemble(modified);
+      const bool definite = factorize();
+      if (modified) ++stats_.modified_tangents;
+      const bool pivoted = !modified && !definite;
+      if (pivoted && !factorize_pivoted()) continue;
+      if (modified && !definite && ldlt_.info() != Eigen::Success)
+        throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
+      const Eigen::VectorXd a = pivoted ? Eigen::VectorXd(lu_.solve(r)) : Eigen::VectorXd(ldlt_.solve(r));
+      const Eigen::VectorXd b = pivoted ? Eigen::VectorXd(lu_.solve(fp)) : Eigen::VectorXd(ldlt_.solve(fp));
+      const double fb = fp.dot(b);
+      if (!(std::abs(fb) > 0) || !std::isfinite(fb) || !a.allFinite() || !b.allFinite()) {
+        if (modified)
+          throw std::runtime_error("Newton solver: the volume-controlled step is singular (f_p . J^-1 f_p = " +
+                                   std::to_string(fb) + "): is any crack face loaded?");
+        continue;
       }
-      if (!solved) continue;
+      const double dp = (e - fp.dot(a)) / fb;
+      const Eigen::VectorXd du = a + dp * b;
       // Backtracking on the residual with the volume error as a force: |e| ||f_p|| / |f_p . b|.
       const double volume_weight = fp.norm() / std::abs(fb);
       const double merit0 = std::hypot(r.norm(), volume_weight * e);

@@ -228,23 +228,13 @@ void SolidModel::evaluate(const Eigen::VectorXd& x, Forces& out) {
   out.internal_norm = std::sqrt(i2);
 }
 
-PointFlags SolidModel::interface_on_loading_surface(int i, const Eigen::VectorXd& x) const {
-  const InterfaceElement& ie = interfaces_[i];
-  return on_loading_surface(ie.geometry, interface_displacement(interface_nodes(i), x), ie.history);
-}
-
-std::array<double, kInterfacePoints> SolidModel::interface_normal_separations(int i, const Eigen::VectorXd& x) const {
-  return point_normal_separations(interfaces_[i].geometry, interface_displacement(interface_nodes(i), x));
-}
-
-Eigen::Matrix<double, 8, 8> SolidModel::interface_tangent(int i, const Eigen::VectorXd& x,
-                                                          const PointFlags& unloading) const {
+Eigen::Matrix<double, 8, 8> SolidModel::interface_tangent(int i, const Eigen::VectorXd& x) const {
   const InterfaceElement& ie = interfaces_[i];
   const InterfaceNodes nodes = interface_nodes(i);
   std::array<Vec2, 4> d = interface_displacement(nodes, x);
   // The step: small against the element (small strains) and far above round-off of d.
   const double h = 1e-7 * ie.geometry.length_m;
-  const std::array<CohesiveHistory, kInterfacePoints> history = loading_history(ie.geometry, d, ie.history, unloading);
+  const std::array<CohesiveHistory, kInterfacePoints> history = loading_history(ie.geometry, d, ie.history);
   Eigen::Matrix<double, 8, 8> k;
   for (int c = 0; c < 8; ++c) {
     const double keep = d[c / 2][c % 2];

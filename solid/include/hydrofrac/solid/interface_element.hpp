@@ -37,26 +37,15 @@ struct InterfaceResult {
 InterfaceResult cohesive_forces(const InterfaceGeometry& g, const std::array<Vec2, 4>& displacement,
                                 const CohesiveLaw& law, const std::array<CohesiveHistory, kInterfacePoints>& history);
 
-// The branch a tangent differentiates at each Gauss point (Newton). A point inside its
-// largest separation is unloading, and keeps its history. A point on it (at a state just
-// accepted, or opening past it) is at the kink between softening and unloading: by default
-// it is taken as loading — its history cleared to the penalty floor, so both sides of a
-// difference lie on the softening curve — and as unloading where `unloading[q]` says so (its
-// largest separation moved just past the point: the unloading secant on both sides). A
-// tangent straddling the kink instead averages the two slopes, a direction that reduces
-// neither side's residual (docs/solid.md, "the Newton stall").
-using PointFlags = std::array<bool, kInterfacePoints>;
+// The history under which the law's branch at each Gauss point is the one a further opening
+// follows, for a tangent (Newton): a point at (or past) its largest separation is on the
+// loading surface, so its history is cleared to the penalty floor and both sides of a
+// difference lie on the softening curve; a point inside it (unloading) keeps its history. A
+// tangent straddling the kink instead averages the softening and unloading slopes, a
+// direction that reduces neither side's residual (docs/solid.md, "the Newton stall").
 std::array<CohesiveHistory, kInterfacePoints> loading_history(const InterfaceGeometry& g,
                                                              const std::array<Vec2, 4>& displacement,
-                                                             const std::array<CohesiveHistory, kInterfacePoints>& history,
-                                                             const PointFlags& unloading = {});
-// Which Gauss points sit at the kink, on their largest separation (normal or tangential).
-PointFlags on_loading_surface(const InterfaceGeometry& g, const std::array<Vec2, 4>& displacement,
-                              const std::array<CohesiveHistory, kInterfacePoints>& history);
-// Normal separations at the Gauss points (linear in the displacements: applied to an
-// increment, the points' opening rates along it).
-std::array<double, kInterfacePoints> point_normal_separations(const InterfaceGeometry& g,
-                                                              const std::array<Vec2, 4>& displacement);
+                                                             const std::array<CohesiveHistory, kInterfacePoints>& history);
 
 // Separations (Dn, Dt) at the element's mid point.
 Eigen::Vector2d mid_separation(const InterfaceGeometry& g, const std::array<Vec2, 4>& displacement);

@@ -11,9 +11,7 @@
 //
 // Under volume control (solve_at_volume) an indefinite J is what a crack past its peak has,
 // and the bordered system is still well posed: J is then factorised by a pivoting sparse LU
-// and the exact Newton step taken, with each Gauss point at the law's loading/unloading kink
-// differentiated on the side the step moves it to (an active-set round or two). Fallback
-// where that step does not reduce the residual,
+// and the exact Newton step taken. Fallback where that step does not reduce the residual,
 // and in solve() wherever softening makes J indefinite (a non-positive pivot): each interface
 // element's tangent is replaced by its symmetric part with the negative eigenvalues set to
 // zero — a positive semi-definite modified tangent, so the step stays a descent direction and
@@ -39,7 +37,6 @@ struct NewtonSettings {
 struct NewtonStatistics {
   std::uint64_t iterations = 0, factorizations = 0, symbolic_analyses = 0, modified_tangents = 0;
   std::uint64_t pivoted_factorizations = 0;  // indefinite tangents factorised by LU (volume control)
-  std::uint64_t branch_corrections = 0;      // exact steps recomputed with kink points unloading
 };
 
 class NewtonSolver {
@@ -71,10 +68,6 @@ class NewtonSolver {
   // pivoting LU: LDL^T without pivoting is not backward stable on an indefinite J, and it
   // reads one triangle only. Returns false where J is singular.
   bool factorize_pivoted();
-  // The Gauss points on their loading surface that step `du` (free dofs) closes are set to
-  // unload (unloading_), those it opens to load; true if any choice changed.
-  bool close_loading_points(const Eigen::VectorXd& du);
-  static constexpr int kBranchRounds = 4;
 
   SolidModel& model_;
   NewtonSettings settings_;
@@ -85,7 +78,6 @@ class NewtonSolver {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
   Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
   bool analysed_ = false, lu_analysed_ = false;
-  std::vector<PointFlags> unloading_;  // per interface: kink points differentiated as unloading
   Forces forces_;
   NewtonStatistics stats_;
 };

@@ -115,13 +115,9 @@ class SolidModel {
   // Tangent -d f_coh / d x of interface `i` at displacement `x` (8 x 8 over face 0 (a, b),
   // face 1 (a, b), x and y each), by central differences of the cohesive forces with the
   // accepted history — the history evaluate() uses — except that a Gauss point on its
-  // loading surface is differentiated along the softening branch, or along the unloading one
-  // where `unloading` says so (loading_history). For the Newton solver.
-  Eigen::Matrix<double, 8, 8> interface_tangent(int i, const Eigen::VectorXd& x, const PointFlags& unloading = {}) const;
-  // The Gauss points of interface `i` on their loading surface at x, and the normal
-  // separations there of a displacement field (an increment, for the opening rates).
-  PointFlags interface_on_loading_surface(int i, const Eigen::VectorXd& x) const;
-  std::array<double, kInterfacePoints> interface_normal_separations(int i, const Eigen::VectorXd& x) const;
+  // loading surface is differentiated along the softening branch (loading_history). For the
+  // Newton solver.
+  Eigen::Matrix<double, 8, 8> interface_tangent(int i, const Eigen::VectorXd& x) const;
 
   std::uint64_t topology_version() const { return topology_->version(); }
   double contact_stiffness() const { return contact_stiffness_; }
