@@ -2,13 +2,16 @@
 """A coupled KGD run against the reference at its own toughness K (scripts/kgd_reference.py).
 
 Reads a result file (history: time, fluid/fracture_volume_m2, fluid/injection_pressure_pa,
-fluid/mean_pressure_pa, solid/crack_span_m, solid/wellbore_opening_m) and its scene (from the
+fluid/mean_pressure_pa, solid/crack_span_m, solid/wellbore_opening_m; solid/traction_free_span_m
+where the run has it) and its scene (from the
 file, or --scene), computes K = K' / (E'^3 mu' Q0)^(1/4) from the scene's first material,
 fracture law and fluid (mu = rho nu, or viscosity_pa_s), and compares each window with the
 self-similar solution at the time t* = V / Q0 at which the reference crack holds the run's
 fracture volume V (no time, no injection history: a notched run and the reference compare at
 equal volume, as the toughness comparison of PHYSICS §4 does). The toughness vertex at the same
-volume is printed beside it.
+volume is printed beside it. The half-length is half the tip-to-tip span, which holds the
+process zone; the traction-free half-length (the elements failed at every Gauss point) is the
+zone's other end, and an LEFM crack of the same compliance has its tip between the two.
 
 Usage: compare_kgd.py RESULT.h5 [--scene SCENE.toml] [--every N] [--json]
 """
@@ -60,13 +63,17 @@ def compare_window(c, f, history, i):
     p_k = c["k_ic"] / math.sqrt(math.pi * l_k)
     run = {"l": 0.5 * history["solid/crack_span_m"][i], "w0": history["solid/wellbore_opening_m"][i],
            "p0": history["fluid/injection_pressure_pa"][i], "pm": history["fluid/mean_pressure_pa"][i]}
-    return {"t_s": float(history["time_s"][i]), "volume_m2": V,
-            **{f"{k}_error": float(run[k] / ref[k] - 1.0) for k in ref},
-            "l_error_vs_k_vertex": float(run["l"] / l_k - 1.0), "p0_error_vs_k_vertex": float(run["p0"] / p_k - 1.0)}
+    row = {"t_s": float(history["time_s"][i]), "volume_m2": V,
+           **{f"{k}_error": float(run[k] / ref[k] - 1.0) for k in ref},
+           "l_error_vs_k_vertex": float(run["l"] / l_k - 1.0), "p0_error_vs_k_vertex": float(run["p0"] / p_k - 1.0)}
+    if "solid/traction_free_span_m" in history:
+        row["l_free_error"] = float(0.5 * history["solid/traction_free_span_m"][i] / ref["l"] - 1.0)
+    return row
 
 
 COLUMNS = ("time_s", "fluid/fracture_volume_m2", "fluid/injection_pressure_pa", "fluid/mean_pressure_pa",
            "solid/crack_span_m", "solid/wellbore_opening_m")
+OPTIONAL_COLUMNS = ("solid/traction_free_span_m",)
 
 
 def main():
@@ -78,7 +85,10 @@ def main():
     args = ap.parse_args()
     with h5py.File(args.result, "r") as f:
         text = open(args.scene).read() if args.scene else f["scene"][()].decode()
-        history = {k: f["history"][k][:] for k in COLUMNS}
+        history = {k: f["history"][k][:] for k in COLUMNS + OPTIONAL_COLUMNS if k in f["history"]}
+        missing = [k for k in COLUMNS if k not in history]
+        if missing:
+            sys.exit(f"compare_kgd.py: {args.result} has no history column {', '.join(missing)} (not a KGD run?)")
     c = constants(tomllib.loads(text))
     f = kgd_reference.extrapolated([c["K"]])[0]
     rows = [compare_window(c, f, history, i) for i in range(0, len(history["time_s"]), max(args.every, 1))]
@@ -87,9 +97,11 @@ def main():
         return
     print(f"K = {c['K']:.4g}; reference factors gamma {f['gamma']:.4f}, Omega0 {f['omega0']:.4f}, "
           f"Pi0 {f['pi0']:.4f}, mean Pi {f['pi_mean']:.4f}")
-    print("   t (s) |   l err |  w0 err |  p0 err | mean p err | (K-vertex: l err, p0 err)")
+    free = "l_free_error" in rows[0] if rows else False
+    print("   t (s) |   l err |" + (" l free err |" if free else "") + "  w0 err |  p0 err | mean p err | (K-vertex: l err, p0 err)")
     for r in rows:
-        print(f"{r['t_s']:8.3f} | {100 * r['l_error']:+6.2f}% | {100 * r['w0_error']:+6.2f}% | {100 * r['p0_error']:+6.2f}% | "
+        print(f"{r['t_s']:8.3f} | {100 * r['l_error']:+6.2f}% |" + (f" {100 * r['l_free_error']:+9.2f}% |" if free else "") +
+              f" {100 * r['w0_error']:+6.2f}% | {100 * r['p0_error']:+6.2f}% | "
               f"{100 * r['pm_error']:+9.2f}% | ({100 * r['l_error_vs_k_vertex']:+.2f}%, {100 * r['p0_error_vs_k_vertex']:+.2f}%)")
 
 

@@ -1,5 +1,6 @@
 #include "hydrofrac/solid/solid_participant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -314,15 +315,19 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
   double length = 0, max_opening = 0, wellbore = 0, nearest = INFINITY;
   std::vector<double> length_by_law(scene_.fracture_names.size(), 0.0);
   // Tip-to-tip span along the first notch: the crack's length for a KGD (crack_length_m sums
-  // every inserted element, branches and closed ones too).
+  // every inserted element, branches and closed ones too). The traction-free span counts only
+  // the elements failed at every Gauss point: the two bracket the cohesive zone, inside which
+  // an LEFM crack of the same compliance has its tip (docs/solid.md).
   const Vec2 axis = scene_.notches.empty() ? Vec2(1, 0) : (scene_.notches[0].b - scene_.notches[0].a).normalized();
-  double lo = INFINITY, hi = -INFINITY;
+  double lo = INFINITY, hi = -INFINITY, free_lo = INFINITY, free_hi = -INFINITY;
   for (int i : connected_interfaces()) {
     const InterfaceElement& ie = m.interfaces()[i];
     length_by_law[m.facet_properties(ie.facet)] += ie.geometry.length_m;
+    const bool traction_free = std::all_of(ie.history.begin(), ie.history.end(), [](const CohesiveHistory& h) { return h.failed; });
     for (int end : m.topology().facets()[ie.facet].origin_nodes) {
       const double s = m.mesh().nodes[end].dot(axis);
       lo = std::min(lo, s), hi = std::max(hi, s);
+      if (traction_free) free_lo = std::min(free_lo, s), free_hi = std::max(free_hi, s);
     }
     const InterfaceNodes n = m.interface_nodes(i);
     std::array<Vec2, 4> d;
@@ -343,6 +348,7 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
   d.substeps = substeps;
   d.scalars = {{"crack_length_m", length},
                {"crack_span_m", hi > lo ? hi - lo : 0.0},
+               {"traction_free_span_m", free_hi > free_lo ? free_hi - free_lo : 0.0},
                {"max_opening_m", max_opening},
                {"wellbore_opening_m", wellbore},
                {"crack_pressure_pa", pressure},

@@ -63,6 +63,13 @@ TEST(LefmPrenotch, TipForceCrackGrowsAtTheToughnessUnderVolumeControlInTheSolid)
     if (a < c.notch_half_length_m + 2 * l_ch) continue;
     const double bound = 0.75 * compliance_error + 0.75 * 1.5 * h / a + 0.25 * l_ch / a;
     EXPECT_NEAR(c.growth_k_volume[i], 1.0, bound) << "growth window " << i << ", a = " << a;
+    // The LEFM crack of the same volume and pressure ends inside the process zone: between the
+    // traction-free half-length (the zone's inner end) and the half span (its outer end), each
+    // known to one element.
+    ASSERT_EQ(c.growth_traction_free_half_length_m.size(), c.growth_half_length_m.size());
+    EXPECT_GE(c.growth_traction_free_half_length_m[i], c.notch_half_length_m * (1 - 1e-9)) << "the notch is traction-free";
+    EXPECT_GE(c.growth_volume_half_length_m[i], c.growth_traction_free_half_length_m[i] - h) << "growth window " << i;
+    EXPECT_LE(c.growth_volume_half_length_m[i], a + h) << "growth window " << i;
     ++checked;
   }
   EXPECT_GE(checked, 30u);

@@ -16,6 +16,10 @@ H5Reader::H5Reader(const std::string& path) {
 H5Reader::~H5Reader() { H5Fclose(file_); }
 
 bool H5Reader::exists(const std::string& path) const {
+  // H5Lexists fails (and prints HDF5's error stack) when an intermediate group is missing:
+  // test each prefix in turn.
+  for (std::size_t slash = path.find('/', 1); slash != std::string::npos; slash = path.find('/', slash + 1))
+    if (H5Lexists(file_, path.substr(0, slash).c_str(), H5P_DEFAULT) <= 0) return false;
   return H5Lexists(file_, path.c_str(), H5P_DEFAULT) > 0;
 }
 

@@ -24,6 +24,8 @@ LefmComparison compare_with_lefm(const std::string& result_file, const std::stri
   const auto pressure = h5.column(coupled ? "history/fluid/pressure_pa" : "history/solid/crack_pressure_pa");
   const auto volume_error = coupled ? h5.column("history/fluid/volume_error") : std::vector<double>(volume.size(), 0.0);
   const auto span = h5.column("history/solid/crack_span_m");
+  const auto free_span = h5.exists("history/solid/traction_free_span_m") ? h5.column("history/solid/traction_free_span_m")
+                                                                          : std::vector<double>{};
   const auto iterations = h5.column(coupled ? "history/coupler/iterations" : "history/solid/substeps");
   c.windows = volume.size();
   if (c.windows == 0) throw std::runtime_error(result_file + ": no windows");
@@ -45,6 +47,8 @@ LefmComparison compare_with_lefm(const std::string& result_file, const std::stri
     const double a_volume = std::sqrt(c.e_prime_pa * volume[i] / (2 * M_PI * pressure[i]));
     c.growth_k_volume.push_back(pressure[i] * std::sqrt(M_PI * a_volume) / c.k_ic);
     c.growth_half_length_m.push_back(a);
+    c.growth_volume_half_length_m.push_back(a_volume);
+    if (!free_span.empty()) c.growth_traction_free_half_length_m.push_back(0.5 * free_span[i]);
   }
   c.mean_iterations = iteration_sum / static_cast<double>(c.windows);
   c.growth_windows = k_app.size();

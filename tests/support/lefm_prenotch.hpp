@@ -23,8 +23,10 @@ struct LefmComparison {
   double k_app_mean = 0, k_app_spread = 0;  // mean of p sqrt(pi a) / K_Ic over the growth windows, max deviation from it
   double k_volume_mean = 0;                 // the same for K_V / K_Ic
   // Per growth window (all of them, transient included): crack half-length (half span),
-  // K_app / K_Ic and K_V / K_Ic.
+  // K_app / K_Ic and K_V / K_Ic; the traction-free half-length (half the span of the elements
+  // failed at every Gauss point: the process zone's inner end) and a_V, where the run has it.
   std::vector<double> growth_half_length_m, growth_k_app, growth_k_volume;
+  std::vector<double> growth_traction_free_half_length_m, growth_volume_half_length_m;
   double max_volume_error = 0;           // the fluid's |V - V_target| / V_target
   double mean_iterations = 0;
 };
