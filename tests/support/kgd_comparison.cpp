@@ -42,6 +42,9 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
   const auto volume = h5.column("history/fluid/fracture_volume_m2");
   const auto span = h5.column("history/solid/crack_span_m");
   const auto opening = h5.column("history/solid/wellbore_opening_m");
+  const auto mean_pressure = h5.column("history/fluid/mean_pressure_pa");
+  const auto free_span = h5.exists("history/solid/traction_free_span_m") ? h5.column("history/solid/traction_free_span_m")
+                                                                          : std::vector<double>(t.size(), 0.0);
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double l = std::pow(e_prime * volume[i] / (2 * std::sqrt(M_PI) * k_ic), 2.0 / 3.0);
     if (l < c.transient_end_m) continue;
@@ -51,6 +54,10 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
     c.time_s.push_back(t[i]);
     c.length_error.push_back(0.5 * span[i] / l - 1);
     c.opening_error.push_back(opening[i] / w - 1);
+    c.vertex_length_m.push_back(l);
+    c.half_span_m.push_back(0.5 * span[i]);
+    c.traction_free_half_length_m.push_back(0.5 * free_span[i]);
+    c.mean_pressure_error.push_back(mean_pressure[i] / (k_ic / std::sqrt(M_PI * l)) - 1);
   }
   return c;
 }
@@ -74,6 +81,17 @@ std::string implicit_kgd_verification_scene(double end_time_s) {
                   "windows_reused = 2");
   s = replace_all(s, "substeps = 4", "substeps = 16");
   s = replace_all(s, "density_kg_per_m3 = 1.0e4", "density_kg_per_m3 = 1.0e3");
+  return s;
+}
+
+std::string accurate_kgd_verification_scene(double end_time_s) {
+  std::string s = replace_all(read_config("kgd_verification.toml"), "fine_size_m = 0.0005", "fine_size_m = 0.001");
+  s = replace_all(s, "end_time_s = 1.5", "end_time_s = " + std::to_string(end_time_s) + "\nfields = false");
+  s = replace_all(s, "traction = \"nodal\"", "traction = \"tip-force\"");
+  s = replace_all(s, "substeps = 4", "substeps = 16");
+  s = replace_all(s, "density_kg_per_m3 = 1.0e4", "density_kg_per_m3 = 1.0e3");
+  s = replace_all(s, "lower_left = [-0.5, -0.5]\nwidth_m = 1.0\nheight_m = 1.0",
+                  "lower_left = [-2.0, -2.0]\nwidth_m = 4.0\nheight_m = 4.0");
   return s;
 }
 

@@ -15,6 +15,10 @@ struct KgdComparison {
   double first_compared_m = 0;      // the smallest l_K(V) compared
   double last_compared_m = 0;       // the largest
   std::vector<double> time_s, length_error, opening_error;  // l / l_K - 1, w0 / w0_K - 1
+  // Per compared window: the toughness solution's half-length l_K(V), the traction-free
+  // half-length (the process zone's inner end; 0 where the run has no such column) and the
+  // fluid's mean pressure against K_Ic / sqrt(pi l_K) (- 1).
+  std::vector<double> vertex_length_m, traction_free_half_length_m, half_span_m, mean_pressure_error;
 
   // The tolerances argued in tests/integration/kgd_verification_test.cpp, at the smallest crack
   // compared: half-length (l_cz + h) / l; opening l_cz / l + the T3 opening error next to a
@@ -46,6 +50,13 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
 // the last 2 windows reused: with 10 a quasi-Newton step diverged at t = 0.38 s
 // (docs/coupling.md, "With the real solvers and the LB").
 std::string implicit_kgd_verification_scene(double end_time_s);
+
+// configs/kgd_verification.toml with the three changes that take its pressure excess away
+// (docs/results.md, "Where the KGD's pressure excess came from"): insertion by the tip-force
+// criterion, the gel's real density (1000 kg/m^3, n_sc = 16 for the DR step) and a 4 m square
+// instead of 1 m (a clamped edge at 5 crack half-lengths stiffens the crack by 1.5-5 %); 1 mm
+// elements along the path, `end_time_s` simulated.
+std::string accurate_kgd_verification_scene(double end_time_s);
 
 // Runs `scene_text` through hydrofrac-coupler in scratch_dir(name) and returns the result
 // file; throws with the coupler's output if the run does not finish with status 0.
