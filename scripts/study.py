@@ -124,22 +124,29 @@ def kgd_reference_rung(config, fluid_label):
     base = open(os.path.join(ROOT, "configs", config)).read()
     c = compare_kgd.constants(tomllib.loads(base))
     f = kgd_reference.extrapolated([c["K"]])[0]
+    scene = tomllib.loads(base)
+    base_h_mm, base_substeps = 1e3 * scene["solid"]["mesh"]["fine_size_m"], scene["coupling"]["substeps"]
     rows = []
-    # Element sizes that keep the notch (0.05 m) and the fine box (+-4 mm) on grid lines.
+    # Element sizes that keep the notch (0.05 m) and the fine box (+-4 mm) on grid lines. The
+    # stable DR step scales with h: below the scene's own h the sub-steps grow as 1 / h.
     for h_mm in (2.0, 1.0, 2.0 / 3.0, 0.5):
         name = "kgd_%s_%.0fum" % (fluid_label, 1e3 * h_mm)
+        substeps = max(base_substeps, math.ceil(base_substeps * base_h_mm / h_mm - 1e-9))
         text = edit(base, {"run.end_time_s": KGD_END_S, "run.output_interval_s": KGD_END_S, "run.fields": False,
-                           "solid.mesh.fine_size_m": h_mm * 1e-3})
+                           "solid.mesh.fine_size_m": h_mm * 1e-3, "coupling.substeps": substeps})
         log("KGD (%s), h = %.3g mm, %.1f s, K = %.3g" % (fluid_label, h_mm, KGD_END_S, c["K"]))
         history, attrs = run_rung(text, name, 1800)
         e = compare_kgd.compare_window(c, f, history, len(history["time_s"]) - 1)
         rows.append({
             "rung": "kgd_reference_" + fluid_label, "resolution_name": "element size h [mm]", "resolution": 1 / h_mm,
             "resolution_label": "%.3g" % h_mm,
-            "error_name": "|l / l_ref(V) - 1| (half-length against the reference at K = %.3g and the crack's volume)" % c["K"],
-            "expected_order": 1, "error": abs(e["l_error"]), "wall_s": attrs["wall_s"], "processes": "3",
+            "error_name": "|mean p / p_ref(V) - 1| (the fluid's mean pressure against the reference at K = %.3g and the "
+                          "crack's volume)" % c["K"],
+            "expected_order": 1, "error": abs(e["pm_error"]), "wall_s": attrs["wall_s"], "processes": "3",
             "extra": dict(process_times(history, attrs), **{
-                "w(0) / w_ref - 1": e["w0_error"], "p(0) / p_ref - 1": e["p0_error"], "mean p / p_ref - 1": e["pm_error"],
+                "n_sc": substeps, "w(0) / w_ref - 1": e["w0_error"], "p(0) / p_ref - 1": e["p0_error"],
+                "half span / l_ref - 1": e["l_error"],
+                **({"traction-free / l_ref - 1": e["l_free_error"]} if "l_free_error" in e else {}),
                 "l / l_K(V) - 1 (vertex)": e["l_error_vs_k_vertex"]}),
         })
     return rows
@@ -224,14 +231,16 @@ NOTES = {
     "coupled_pressurised_crack": "Three processes; fluid at rest at p holds a pre-inserted crack at Sneddon's "
                                  "opening (solid started at that equilibrium, the LB's loads then carry it). The error "
                                  "is the FEM's; the fluid's Mach number stays near zero (column max Mach).",
-    "kgd_reference_lb": "Three processes, configs/kgd_verification.toml for 0.6 s at four element sizes along "
-                        "the path (LB dx 0.4 mm in all), compared at the end with the KGD reference at the scene's "
-                        "K = 4.12 and the crack's own volume (scripts/kgd_reference.py). The half-length counts the "
-                        "process zone (l_cz = 3.9 mm, 5-6 % of l here): that part of the error is the cohesive "
-                        "model's, not the mesh's, and does not fall with h; the pressure's excess is the crack's "
-                        "apparent toughness (issue 15; the reference's own viscous share is 3.3 %).",
+    "kgd_reference_lb": "Three processes, configs/kgd_verification.toml (tip-force insertion, the gel's real "
+                        "density, a 4 m square) for 0.6 s at four element sizes along the path (LB dx 0.4 mm in all; "
+                        "n_sc grows as 1 / h below 1 mm for a stable DR step), compared at the end with the KGD "
+                        "reference at the scene's K = 4.12 and the crack's own volume (scripts/kgd_reference.py). The "
+                        "error is the mean pressure's. The half span holds the process zone and the traction-free "
+                        "half-length none of it: the reference's LEFM length lies between them (docs/results.md, "
+                        "\"Where the KGD's pressure excess came from\"); p(0) carries the LB's source near field.",
     "kgd_reference_lubrication": "The same with configs/kgd_verification_lubrication.toml: the fluid swapped for "
-                                 "hydrofrac-lubrication on the same solid and schedule (docs/lubrication.md). Below 1 mm its "
+                                 "hydrofrac-lubrication, on the LB scene's earlier solid (nodal insertion, a 10x pseudo-density, "
+                                 "a 1 m square; docs/lubrication.md). Below 1 mm its "
                                  "explicit coupling does not hold (the pressure climbs as the relaxed loads trail it: the "
                                  "0.667 and 0.5 mm rows); the scene ships at 1 mm.",
     "reference_pair_serial-explicit_r0.5": "Three processes, the reference pair (docs/reference-problem.md) at "

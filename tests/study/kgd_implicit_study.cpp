@@ -1,6 +1,6 @@
-// kgd_verification (1 mm elements, 0.6 s) coupled implicitly: serial-implicit IQN-ILS with the
-// gel's real density (n_sc = 16) and no load relaxation, beside the shipped explicit scheme
-// (serial-explicit-relaxed, omega = 0.1, a 10x DR pseudo-density), both against the
+// kgd_verification (1 mm elements, 0.6 s) coupled implicitly: serial-implicit IQN-ILS with no
+// load relaxation, beside the shipped explicit scheme (serial-explicit-relaxed, omega = 0.1),
+// the same solid (the gel's real density, n_sc = 16), both against the
 // toughness-regime KGD solution at the crack's own volume with the tolerances of
 // tests/integration/kgd_verification_test.cpp. Prints iterations per window, run times and the
 // two schemes' half-length, opening and crack pressure side by side (docs/coupling.md).
@@ -21,8 +21,7 @@ namespace {
 TEST(KgdImplicitStudy, ImplicitCouplingWithTheRealDensityMatchesTheToughnessSolution) {
   const double h = 0.001;
   const std::string implicit_scene = implicit_kgd_verification_scene(0.6);
-  std::string explicit_scene = replace_all(read_config("kgd_verification.toml"), "fine_size_m = 0.0005", "fine_size_m = 0.001");
-  explicit_scene = replace_all(explicit_scene, "end_time_s = 1.5", "end_time_s = 0.6\nfields = false");
+  const std::string explicit_scene = replace_all(read_config("kgd_verification.toml"), "end_time_s = 1.5", "end_time_s = 0.6\nfields = false");
   const std::string implicit_file = run_to_result(implicit_scene, "kgd_implicit_study", 3600);
   const std::string explicit_file = run_to_result(explicit_scene, "kgd_explicit_study", 1800);
 
@@ -48,7 +47,7 @@ TEST(KgdImplicitStudy, ImplicitCouplingWithTheRealDensityMatchesTheToughnessSolu
                 100 * (a.back() / b.back() - 1));
   }
   ASSERT_GE(ci.time_s.size(), 20u) << "compared windows";
-  EXPECT_EQ(ci.first_violation(h), "") << "tolerances " << ci.length_tolerance(h) << " / " << ci.opening_tolerance();
+  EXPECT_EQ(ci.first_bracket_violation(h), "");
   // The interface quasi-Newton goal of docs/coupling.md for a stiff fluid: at most 8 per window.
   EXPECT_LE(mean_iterations, 8.0);
 }

@@ -73,26 +73,30 @@ std::string KgdComparison::first_violation(double element_size_m) const {
   return "";
 }
 
-std::string implicit_kgd_verification_scene(double end_time_s) {
-  std::string s = replace_all(read_config("kgd_verification.toml"), "fine_size_m = 0.0005", "fine_size_m = 0.001");
-  s = replace_all(s, "end_time_s = 1.5", "end_time_s = " + std::to_string(end_time_s) + "\nfields = false");
-  s = replace_all(s, "scheme = \"serial-explicit-relaxed\"\nload_relaxation = 0.1",
-                  "scheme = \"serial-implicit\"\nacceleration = \"iqn-ils\"\ninitial_relaxation = 0.5\nmax_iterations = 30\n"
-                  "windows_reused = 2");
-  s = replace_all(s, "substeps = 4", "substeps = 16");
-  s = replace_all(s, "density_kg_per_m3 = 1.0e4", "density_kg_per_m3 = 1.0e3");
-  return s;
+std::string KgdComparison::first_bracket_violation(double element_size_m) const {
+  const double h = element_size_m;
+  for (std::size_t i = 0; i < time_s.size(); ++i) {
+    const double l = vertex_length_m[i];
+    const std::string at = "t = " + std::to_string(time_s[i]) + " s: ";
+    if (mean_pressure_error[i] < mean_pressure_low() || mean_pressure_error[i] > mean_pressure_high())
+      return at + "mean pressure error " + std::to_string(mean_pressure_error[i]) + " outside [" +
+             std::to_string(mean_pressure_low()) + ", " + std::to_string(mean_pressure_high()) + "]";
+    if (l < traction_free_half_length_m[i] - h || l > half_span_m[i] + h)
+      return at + "l_K(V) = " + std::to_string(l) + " m outside [traction-free " + std::to_string(traction_free_half_length_m[i]) +
+             " - h, half span " + std::to_string(half_span_m[i]) + " + h]";
+    if (std::abs(opening_error[i]) > process_zone_m / l + kT3OpeningError)
+      return at + "opening error " + std::to_string(opening_error[i]) + " (tolerance " +
+             std::to_string(process_zone_m / l + kT3OpeningError) + ")";
+  }
+  return "";
 }
 
-std::string accurate_kgd_verification_scene(double end_time_s) {
-  std::string s = replace_all(read_config("kgd_verification.toml"), "fine_size_m = 0.0005", "fine_size_m = 0.001");
-  s = replace_all(s, "end_time_s = 1.5", "end_time_s = " + std::to_string(end_time_s) + "\nfields = false");
-  s = replace_all(s, "traction = \"nodal\"", "traction = \"tip-force\"");
-  s = replace_all(s, "substeps = 4", "substeps = 16");
-  s = replace_all(s, "density_kg_per_m3 = 1.0e4", "density_kg_per_m3 = 1.0e3");
-  s = replace_all(s, "lower_left = [-0.5, -0.5]\nwidth_m = 1.0\nheight_m = 1.0",
-                  "lower_left = [-2.0, -2.0]\nwidth_m = 4.0\nheight_m = 4.0");
-  return s;
+std::string implicit_kgd_verification_scene(double end_time_s) {
+  std::string s = replace_all(read_config("kgd_verification.toml"), "end_time_s = 1.5",
+                              "end_time_s = " + std::to_string(end_time_s) + "\nfields = false");
+  return replace_all(s, "scheme = \"serial-explicit-relaxed\"\nload_relaxation = 0.1",
+                     "scheme = \"serial-implicit\"\nacceleration = \"iqn-ils\"\ninitial_relaxation = 0.5\nmax_iterations = 30\n"
+                     "windows_reused = 2");
 }
 
 std::string run_to_result(const std::string& scene_text, const std::string& name, double timeout_s) {

@@ -29,6 +29,27 @@ struct KgdComparison {
 
   // "" when every compared window is within both tolerances; else the first one that is not.
   std::string first_violation(double element_size_m) const;
+
+  // The bounds of configs/kgd_verification.toml as it ships (tip-force insertion, the real
+  // density, a 4 m square), per compared window:
+  // * mean fluid pressure against the vertex p_K = K_Ic / sqrt(pi l_K(V)): expected
+  //   kViscousMeanPressure above it — the reference at the scene's K = 4.12
+  //   (scripts/kgd_reference.py, an independent collocation solution, docs/kgd-reference.md);
+  //   allowed about it, the tip-force criterion's apparent toughness at 1 mm (K_V within 1.3 %
+  //   of K_Ic in the solid alone: LefmPrenotch, docs/solid.md), which at a fixed volume moves p
+  //   by 4/3 of that either way (p ~ K^(4/3) V^(-1/3)), and the T3 mesh's stiffness (its notch
+  //   opens 1.3 % less than Sneddon's crack, docs/results.md), which raises p at a fixed
+  //   volume by 1/3 of it;
+  // * length: the LEFM crack of the same volume, l_K(V), ends inside the process zone —
+  //   between the traction-free half-length and the half span, each known to one element;
+  // * wellbore opening within l_cz / l + kT3OpeningError at the window's own l.
+  // The reference's shares over the vertex at K = 4.12 and any volume (scripts/compare_kgd.py's
+  // reference_at_volume against l_K, w0_K, p_K): mean pressure +1.59 %, wellbore opening +1.33 %.
+  static constexpr double kViscousMeanPressure = 0.0159, kViscousOpening = 0.0133;
+  static constexpr double kCriterionK = 0.013, kMeshStiffness = 0.013;
+  double mean_pressure_low() const { return kViscousMeanPressure - 4.0 / 3.0 * kCriterionK; }
+  double mean_pressure_high() const { return kViscousMeanPressure + 4.0 / 3.0 * kCriterionK + kMeshStiffness / 3.0; }
+  std::string first_bracket_violation(double element_size_m) const;
 };
 
 // The plane-strain fracture constants of a scene's first material, fracture law and notch:
@@ -44,19 +65,11 @@ FractureConstants fracture_constants(const std::string& scene_text);
 // material, fracture law and notch).
 KgdComparison compare_with_toughness_solution(const std::string& result_file, const std::string& scene_text);
 
-// configs/kgd_verification.toml at 1 mm elements under serial-implicit IQN-ILS coupling with the
-// gel's real density (1000 kg/m^3, so n_sc = 16 for the DR step) and no load relaxation: the
-// shipped scene needs a 10x DR pseudo-density and omega = 0.1 to run explicitly. Columns of
-// the last 2 windows reused: with 10 a quasi-Newton step diverged at t = 0.38 s
+// configs/kgd_verification.toml (1 mm elements, the gel's real density, n_sc = 16) under
+// serial-implicit IQN-ILS coupling and no load relaxation, where the shipped scene relaxes its
+// explicit coupling (omega = 0.1). Columns of the last 2 windows reused: with 10 a quasi-Newton step diverged at t = 0.38 s
 // (docs/coupling.md, "With the real solvers and the LB").
 std::string implicit_kgd_verification_scene(double end_time_s);
-
-// configs/kgd_verification.toml with the three changes that take its pressure excess away
-// (docs/results.md, "Where the KGD's pressure excess came from"): insertion by the tip-force
-// criterion, the gel's real density (1000 kg/m^3, n_sc = 16 for the DR step) and a 4 m square
-// instead of 1 m (a clamped edge at 5 crack half-lengths stiffens the crack by 1.5-5 %); 1 mm
-// elements along the path, `end_time_s` simulated.
-std::string accurate_kgd_verification_scene(double end_time_s);
 
 // Runs `scene_text` through hydrofrac-coupler in scratch_dir(name) and returns the result
 // file; throws with the coupler's output if the run does not finish with status 0.
