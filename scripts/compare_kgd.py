@@ -9,7 +9,9 @@ fracture law and fluid (mu = rho nu, or viscosity_pa_s), and compares each windo
 self-similar solution at the time t* = V / Q0 at which the reference crack holds the run's
 fracture volume V (no time, no injection history: a notched run and the reference compare at
 equal volume, as the toughness comparison of PHYSICS §4 does). The toughness vertex at the same
-volume is printed beside it. The half-length is half the tip-to-tip span, which holds the
+volume is printed beside it. The mean pressure is compared with the reference's mean over the
+length and (vol.) over the fluid's volume: the LB's cell average lies between the two
+weightings, the lubrication fluid's is over the length. The half-length is half the tip-to-tip span, which holds the
 process zone; the traction-free half-length (the elements failed at every Gauss point) is the
 zone's other end, and an LEFM crack of the same compliance has its tip between the two.
 
@@ -51,7 +53,8 @@ def reference_at_volume(c, f, volume_m2):
     L = (c["e_prime"] * c["q0"] ** 3 * t_star ** 4 / c["mu_prime"]) ** (1.0 / 6.0)
     W = (c["mu_prime"] * c["q0"] ** 3 * t_star ** 2 / c["e_prime"]) ** (1.0 / 6.0)
     P = (c["mu_prime"] * c["e_prime"] ** 2 / t_star) ** (1.0 / 3.0)
-    return {"l": f["gamma"] * L, "w0": f["omega0"] * W, "p0": f["pi0"] * P, "pm": f["pi_mean"] * P}
+    return {"l": f["gamma"] * L, "w0": f["omega0"] * W, "p0": f["pi0"] * P, "pm": f["pi_mean"] * P,
+            "pm_volume": f["pi_mean_volume"] * P}
 
 
 def compare_window(c, f, history, i):
@@ -64,7 +67,8 @@ def compare_window(c, f, history, i):
     run = {"l": 0.5 * history["solid/crack_span_m"][i], "w0": history["solid/wellbore_opening_m"][i],
            "p0": history["fluid/injection_pressure_pa"][i], "pm": history["fluid/mean_pressure_pa"][i]}
     row = {"t_s": float(history["time_s"][i]), "volume_m2": V,
-           **{f"{k}_error": float(run[k] / ref[k] - 1.0) for k in ref},
+           **{f"{k}_error": float(run[k] / ref[k] - 1.0) for k in run},
+           "pm_volume_error": float(run["pm"] / ref["pm_volume"] - 1.0),
            "l_error_vs_k_vertex": float(run["l"] / l_k - 1.0), "p0_error_vs_k_vertex": float(run["p0"] / p_k - 1.0)}
     if "solid/traction_free_span_m" in history:
         row["l_free_error"] = float(0.5 * history["solid/traction_free_span_m"][i] / ref["l"] - 1.0)
@@ -98,11 +102,12 @@ def main():
     print(f"K = {c['K']:.4g}; reference factors gamma {f['gamma']:.4f}, Omega0 {f['omega0']:.4f}, "
           f"Pi0 {f['pi0']:.4f}, mean Pi {f['pi_mean']:.4f}")
     free = "l_free_error" in rows[0] if rows else False
-    print("   t (s) |   l err |" + (" l free err |" if free else "") + "  w0 err |  p0 err | mean p err | (K-vertex: l err, p0 err)")
+    print("   t (s) |   l err |" + (" l free err |" if free else "") +
+          "  w0 err |  p0 err | mean p err | (vol.) | (K-vertex: l err, p0 err)")
     for r in rows:
         print(f"{r['t_s']:8.3f} | {100 * r['l_error']:+6.2f}% |" + (f" {100 * r['l_free_error']:+9.2f}% |" if free else "") +
               f" {100 * r['w0_error']:+6.2f}% | {100 * r['p0_error']:+6.2f}% | "
-              f"{100 * r['pm_error']:+9.2f}% | ({100 * r['l_error_vs_k_vertex']:+.2f}%, {100 * r['p0_error_vs_k_vertex']:+.2f}%)")
+              f"{100 * r['pm_error']:+9.2f}% | {100 * r['pm_volume_error']:+5.2f}% | ({100 * r['l_error_vs_k_vertex']:+.2f}%, {100 * r['p0_error_vs_k_vertex']:+.2f}%)")
 
 
 if __name__ == "__main__":

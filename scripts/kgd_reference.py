@@ -116,6 +116,7 @@ class Discretisation:
         self.at_mid = opening_matrix(self.ends, self.mid)     # n x n
         # Simpson's rule per element: int_elem W = size/6 (W_a + 4 W_mid + W_b), as rows over p.
         per_element = (self.size / 6.0)[:, None] * (self.at_ends[:-1] + 4.0 * self.at_mid + self.at_ends[1:])
+        self.per_element = per_element                            # int_elem W dxi, rows over p
         self.volume_row = per_element.sum(axis=0)                 # int_0^1 W dxi
         self.tail = np.cumsum(per_element[::-1], axis=0)[::-1][1:]  # int_{face f}^1 W dxi, f = 0..n-2
         self.face = self.ends[1:-1]
@@ -187,11 +188,15 @@ class Discretisation:
         return np.full(self.n, K_VERTEX_PRESSURE * K ** (4.0 / 3.0)), l
 
     def factors(self, p, l):
-        """gamma = l, Omega(0), Pi(0) and the mean Pi over the crack, in the viscosity scaling."""
+        """gamma = l, Omega(0), Pi(0) and the mean Pi over the crack, in the viscosity scaling: the
+        mean over the length (pi_mean, as the lubrication fluid averages) and over the fluid's
+        volume (pi_mean_volume, int p W / int W: as the LB averages its cells)."""
         c0, c1 = self.mid[0], self.mid[1]
         # p is even in x: extrapolate the first two elements' values to x = 0 (p = a + b x^2).
         p0 = (p[0] * c1 ** 2 - p[1] * c0 ** 2) / (c1 ** 2 - c0 ** 2)
-        return {"gamma": l, "omega0": l * float(self.at_ends[0] @ p), "pi0": p0, "pi_mean": float(self.size @ p)}
+        volume = self.per_element @ p
+        return {"gamma": l, "omega0": l * float(self.at_ends[0] @ p), "pi0": p0, "pi_mean": float(self.size @ p),
+                "pi_mean_volume": float(volume @ p / volume.sum())}
 
 
 def solve_family(Ks, n, grading):
@@ -232,7 +237,8 @@ def extrapolated(Ks, n=DEFAULT_N, grading=DEFAULT_GRADING):
 def toughness_vertex(K):
     """The K -> infinity solution written in the viscosity scaling."""
     return {"gamma": K_VERTEX_LENGTH * K ** (-2.0 / 3.0), "omega0": K_VERTEX_OPENING * K ** (2.0 / 3.0),
-            "pi0": K_VERTEX_PRESSURE * K ** (4.0 / 3.0), "pi_mean": K_VERTEX_PRESSURE * K ** (4.0 / 3.0)}
+            "pi0": K_VERTEX_PRESSURE * K ** (4.0 / 3.0), "pi_mean": K_VERTEX_PRESSURE * K ** (4.0 / 3.0),
+            "pi_mean_volume": K_VERTEX_PRESSURE * K ** (4.0 / 3.0)}
 
 
 def dimensional(e_prime_pa, kic, mu_pa_s, q0, t_s, n=DEFAULT_N, grading=DEFAULT_GRADING):

@@ -19,7 +19,8 @@ TEST(KgdVerification, ReducedSceneHasTheReferenceMeanPressureAndItsLengthInsideT
   ASSERT_GE(c.time_s.size(), 20u) << "compared windows";
   ASSERT_GT(c.last_compared_m, c.first_compared_m + 0.005) << "growth after the transient";
   // Per window, the bounds argued in support/kgd_comparison.hpp: mean pressure within
-  // [-0.1 %, +3.8 %] of the vertex (the reference's +1.6 %, the criterion's and the mesh's share);
+  // [-0.1 %, +4.1 %] of the vertex (the reference's +1.6 %, the LB's cell weighting, the
+  // criterion's and the mesh's share);
   // l_K(V) between the traction-free half-length and the half span (+-h); the wellbore
   // opening within l_cz / l + 2.4 %. Measured: mean pressure +0.4..+1.4 % (the nodal criterion
   // +14..+17 %, a 10x pseudo-density +7 %, a 1 m square +2..+3.4 % by 0.45 s and +7 % by

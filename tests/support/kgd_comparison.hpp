@@ -33,7 +33,7 @@ struct KgdComparison {
   // The bounds of configs/kgd_verification.toml as it ships (tip-force insertion, the real
   // density, a 4 m square), per compared window:
   // * mean fluid pressure against the vertex p_K = K_Ic / sqrt(pi l_K(V)): expected
-  //   kViscousMeanPressure above it — the reference at the scene's K = 4.12
+  //   kViscousMeanPressure (+ up to kCellWeighting, below) above it — the reference at the scene's K = 4.12
   //   (scripts/kgd_reference.py, an independent collocation solution, docs/kgd-reference.md);
   //   allowed about it, the tip-force criterion's apparent toughness at 1 mm (K_V within 1.3 %
   //   of K_Ic in the solid alone: LefmPrenotch, docs/solid.md), which at a fixed volume moves p
@@ -44,11 +44,16 @@ struct KgdComparison {
   //   between the traction-free half-length and the half span, each known to one element;
   // * wellbore opening within l_cz / l + kT3OpeningError at the window's own l.
   // The reference's shares over the vertex at K = 4.12 and any volume (scripts/compare_kgd.py's
-  // reference_at_volume against l_K, w0_K, p_K): mean pressure +1.59 %, wellbore opening +1.33 %.
-  static constexpr double kViscousMeanPressure = 0.0159, kViscousOpening = 0.0133;
+  // reference_at_volume against l_K, w0_K, p_K): mean pressure over the length +1.59 %,
+  // wellbore opening +1.33 %. The LB averages its cells, which weights the pressure by the
+  // opening: the reference's volume-weighted mean (pi_mean_volume) is 0.38 % above its length
+  // mean, and a cell average lies between the two (kCellWeighting, upwards only).
+  static constexpr double kViscousMeanPressure = 0.0159, kViscousOpening = 0.0133, kCellWeighting = 0.0038;
   static constexpr double kCriterionK = 0.013, kMeshStiffness = 0.013;
   double mean_pressure_low() const { return kViscousMeanPressure - 4.0 / 3.0 * kCriterionK; }
-  double mean_pressure_high() const { return kViscousMeanPressure + 4.0 / 3.0 * kCriterionK + kMeshStiffness / 3.0; }
+  double mean_pressure_high() const {
+    return kViscousMeanPressure + kCellWeighting + 4.0 / 3.0 * kCriterionK + kMeshStiffness / 3.0;
+  }
   std::string first_bracket_violation(double element_size_m) const;
 };
 
