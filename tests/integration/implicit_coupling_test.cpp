@@ -107,7 +107,8 @@ TEST(ImplicitCoupling, IncompressibleReservoirHoldsItsVolumeUnderSerialImplicit)
 }
 
 TEST(ImplicitCoupling, TheLbFluidOnAGrowingCrackConvergesUnderSerialIqnIls) {
-  // The real solvers: kgd_verification (1 mm, the gel's real density, no load relaxation) with
+  // The real solvers: kgd_verification (1 mm, the gel's real density, no load relaxation, the
+  // 1 m square: support/kgd_comparison.hpp says why) with
   // its stiff LB (p / K about 0.1) for 0.01 s under serial-implicit IQN-ILS, inserting
   // elements inside the span. The fluid's answer is a continuous function of the walls (its
   // mass follows them through partial cells), so the iteration converges; before, a cell

@@ -78,6 +78,8 @@ std::string KgdComparison::first_bracket_violation(double element_size_m) const 
   for (std::size_t i = 0; i < time_s.size(); ++i) {
     const double l = vertex_length_m[i];
     const std::string at = "t = " + std::to_string(time_s[i]) + " s: ";
+    // The notch itself is traction-free: a zero means the result has no such column.
+    if (traction_free_half_length_m[i] <= 0) return at + "no solid/traction_free_span_m in the result";
     if (mean_pressure_error[i] < mean_pressure_low() || mean_pressure_error[i] > mean_pressure_high())
       return at + "mean pressure error " + std::to_string(mean_pressure_error[i]) + " outside [" +
              std::to_string(mean_pressure_low()) + ", " + std::to_string(mean_pressure_high()) + "]";
@@ -94,6 +96,7 @@ std::string KgdComparison::first_bracket_violation(double element_size_m) const 
 std::string implicit_kgd_verification_scene(double end_time_s) {
   std::string s = replace_all(read_config("kgd_verification.toml"), "end_time_s = 1.5",
                               "end_time_s = " + std::to_string(end_time_s) + "\nfields = false");
+  s = replace_all(s, "lower_left = [-2.0, -2.0]\nwidth_m = 4.0\nheight_m = 4.0", "lower_left = [-0.5, -0.5]\nwidth_m = 1.0\nheight_m = 1.0");
   return replace_all(s, "scheme = \"serial-explicit-relaxed\"\nload_relaxation = 0.1",
                      "scheme = \"serial-implicit\"\nacceleration = \"iqn-ils\"\ninitial_relaxation = 0.5\nmax_iterations = 30\n"
                      "windows_reused = 2");

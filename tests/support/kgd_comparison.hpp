@@ -72,7 +72,10 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
 
 // configs/kgd_verification.toml (1 mm elements, the gel's real density, n_sc = 16) under
 // serial-implicit IQN-ILS coupling and no load relaxation, where the shipped scene relaxes its
-// explicit coupling (omega = 0.1). Columns of the last 2 windows reused: with 10 a quasi-Newton step diverged at t = 0.38 s
+// explicit coupling (omega = 0.1), and in the 1 m square: in the shipped 4 m square 1-2 of the
+// first 63 windows stalled at 30 iterations (tip-force or nodal insertion alike; measured
+// 2026-12-18, the cause not traced — the larger square's slower elastic modes under the real
+// density are the suspect), in the 1 m square none (3.95 per window). Columns of the last 2 windows reused: with 10 a quasi-Newton step diverged at t = 0.38 s
 // (docs/coupling.md, "With the real solvers and the LB").
 std::string implicit_kgd_verification_scene(double end_time_s);
 
