@@ -101,7 +101,7 @@ target_compile_definitions(hydrofrac_peer_failure_tests PRIVATE HYDROFRAC_SOURCE
 gtest_discover_tests(hydrofrac_peer_failure_tests PROPERTIES LABELS integration RUN_SERIAL TRUE
   ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 120 DISCOVERY_TIMEOUT 30)
 
-# TIMEOUT: the reduced kgd_verification takes 90 s alone and about twice that beside other tests.
+# TIMEOUT: the reduced kgd_verification takes 167 s alone and 195-228 s beside other tests.
 gtest_discover_tests(hydrofrac_integration_tests PROPERTIES LABELS integration ENVIRONMENT OMP_NUM_THREADS=1 TIMEOUT 400
   DISCOVERY_TIMEOUT 30)
 
