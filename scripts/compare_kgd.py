@@ -11,9 +11,10 @@ fracture volume V (no time, no injection history: a notched run and the referenc
 equal volume, as the toughness comparison of PHYSICS §4 does). The toughness vertex at the same
 volume is printed beside it. The mean pressure is compared with the reference's mean over the
 length and (vol.) over the fluid's volume: the LB's cell average lies between the two
-weightings, the lubrication fluid's is over the length. The half-length is half the tip-to-tip span, which holds the
-process zone; the traction-free half-length (the elements failed at every Gauss point) is the
-zone's other end, and an LEFM crack of the same compliance has its tip between the two.
+weightings, the lubrication fluid's is over the length. The half-length is half the
+tip-to-tip span, which holds the process zone; the traction-free half-length (the elements
+failed at every Gauss point) is the zone's other end, and an LEFM crack of the same compliance
+has its tip between the two.
 
 Usage: compare_kgd.py RESULT.h5 [--scene SCENE.toml] [--every N] [--json]
 """

@@ -122,9 +122,9 @@ def kgd_reference_rung(config, fluid_label):
     the crack path, compared at the end. The toughness vertex at the same volume (the rung's
     reference before the reference program) is kept beside it."""
     base = open(os.path.join(ROOT, "configs", config)).read()
-    c = compare_kgd.constants(tomllib.loads(base))
-    f = kgd_reference.extrapolated([c["K"]])[0]
     scene = tomllib.loads(base)
+    c = compare_kgd.constants(scene)
+    f = kgd_reference.extrapolated([c["K"]])[0]
     base_h_mm, base_substeps = 1e3 * scene["solid"]["mesh"]["fine_size_m"], scene["coupling"]["substeps"]
     rows = []
     # Element sizes that keep the notch (0.05 m) and the fine box (+-4 mm) on grid lines. The

@@ -22,7 +22,8 @@ TEST(KgdVerification, ReducedSceneHasTheReferenceMeanPressureAndItsLengthInsideT
   // [-0.1 %, +4.1 %] of the vertex (the reference's +1.6 %, the LB's cell weighting, the
   // criterion's and the mesh's share);
   // l_K(V) between the traction-free half-length and the half span (+-h); the wellbore
-  // opening within l_cz / l + 2.4 %. Measured: mean pressure +0.4..+1.4 % (the nodal criterion
+  // opening within [-0.8 %, +3.5 %] of the vertex (the reference's +1.3 %, the mesh's and the
+  // criterion's share). Measured: mean pressure +0.4..+1.4 % (the nodal criterion
   // +14..+17 %, a 10x pseudo-density +7 %, a 1 m square +2..+3.4 % by 0.45 s and +7 % by
   // 1.5 s), l_K(V) 3 elements inside the traction-free length and 5 inside the span, opening
   // +0.2..+0.4 %.

@@ -57,6 +57,7 @@ TEST(LefmPrenotch, TipForceCrackGrowsAtTheToughnessUnderVolumeControlInTheSolid)
   // by at most 3/4 of the LEFM drop 3/2 h / a of one element's growth at fixed volume); and
   // 1/4 of the volume the process zone's closing tractions take from an LEFM crack of the same
   // pressure, at most l_ch / a. Measured 0.975-1.01; the nodal criterion grows at 1.8 K_Ic here.
+  ASSERT_EQ(c.growth_traction_free_half_length_m.size(), c.growth_half_length_m.size()) << "no traction-free span";
   std::size_t checked = 0;
   for (std::size_t i = 0; i < c.growth_k_volume.size(); ++i) {
     const double a = c.growth_half_length_m[i];
@@ -66,7 +67,6 @@ TEST(LefmPrenotch, TipForceCrackGrowsAtTheToughnessUnderVolumeControlInTheSolid)
     // The LEFM crack of the same volume and pressure ends inside the process zone: between the
     // traction-free half-length (the zone's inner end) and the half span (its outer end), each
     // known to one element.
-    ASSERT_EQ(c.growth_traction_free_half_length_m.size(), c.growth_half_length_m.size());
     EXPECT_GE(c.growth_traction_free_half_length_m[i], c.notch_half_length_m * (1 - 1e-9)) << "the notch is traction-free";
     EXPECT_GE(c.growth_volume_half_length_m[i], c.growth_traction_free_half_length_m[i] - h) << "growth window " << i;
     EXPECT_LE(c.growth_volume_half_length_m[i], a + h) << "growth window " << i;

@@ -24,7 +24,7 @@ TEST(KgdVerificationStudy, FullSceneHasTheReferenceMeanPressureAndItsLengthInsid
   ASSERT_GT(c.last_compared_m, c.first_compared_m + 0.03) << "growth after the transient";
   // The bounds of tests/integration/kgd_verification_test.cpp (support/kgd_comparison.hpp),
   // now while the crack doubles. Measured: mean pressure +0.4..+1.5 % of the vertex, opening
-  // -0.0..+0.4 %.
+  // -0.0..+0.4 % (band [-0.8 %, +3.5 %]).
   EXPECT_EQ(c.first_bracket_violation(h), "");
 }
 

@@ -86,9 +86,9 @@ std::string KgdComparison::first_bracket_violation(double element_size_m) const 
     if (l < traction_free_half_length_m[i] - h || l > half_span_m[i] + h)
       return at + "l_K(V) = " + std::to_string(l) + " m outside [traction-free " + std::to_string(traction_free_half_length_m[i]) +
              " - h, half span " + std::to_string(half_span_m[i]) + " + h]";
-    if (std::abs(opening_error[i]) > process_zone_m / l + kT3OpeningError)
-      return at + "opening error " + std::to_string(opening_error[i]) + " (tolerance " +
-             std::to_string(process_zone_m / l + kT3OpeningError) + ")";
+    if (opening_error[i] < opening_low() || opening_error[i] > opening_high())
+      return at + "opening error " + std::to_string(opening_error[i]) + " outside [" + std::to_string(opening_low()) +
+             ", " + std::to_string(opening_high()) + "]";
   }
   return "";
 }

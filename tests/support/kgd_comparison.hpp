@@ -42,7 +42,11 @@ struct KgdComparison {
   //   volume by 1/3 of it;
   // * length: the LEFM crack of the same volume, l_K(V), ends inside the process zone —
   //   between the traction-free half-length and the half span, each known to one element;
-  // * wellbore opening within l_cz / l + kT3OpeningError at the window's own l.
+  // * wellbore opening against the vertex w0_K: expected kViscousOpening above it; allowed
+  //   about it, the mesh's stiffness (1.3 %) and the criterion's K error, which at a fixed
+  //   volume moves w0 ~ p l ~ K^(2/3) by 2/3 of it. (The scene's earlier bound, l_cz / l + 2.4 %
+  //   ~ 9 %, argued a volume shift towards the mouth by the cohesive tractions that the
+  //   measurement does not show: +0.0..+0.4 % at 1 mm, +0.6 % at 0.5 mm.)
   // The reference's shares over the vertex at K = 4.12 and any volume (scripts/compare_kgd.py's
   // reference_at_volume against l_K, w0_K, p_K): mean pressure over the length +1.59 %,
   // wellbore opening +1.33 %. The LB averages its cells, which weights the pressure by the
@@ -54,6 +58,8 @@ struct KgdComparison {
   double mean_pressure_high() const {
     return kViscousMeanPressure + kCellWeighting + 4.0 / 3.0 * kCriterionK + kMeshStiffness / 3.0;
   }
+  double opening_low() const { return kViscousOpening - kMeshStiffness - 2.0 / 3.0 * kCriterionK; }
+  double opening_high() const { return kViscousOpening + kMeshStiffness + 2.0 / 3.0 * kCriterionK; }
   std::string first_bracket_violation(double element_size_m) const;
 };
 
