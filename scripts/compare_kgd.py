@@ -16,7 +16,15 @@ tip-to-tip span, which holds the process zone; the traction-free half-length (th
 failed at every Gauss point) is the zone's other end, and an LEFM crack of the same compliance
 has its tip between the two.
 
-Usage: compare_kgd.py RESULT.h5 [--scene SCENE.toml] [--every N] [--json]
+With --cohesive, the solid is also compared at each wall snapshot with an exact cohesive crack
+(scripts/cohesive_crack_reference.py: the same E', PPR law and notch, the run's volume) under the
+run's own measured wall pressure, in shape (p(x) over the fluid's mean pressure) — the fluid's
+viscous drop and source included — so that the comparison isolates the solid: traction-free
+half-length, half span, wellbore opening and the pressure level the crack needs at that volume.
+--check makes the exit status 1 when a snapshot after the first failure ahead of the notch
+leaves the bounds argued in COHESIVE_BOUNDS below.
+
+Usage: compare_kgd.py RESULT.h5 [--scene SCENE.toml] [--every N] [--json] [--cohesive [--check] [--element-size H]]
 """
 
 import argparse
@@ -30,6 +38,8 @@ import h5py
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import kgd_reference  # noqa: E402
+import cohesive_crack_reference  # noqa: E402
+import numpy as np  # noqa: E402
 
 
 def constants(scene):
@@ -81,12 +91,100 @@ COLUMNS = ("time_s", "fluid/fracture_volume_m2", "fluid/injection_pressure_pa", 
 OPTIONAL_COLUMNS = ("solid/traction_free_span_m",)
 
 
+# The FEM crack against the exact cohesive crack under the same load and volume (--cohesive),
+# from the shares measured apart (docs/solid.md, docs/results.md):
+#   m: the T3 mesh's stiffness. A conforming displacement FEM is never more compliant than the
+#     exact solid, so m >= 0; at 1 mm the notch alone opens 1.3 % less than Sneddon's crack, and
+#     that bounds m at h <= 1 mm (taken to grow as h above). At a fixed volume it raises the
+#     pressure by m/3, lowers the opening by 2m/3 and lengthens the crack by 2m/3 (p ~ E'^(1/3),
+#     w ~ E'^(-2/3), l ~ E'^(2/3) at a fixed K_Ic and V);
+#   c = 1.3 %: the tip-force criterion's apparent toughness at 1 mm (K_V within 1.3 % of K_Ic in
+#     the solid alone, LefmPrenotch): p moves by 4c/3, w0 by 2c/3, l by 2c/3, either way;
+#   the traction-free half-length is a facet's end: the point where the opening reaches delta_n
+#     lies between the last failed facet's outer Gauss point (0.211 h inside its end) and the next
+#     facet's (0.789 h beyond it);
+#   the LB averages its cells, weighting by the opening: up to +0.38 % on the mean pressure.
+MESH_STIFFNESS_AT_1MM, CRITERION_K, CELL_WEIGHTING = 0.013, 0.013, 0.0038
+
+
+def cohesive_bounds(element_size_m, half_length_m):
+    m, c = MESH_STIFFNESS_AT_1MM * max(1.0, element_size_m / 1e-3), CRITERION_K
+    h_over_l = element_size_m / half_length_m
+    return {"p": (-4 * c / 3, m / 3 + 4 * c / 3 + CELL_WEIGHTING),
+            "w0": (-2 * m / 3 - 2 * c / 3, 2 * c / 3),
+            "l_free": (-2 * c / 3 - 0.789 * h_over_l, 2 * m / 3 + 2 * c / 3 + 0.211 * h_over_l)}
+
+
+def measured_shape(snapshot, mean_pressure_pa, bin_m):
+    """The wall pressure along the crack over the fluid's mean: both faces and both wings
+    averaged in bins of bin_m by |x| (the crack lies on y = 0)."""
+    xy, seg, p = snapshot["xy"][:], snapshot["segments"][:], snapshot["pressure_pa"][:]
+    x = np.abs(0.5 * (xy[seg[:, 0], 0] + xy[seg[:, 1], 0]))
+    bins = np.round(x / bin_m).astype(int)
+    keys = np.unique(bins)
+    return keys * bin_m, np.array([p[bins == k].mean() for k in keys]) / mean_pressure_pa
+
+
+def cohesive_comparison(result, scene, element_size_m, every):
+    """Per wall snapshot (every `every`-th): the run against the cohesive crack under its own
+    measured load shape at its volume."""
+    solid = scene["solid"]
+    mat, frac, notch = solid["material"][0], solid["fracture"][0], solid["notch"][0]
+    e_prime = mat["youngs_modulus_pa"] / (1.0 - mat["poisson_ratio"] ** 2)
+    a0 = 0.5 * abs(notch["to"][0] - notch["from"][0])
+    law = cohesive_crack_reference.CohesiveLaw(frac["sigma_max_pa"], frac["phi_n_j_per_m2"], frac.get("alpha", 2.0))
+    h = result["history"]
+    t = h["time_s"][:]
+    columns = {k: h[k][:] for k in ("fluid/fracture_volume_m2", "fluid/mean_pressure_pa", "solid/crack_span_m",
+                                      "solid/traction_free_span_m", "solid/wellbore_opening_m")}
+    picked, volumes, shapes = [], [], []
+    for name in sorted(result["fields/walls"].keys())[::max(every, 1)]:
+        snap = result["fields/walls"][name]
+        i = int(np.argmin(np.abs(t - snap.attrs["time_s"])))
+        if not columns["fluid/mean_pressure_pa"][i] > 0 or not np.any(snap["pressure_pa"][:] > 0):
+            continue  # before the fluid has loaded the walls
+        picked.append(i)
+        volumes.append(float(columns["fluid/fracture_volume_m2"][i]))
+        shapes.append(measured_shape(snap, columns["fluid/mean_pressure_pa"][i], 0.5 * element_size_m))
+    refs = cohesive_crack_reference.solve_volumes(e_prime, law, volumes, notch_half_length_m=a0, pressure_shapes=shapes)
+    rows = []
+    for i, r in zip(picked, refs):
+        free_ref = max(a0, r["traction_free_half_length_m"])  # the notch carries no cohesion
+        free = 0.5 * columns["solid/traction_free_span_m"][i]
+        rows.append({"t_s": float(t[i]), "volume_m2": float(columns["fluid/fracture_volume_m2"][i]),
+                     "reference_free_half_length_m": free_ref, "reference_half_span_m": r["half_span_m"],
+                     "grown": bool(free > a0 + 0.5 * element_size_m),
+                     "l_free_error": free / free_ref - 1.0,
+                     "span_error": 0.5 * columns["solid/crack_span_m"][i] / r["half_span_m"] - 1.0,
+                     "w0_error": columns["solid/wellbore_opening_m"][i] / r["opening_at_x0_m"] - 1.0,
+                     "p_error": columns["fluid/mean_pressure_pa"][i] / r["pressure_pa"] - 1.0,
+                     "bounds": cohesive_bounds(element_size_m, free_ref)})
+    return rows
+
+
+def check_cohesive(rows):
+    """The first snapshot after the first failure ahead of the notch outside its bounds, or None."""
+    compared = [r for r in rows if r["grown"]]
+    if not compared:
+        return "no snapshot after the crack failed past the notch"
+    for r in compared:
+        for k, (lo, hi) in r["bounds"].items():
+            e = r[f"{k}_error"]
+            if not lo <= e <= hi:
+                return f"t = {r['t_s']:.4f} s: {k} error {100 * e:+.2f} % outside [{100 * lo:+.2f} %, {100 * hi:+.2f} %]"
+    return None
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("result")
     ap.add_argument("--scene")
     ap.add_argument("--every", type=int, default=10)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--cohesive", action="store_true", help="the solid against the exact cohesive crack under the run's load")
+    ap.add_argument("--check", action="store_true", help="with --cohesive: exit status 1 outside the bounds")
+    ap.add_argument("--element-size", type=float, help="the mesh's element size along the crack (default: solid.mesh.fine_size_m)")
+    ap.add_argument("--snapshots-every", type=int, default=2)
     args = ap.parse_args()
     with h5py.File(args.result, "r") as f:
         text = open(args.scene).read() if args.scene else f["scene"][()].decode()
@@ -94,6 +192,31 @@ def main():
         missing = [k for k in COLUMNS if k not in history]
         if missing:
             sys.exit(f"compare_kgd.py: {args.result} has no history column {', '.join(missing)} (not a KGD run?)")
+        if args.cohesive:
+            scene = tomllib.loads(text)
+            h = args.element_size or scene["solid"]["mesh"].get("fine_size_m")
+            if not (h and h > 0):
+                sys.exit("compare_kgd.py: --cohesive needs the element size along the crack: give --element-size")
+            if "fields" not in f or "walls" not in f["fields"] or "solid/traction_free_span_m" not in history:
+                sys.exit(f"compare_kgd.py: {args.result} has no wall snapshots or no solid/traction_free_span_m: "
+                         "--cohesive needs both")
+            rows = cohesive_comparison(f, scene, h, args.snapshots_every)
+    if args.cohesive:
+        verdict = check_cohesive(rows)
+        if args.json:
+            print(json.dumps({"rows": rows, "verdict": verdict}, indent=1))
+        else:
+            print(f"the solid against the exact cohesive crack under the run's own load (h = {h:g} m); * = compared")
+            print("   t (s) | l free err | bounds          | span err |  w0 err | bounds          |   p err | bounds")
+            for r in rows:
+                b = r["bounds"]
+                fmt = lambda k: f"[{100 * b[k][0]:+.2f}, {100 * b[k][1]:+.2f}]"
+                print(f"{r['t_s']:8.3f}{'*' if r['grown'] else ' '}| {100 * r['l_free_error']:+9.2f}% | {fmt('l_free'):15s} |"
+                      f" {100 * r['span_error']:+7.2f}% | {100 * r['w0_error']:+6.2f}% | {fmt('w0'):15s} | {100 * r['p_error']:+6.2f}% | {fmt('p')}")
+            print("within the bounds" if verdict is None else f"OUTSIDE: {verdict}")
+        if args.check and verdict is not None:
+            sys.exit(1)
+        return
     c = constants(tomllib.loads(text))
     f = kgd_reference.extrapolated([c["K"]])[0]
     rows = [compare_window(c, f, history, i) for i in range(0, len(history["time_s"]), max(args.every, 1))]

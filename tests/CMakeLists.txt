@@ -14,7 +14,8 @@ target_link_libraries(hydrofrac_test_support PUBLIC hydrofrac_solid hydrofrac_fl
 target_compile_definitions(hydrofrac_test_support PUBLIC
   HYDROFRAC_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
   HYDROFRAC_TEST_SCRATCH="${CMAKE_BINARY_DIR}/test-scratch"
-  HYDROFRAC_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs")
+  HYDROFRAC_CONFIGS_DIR="${PROJECT_SOURCE_DIR}/configs"
+  HYDROFRAC_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 
 add_executable(hydrofrac_unit_tests
   unit/messages/codec_test.cpp
@@ -67,6 +68,11 @@ find_program(HYDROFRAC_PYTHON3 NAMES python3)
 add_test(NAME KgdReference.AgreesWithSneddonBothVerticesAndTheTipAsymptote
   COMMAND ${HYDROFRAC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/kgd_reference.py --self-test)
 set_tests_properties(KgdReference.AgreesWithSneddonBothVerticesAndTheTipAsymptote PROPERTIES LABELS verification TIMEOUT 120)
+# The exact cohesive crack under a pressure of any shape (scripts/cohesive_crack_reference.py):
+# Dugdale's closed forms with and without a notch and a non-uniform load, the LEFM limit.
+add_test(NAME CohesiveCrackReference.AgreesWithDugdaleAndTendsToLefmAsTheZoneShrinks
+  COMMAND ${HYDROFRAC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/cohesive_crack_reference.py --self-test)
+set_tests_properties(CohesiveCrackReference.AgreesWithDugdaleAndTendsToLefmAsTheZoneShrinks PROPERTIES LABELS verification TIMEOUT 120)
 
 add_executable(hydrofrac_integration_tests
   integration/reference_run.cpp

@@ -14,7 +14,8 @@ namespace {
 TEST(KgdVerification, ReducedSceneHasTheReferenceMeanPressureAndItsLengthInsideTheProcessZone) {
   const std::string scene = replace_all(read_config("kgd_verification.toml"), "end_time_s = 1.5", "end_time_s = 0.45\nfields = false");
   const double h = 0.001;
-  const KgdComparison c = compare_with_toughness_solution(run_to_result(scene, "kgd_verification_reduced", kLongestRunWaitS), scene);
+  const std::string result = run_to_result(scene, "kgd_verification_reduced", kLongestRunWaitS);
+  const KgdComparison c = compare_with_toughness_solution(result, scene);
   // The crack must have grown well past the transient for the comparison to mean anything.
   ASSERT_GE(c.time_s.size(), 20u) << "compared windows";
   ASSERT_GT(c.last_compared_m, c.first_compared_m + 0.005) << "growth after the transient";
@@ -28,6 +29,14 @@ TEST(KgdVerification, ReducedSceneHasTheReferenceMeanPressureAndItsLengthInsideT
   // 1.5 s), l_K(V) 3 elements inside the traction-free length and 5 inside the span, opening
   // +0.2..+0.4 %.
   EXPECT_EQ(c.first_bracket_violation(h), "");
+  // The solid alone, against the exact cohesive crack (same E', PPR law, notch and volume)
+  // under this run's own wall pressure, snapshot by snapshot once the crack has failed past the
+  // notch: traction-free half-length within [-0.8 h/l, +1.7 % + 0.2 h/l], wellbore opening
+  // within [-1.7 %, 0], the pressure the crack needs within [-1.3 %, +2.6 %] (the mesh's
+  // stiffness, the criterion's K error, a facet's Gauss points, the LB's cell weighting:
+  // scripts/compare_kgd.py). Measured: +0.3..+1.9 % (the insertion sawtooth), -0.2..-0.4 %,
+  // +0.3..+0.7 %.
+  EXPECT_EQ(cohesive_crack_violation(result), "");
 }
 
 }  // namespace

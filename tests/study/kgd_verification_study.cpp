@@ -19,13 +19,18 @@ namespace {
 TEST(KgdVerificationStudy, FullSceneHasTheReferenceMeanPressureAndItsLengthInsideTheProcessZone) {
   const std::string scene = replace_all(read_config("kgd_verification.toml"), "end_time_s = 1.5", "end_time_s = 1.5\nfields = false");
   const double h = 0.001;
-  const KgdComparison c = compare_with_toughness_solution(run_to_result(scene, "kgd_verification_full", 1800), scene);
+  const std::string result = run_to_result(scene, "kgd_verification_full", 1800);
+  const KgdComparison c = compare_with_toughness_solution(result, scene);
   ASSERT_GE(c.time_s.size(), 100u) << "compared windows";
   ASSERT_GT(c.last_compared_m, c.first_compared_m + 0.03) << "growth after the transient";
   // The bounds of tests/integration/kgd_verification_test.cpp (support/kgd_comparison.hpp),
   // now while the crack doubles. Measured: mean pressure +0.4..+1.5 % of the vertex, opening
   // -0.0..+0.4 % (band [-0.8 %, +3.5 %]).
   EXPECT_EQ(c.first_bracket_violation(h), "");
+  // And the solid against the exact cohesive crack under the run's own load, as in the reduced
+  // test. Measured (51 snapshots): traction-free half-length +0.3..+1.9 %, opening -0.2..-0.4 %,
+  // pressure +0.4..+0.8 %.
+  EXPECT_EQ(cohesive_crack_violation(result), "");
 }
 
 // Mean and spread (population standard deviation) of |e| over the windows with t in [from, to].
@@ -51,8 +56,13 @@ TEST(KgdVerificationStudy, HalvingTheElementSizeDoesNotGrowTheError) {
   std::string fine = replace_all(coarse, "fine_size_m = 0.001", "fine_size_m = 0.0005");
   fine = replace_all(fine, "substeps = 16", "substeps = 32");
   const KgdComparison c1 = compare_with_toughness_solution(run_to_result(coarse, "kgd_verification_1mm", 1800), coarse);
-  const KgdComparison c05 = compare_with_toughness_solution(run_to_result(fine, "kgd_verification_05mm", 2400), fine);
+  const std::string c05_result = run_to_result(fine, "kgd_verification_05mm", 2400);
+  const KgdComparison c05 = compare_with_toughness_solution(c05_result, fine);
   ASSERT_EQ(c05.first_bracket_violation(0.0005), "");
+  // The 0.5 mm solid against the exact cohesive crack under its own load (bounds at h <= 1 mm:
+  // scripts/compare_kgd.py). Measured: traction-free half-length +0.8..+1.6 %, opening
+  // +0.05..+0.17 %, pressure +1.0..+1.3 %.
+  EXPECT_EQ(cohesive_crack_violation(c05_result), "");
   // Over the last 0.1 s (about 600 windows each, the crack past the transient by ~10 mm): the
   // mean |error| of the mean pressure and of the wellbore opening (each against the vertex
   // plus the reference's viscous share, i.e. against the reference) at 0.5 mm is at most that at 1 mm plus the 1 mm run's own

@@ -93,6 +93,17 @@ std::string KgdComparison::first_bracket_violation(double element_size_m) const 
   return "";
 }
 
+std::string cohesive_crack_violation(const std::string& result_file) {
+  const std::string log = result_file + ".cohesive.log";
+  Subprocess check({"/usr/bin/python3", std::string(HYDROFRAC_SCRIPTS_DIR) + "/compare_kgd.py", result_file, "--cohesive", "--check",
+                    "--snapshots-every", "1"},
+                   log);
+  const auto code = check.wait_for(600);
+  if (code && *code == 0) return "";
+  return "compare_kgd.py --cohesive " + (code ? "exit status " + std::to_string(*code) : std::string("did not finish")) +
+         ":\n" + check.output();
+}
+
 std::string implicit_kgd_verification_scene(double end_time_s) {
   std::string s = replace_all(read_config("kgd_verification.toml"), "end_time_s = 1.5",
                               "end_time_s = " + std::to_string(end_time_s) + "\nfields = false");

@@ -63,6 +63,14 @@ struct KgdComparison {
   std::string first_bracket_violation(double element_size_m) const;
 };
 
+// The solid of a finished KGD run (`result_file`, with wall snapshots and
+// solid/traction_free_span_m) against the exact cohesive crack under the run's own measured
+// wall pressure at its volume: `scripts/compare_kgd.py --cohesive --check` (its bounds and their
+// basis are there: the mesh's stiffness, the criterion's K error, a facet's Gauss points, the
+// LB's cell weighting). "" when every snapshot after the first failure past the notch is within
+// them; else the script's table and verdict.
+std::string cohesive_crack_violation(const std::string& result_file);
+
 // The plane-strain fracture constants of a scene's first material, fracture law and notch:
 // E' = E / (1 - nu^2), K_Ic = sqrt(E' phi), sigma_max and the notch half-length a0. Throws if
 // the scene has none of them.
