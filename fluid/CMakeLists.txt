@@ -9,7 +9,8 @@ add_library(hydrofrac_fluid
   src/lattice_fields.cpp
   src/lattice_units.cpp
   src/lattice_walls.cpp
-  src/wall_rasterizer.cpp)
+  src/wall_rasterizer.cpp
+  src/wellbore_pressure.cpp)
 target_include_directories(hydrofrac_fluid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 # The row kernels select between computed values (bounce-back or pulled population, partially
 # saturated or fluid update); GCC vectorises such selects only when floating-point operations

@@ -53,7 +53,8 @@ add_executable(hydrofrac_verification_tests
   verification/solid/dynamic_relaxation_test.cpp
   verification/solid/newton_solver_test.cpp
   verification/solid/sneddon_test.cpp
-  verification/fluid/lattice_test.cpp)
+  verification/fluid/lattice_test.cpp
+  verification/fluid/wellbore_pressure_test.cpp)
 target_link_libraries(hydrofrac_verification_tests PRIVATE hydrofrac_solid hydrofrac_fluid hydrofrac_test_support
   OpenMP::OpenMP_CXX GTest::gtest_main)
 # One OpenMP thread per test process: ctest runs tests in parallel already.

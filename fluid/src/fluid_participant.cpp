@@ -7,6 +7,7 @@
 #include "hydrofrac/messages/scene_table.hpp"
 #include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
+#include "hydrofrac/fluid/wellbore_pressure.hpp"
 
 namespace hydrofrac::fluid {
 
@@ -226,15 +227,16 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
   protocol::AdvanceResult r;
   r.t_end_s = request.t_start_s + request.dt_s * request.n_steps;
   r.output.wall_loads = loads(walls);
-  double injection_lb = 0;
-  for (int c : sources) injection_lb += lattice_->pressure(c);
-  const double injection_pressure =
-      sources.empty() ? 0.0 : units_.pressure_to_pa(injection_lb / static_cast<double>(sources.size()));
+  // At the wellbore: the cells around the source, not the source cells, whose own pressure
+  // carries this step's unstreamed injection and the dilatation's stress (wellbore_pressure.hpp).
+  const double injection_pressure = units_.pressure_to_pa(wellbore_pressure_lb(*lattice_, sources));
+  const double source_cells_pressure = units_.pressure_to_pa(source_cells_pressure_lb(*lattice_, sources));
   r.diagnostics.substeps = request.n_steps;
   double mean_lb = 0;
   for (int c : lattice_->active_cells()) mean_lb += lattice_->pressure(c);
   if (!lattice_->active_cells().empty()) mean_lb /= static_cast<double>(lattice_->active_cells().size());
   r.diagnostics.scalars = {{"injection_pressure_pa", injection_pressure},
+                           {"source_cells_pressure_pa", source_cells_pressure},
                            {"mean_pressure_pa", units_.pressure_to_pa(mean_lb)},
                            {"max_mach", state.max_mach},
                            {"compressibility_ratio", state.compressibility_ratio},
