@@ -86,6 +86,38 @@ def compare_window(c, f, history, i):
     return row
 
 
+def add_equivalent_length(rows, scene, c, f, history, every):
+    """The LEFM-equivalent half-length of each row: the traction-free half-length times a_K /
+    b(V), where b(V) is the traction-free half-length of the exact cohesive crack of the same
+    volume, law and notch under a uniform pressure (cohesive_crack_reference.py; b / a_K is
+    smooth in V, so it is solved at 24 volumes and interpolated), against the reference's l.
+    Rows before the crack has failed past the notch get none. The viscous reference and the
+    cohesive one are combined to first order: the cross term, the viscous share (1 %) times the
+    zone's (5 %), is 0.05 %."""
+    if not rows or "solid/traction_free_span_m" not in history:
+        return
+    solid = scene["solid"]
+    if not solid.get("notch") or not solid.get("fracture"):
+        return
+    frac, notch = solid["fracture"][0], solid["notch"][0]
+    a0 = 0.5 * abs(notch["to"][0] - notch["from"][0])
+    law = cohesive_crack_reference.CohesiveLaw(frac["sigma_max_pa"], frac["phi_n_j_per_m2"], frac.get("alpha", 2.0))
+    volumes = np.array([r["volume_m2"] for r in rows])
+    samples = np.geomspace(volumes.min(), volumes.max(), 24) if volumes.max() > volumes.min() else volumes[:1]
+    refs = cohesive_crack_reference.solve_volumes(c["e_prime"], law, [float(v) for v in samples], notch_half_length_m=a0)
+    ratio = np.array([r["traction_free_half_length_m"] / r["lefm_half_length_m"] for r in refs])
+    for k, r in enumerate(rows):
+        free = 0.5 * float(history["solid/traction_free_span_m"][k * every])
+        V = r["volume_m2"]
+        l_k = (c["e_prime"] * V / (2.0 * math.sqrt(math.pi) * c["k_ic"])) ** (2.0 / 3.0)
+        b = float(np.interp(V, samples, ratio))
+        if free <= a0 or b * l_k <= a0:
+            continue  # the FEM's or the exact crack's zone still ends on the notch
+        l_eq = free / b
+        r["l_equivalent_error"] = l_eq / reference_at_volume(c, f, V)["l"] - 1.0
+        r["l_equivalent_error_vs_k_vertex"] = l_eq / l_k - 1.0
+
+
 COLUMNS = ("time_s", "fluid/fracture_volume_m2", "fluid/injection_pressure_pa", "fluid/mean_pressure_pa",
            "solid/crack_span_m", "solid/wellbore_opening_m")
 OPTIONAL_COLUMNS = ("solid/traction_free_span_m",)
@@ -220,16 +252,19 @@ def main():
     c = constants(tomllib.loads(text))
     f = kgd_reference.extrapolated([c["K"]])[0]
     rows = [compare_window(c, f, history, i) for i in range(0, len(history["time_s"]), max(args.every, 1))]
+    add_equivalent_length(rows, tomllib.loads(text), c, f, history, max(args.every, 1))
     if args.json:
         print(json.dumps({"K": c["K"], "reference": f, "rows": rows}, indent=1))
         return
     print(f"K = {c['K']:.4g}; reference factors gamma {f['gamma']:.4f}, Omega0 {f['omega0']:.4f}, "
           f"Pi0 {f['pi0']:.4f}, mean Pi {f['pi_mean']:.4f}")
     free = "l_free_error" in rows[0] if rows else False
-    print("   t (s) |   l err |" + (" l free err |" if free else "") +
+    print("   t (s) |   l err |" + (" l free err | l equiv err |" if free else "") +
           "  w0 err |  p0 err | mean p err | (vol.) | (K-vertex: l err, p0 err)")
     for r in rows:
-        print(f"{r['t_s']:8.3f} | {100 * r['l_error']:+6.2f}% |" + (f" {100 * r['l_free_error']:+9.2f}% |" if free else "") +
+        eq = r.get("l_equivalent_error")
+        eq = f" {100 * eq:+10.2f}% |" if eq is not None else "          — |"
+        print(f"{r['t_s']:8.3f} | {100 * r['l_error']:+6.2f}% |" + (f" {100 * r['l_free_error']:+9.2f}% |{eq}" if free else "") +
               f" {100 * r['w0_error']:+6.2f}% | {100 * r['p0_error']:+6.2f}% | "
               f"{100 * r['pm_error']:+9.2f}% | {100 * r['pm_volume_error']:+5.2f}% | ({100 * r['l_error_vs_k_vertex']:+.2f}%, {100 * r['p0_error_vs_k_vertex']:+.2f}%)")
 

@@ -43,6 +43,7 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
   const auto span = h5.column("history/solid/crack_span_m");
   const auto opening = h5.column("history/solid/wellbore_opening_m");
   const auto mean_pressure = h5.column("history/fluid/mean_pressure_pa");
+  const auto wellbore_pressure = h5.column("history/fluid/injection_pressure_pa");
   const auto free_span = h5.exists("history/solid/traction_free_span_m") ? h5.column("history/solid/traction_free_span_m")
                                                                           : std::vector<double>(t.size(), 0.0);
   for (std::size_t i = 0; i < t.size(); ++i) {
@@ -58,6 +59,7 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
     c.half_span_m.push_back(0.5 * span[i]);
     c.traction_free_half_length_m.push_back(0.5 * free_span[i]);
     c.mean_pressure_error.push_back(mean_pressure[i] / (k_ic / std::sqrt(M_PI * l)) - 1);
+    c.wellbore_over_mean.push_back(wellbore_pressure[i] / mean_pressure[i] - 1);
   }
   return c;
 }
@@ -83,6 +85,9 @@ std::string KgdComparison::first_bracket_violation(double element_size_m) const 
     if (mean_pressure_error[i] < mean_pressure_low() || mean_pressure_error[i] > mean_pressure_high())
       return at + "mean pressure error " + std::to_string(mean_pressure_error[i]) + " outside [" +
              std::to_string(mean_pressure_low()) + ", " + std::to_string(mean_pressure_high()) + "]";
+    if (wellbore_over_mean[i] < wellbore_over_mean_low() || wellbore_over_mean[i] > wellbore_over_mean_high())
+      return at + "wellbore pressure / mean pressure - 1 = " + std::to_string(wellbore_over_mean[i]) + " outside [" +
+             std::to_string(wellbore_over_mean_low()) + ", " + std::to_string(wellbore_over_mean_high()) + "]";
     if (l < traction_free_half_length_m[i] - h || l > half_span_m[i] + h)
       return at + "l_K(V) = " + std::to_string(l) + " m outside [traction-free " + std::to_string(traction_free_half_length_m[i]) +
              " - h, half span " + std::to_string(half_span_m[i]) + " + h]";

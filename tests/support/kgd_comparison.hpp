@@ -19,6 +19,8 @@ struct KgdComparison {
   // half-length (the process zone's inner end; 0 where the run has no such column) and the
   // fluid's mean pressure against K_Ic / sqrt(pi l_K) (- 1).
   std::vector<double> vertex_length_m, traction_free_half_length_m, half_span_m, mean_pressure_error;
+  // The fluid's wellbore pressure (fluid/injection_pressure_pa) over its mean pressure (- 1).
+  std::vector<double> wellbore_over_mean;
 
   // The tolerances argued in tests/integration/kgd_verification_test.cpp, at the smallest crack
   // compared: half-length (l_cz + h) / l; opening l_cz / l + the T3 opening error next to a
@@ -52,12 +54,22 @@ struct KgdComparison {
   // wellbore opening +1.33 %. The LB averages its cells, which weights the pressure by the
   // opening: the reference's volume-weighted mean (pi_mean_volume) is 0.38 % above its length
   // mean, and a cell average lies between the two (kCellWeighting, upwards only).
+  // * wellbore pressure over the fluid's own mean pressure: between 1 (the flow runs from the
+  //   wellbore outwards) and the reference's ratio at K = 4.12, 1.0164 (p0 over the length
+  //   mean; 1.0126 over the volume mean), plus the cell weighting. The LB's ratio is measured
+  //   at about half the reference's (+0.3..+1.0 %): its mass hand-over on moving walls carries
+  //   part of the flow without viscous loss (docs/results.md), so the vertex-relative bound of
+  //   the mean pressure is the one that holds the level. A reading in the source cells, whose
+  //   own pressure is 0.59 P_S high (fluid/wellbore_pressure.hpp; +4.4..+6.2 % here), fails it.
   static constexpr double kViscousMeanPressure = 0.0159, kViscousOpening = 0.0133, kCellWeighting = 0.0038;
+  static constexpr double kViscousWellboreOverMean = 0.0164;
   static constexpr double kCriterionK = 0.013, kMeshStiffness = 0.013;
   double mean_pressure_low() const { return kViscousMeanPressure - 4.0 / 3.0 * kCriterionK; }
   double mean_pressure_high() const {
     return kViscousMeanPressure + kCellWeighting + 4.0 / 3.0 * kCriterionK + kMeshStiffness / 3.0;
   }
+  static constexpr double wellbore_over_mean_low() { return 0.0; }
+  static constexpr double wellbore_over_mean_high() { return kViscousWellboreOverMean + kCellWeighting; }
   double opening_low() const { return kViscousOpening - kMeshStiffness - 2.0 / 3.0 * kCriterionK; }
   double opening_high() const { return kViscousOpening + kMeshStiffness + 2.0 / 3.0 * kCriterionK; }
   std::string first_bracket_violation(double element_size_m) const;
