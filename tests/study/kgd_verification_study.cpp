@@ -28,8 +28,8 @@ TEST(KgdVerificationStudy, FullSceneHasTheReferenceMeanPressureAndItsLengthInsid
   // -0.0..+0.4 % (band [-0.8 %, +3.5 %]).
   EXPECT_EQ(c.first_bracket_violation(h), "");
   // And the solid against the exact cohesive crack under the run's own load, as in the reduced
-  // test. Measured (51 snapshots): traction-free half-length +0.3..+1.9 %, opening -0.2..-0.4 %,
-  // pressure +0.4..+0.8 %.
+  // test. Measured (44 snapshots compared): traction-free half-length +0.5..+2.1 %, opening
+  // -0.2..-0.4 %, pressure +0.2..+0.8 %.
   EXPECT_EQ(cohesive_crack_violation(result), "");
 }
 
