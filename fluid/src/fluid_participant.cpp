@@ -79,6 +79,8 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
     throw protocol::SceneError("scene: key 'fluid.collision' = \"" + collision + "\" must be \"bgk\" or \"trt\"");
   collision_ = collision == "trt" ? Collision::TRT : Collision::BGK;
   trt_magic_ = s.number_or("trt_magic", 0.25, Bounds::positive());
+  // fluid.wall_mass_radius_cells: where a moving wall's mass goes (lattice.hpp); 0 = everywhere.
+  wall_mass_radius_cells_ = static_cast<int>(s.integer_or("wall_mass_radius_cells", 0, {0, 1000}));
   injection_radius_m_ = s.number_or("injection_radius_m", 0.0, Bounds::at_least(0));
   max_wall_mach_ = s.number_or("max_wall_mach", 0.1, Bounds::positive());
   if (auto slot = s.optional_section("slot")) {
@@ -91,8 +93,9 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
     p.elements = static_cast<int>(slot->integer_or("elements", 10, {1, 1e6}));
     slot_ = p;
   }
-  lattice_ = std::make_unique<Lattice>(
-      LatticeSettings{window_.nx, window_.ny, units_.tau(), false, false, collision_, trt_magic_});
+  LatticeSettings settings{window_.nx, window_.ny, units_.tau(), false, false, collision_, trt_magic_};
+  settings.wall_mass_radius_cells = wall_mass_radius_cells_;
+  lattice_ = std::make_unique<Lattice>(settings);
   lattice_->solid_fraction.assign(lattice_->cells(), 1.0);
   lattice_->refresh_geometry();
   // fluid.max_wall_mach: see lattice_walls.hpp.

@@ -20,7 +20,7 @@ int wall_code(int cell) { return -2 - cell; }
 
 Lattice::Lattice(const LatticeSettings& s)
     : nx_(s.nx), ny_(s.ny), tau_(s.tau), periodic_x_(s.periodic_x), periodic_y_(s.periodic_y),
-      collision_(s.collision), omega_minus_(1.0 / (0.5 + s.magic / (s.tau - 0.5))), row_kernel_(s.row_kernel) {
+      collision_(s.collision), omega_minus_(1.0 / (0.5 + s.magic / (s.tau - 0.5))), row_kernel_(s.row_kernel), wall_mass_radius_(s.wall_mass_radius_cells) {
   if (nx_ < 1 || ny_ < 1)
     throw std::invalid_argument("lattice needs at least one cell, got " + std::to_string(nx_) + " x " + std::to_string(ny_));
   if (!(tau_ > 0.5)) {
@@ -86,11 +86,16 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
   // (which a coupling iteration cannot converge through, docs/coupling.md).
   double moved = 0;  // pressure (times cells) handed to the fluid cells
   std::vector<int> fresh, gone;
+  std::vector<std::pair<int, double>> near_wall;  // (cell, pressure) spread within the radius
   for (int c : changed) {
     const bool was = !wall_[c], now = solid_fraction[c] < 1.0;
     if (now && !was) fresh.push_back(c);
     else if (was && !now) gone.push_back(c), moved += (1.0 - counted_fraction_[c]) * p0 + pressure(c);
-    else if (was && now) moved += (solid_fraction[c] - counted_fraction_[c]) * p0;
+    else if (was && now) {
+      const double d = (solid_fraction[c] - counted_fraction_[c]) * p0;
+      if (wall_mass_radius_ > 0 && d != 0) near_wall.emplace_back(c, d);
+      else moved += d;
+    }
     wall_[c] = !now;
     counted_fraction_[c] = solid_fraction[c];
   }
@@ -158,6 +163,20 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
     const double per_cell = moved / static_cast<double>(active_.size());
     for (int c : active_)
       for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + c] += w[q] * per_cell;
+  }
+  // A wall that moves by part of a cell hands its mass to the fluid around it (settings:
+  // wall_mass_radius_cells), which the flow then carries: the cells within R, itself included.
+  const int R = wall_mass_radius_;
+  std::vector<int> around;
+  for (const auto& [c, d] : near_wall) {
+    around.clear();
+    const int xc = c % nx_, yc = c / nx_;
+    for (int y = std::max(0, yc - R); y <= std::min(ny_ - 1, yc + R); ++y)
+      for (int x = std::max(0, xc - R); x <= std::min(nx_ - 1, xc + R); ++x)
+        if (!wall_[y * nx_ + x] && (x - xc) * (x - xc) + (y - yc) * (y - yc) <= R * R) around.push_back(y * nx_ + x);
+    const double share = d / static_cast<double>(around.size());  // c itself is a fluid cell: never empty
+    for (int n : around)
+      for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + n] += w[q] * share;
   }
 }
 

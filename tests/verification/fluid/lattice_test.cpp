@@ -12,6 +12,7 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <random>
 
 namespace hydrofrac::fluid {
@@ -144,6 +145,78 @@ TEST(LatticeConservation, AFloodedChannelFillsAtItsNeighboursPressureAndKeepsThe
   for (int c : lat.active_cells()) lo = std::min(lo, lat.pressure(c)), hi = std::max(hi, lat.pressure(c));
   EXPECT_LT(hi - lo, 1e-6) << "the new cells start at the pocket's pressure, spread evenly";
   EXPECT_NEAR(lo, (mass_before - n_after * d2q9::p0) / n_after, 1e-6);
+}
+
+// A closed channel (12 cells across) whose top wall opens by part of a cell per window, only
+// over its right quarter: the fluid that opening needs must come from the left. Counted per
+// step through the mid-section: the velocity flux sum_y u_x, against the growth of the mass
+// (volume sum (1 - eps) plus stored p / p0) to the right of it.
+struct OpeningChannel {
+  double mass_gained_right = 0, velocity_flux = 0, far_change = 0, total_change = 0;
+};
+OpeningChannel open_far_wall(int radius_cells) {
+  LatticeSettings settings{160, 14, 0.8, false, false, Collision::BGK, 0.25};
+  settings.wall_mass_radius_cells = radius_cells;
+  Lattice lat(settings);
+  for (int x = 0; x < 160; ++x) {
+    lat.solid_fraction[lat.index(x, 0)] = lat.solid_fraction[lat.index(x, 13)] = 1.0;
+    if (x >= 120) lat.solid_fraction[lat.index(x, 12)] = 0.9;
+  }
+  lat.refresh_geometry();
+  lat.initialise(0.01, 0, 0);
+  auto mass_right = [&] {
+    double m = 0;
+    for (int y = 1; y < 13; ++y)
+      for (int x = 80; x < 160; ++x) m += (1 - lat.solid_fraction[lat.index(x, y)]) + lat.pressure(lat.index(x, y)) / d2q9::p0;
+    return m;
+  };
+  auto far_sum = [&] {  // the cells more than 40 cells from any opening wall cell
+    double m = 0;
+    for (int y = 1; y < 13; ++y)
+      for (int x = 0; x < 80; ++x) m += lat.pressure(lat.index(x, y));
+    return m;
+  };
+  OpeningChannel r;
+  const double right0 = mass_right(), total0 = lat.total_pressure();
+  std::vector<int> changed;
+  for (int x = 120; x < 160; ++x) changed.push_back(lat.index(x, 12));
+  for (int window = 0; window < 40; ++window) {
+    for (int c : changed) lat.solid_fraction[c] -= 0.005;
+    const double far_before = far_sum();
+    lat.refresh_geometry(changed);
+    r.far_change += std::abs(far_sum() - far_before);
+    for (int s = 0; s < 10; ++s) {
+      lat.step_active();
+      for (int y = 1; y < 13; ++y) {
+        double ux, uy;
+        lat.velocity(lat.index(80, y), ux, uy);
+        r.velocity_flux += ux;
+      }
+    }
+  }
+  r.mass_gained_right = mass_right() - right0;
+  // Volume opened (40 cells x 0.2) less what the fluid gave up by expanding: the mass is kept.
+  r.total_change = lat.total_pressure() / d2q9::p0 + 40 * 0.2 - total0 / d2q9::p0;
+  return r;
+}
+
+TEST(LatticeConservation, AWallOpeningFarFromTheFluidIsFilledByFlowWhenItsMassStaysNearIt) {
+  const OpeningChannel spread = open_far_wall(0), near = open_far_wall(4);
+  std::printf("[ measured ] velocity flux / mass gained right: %.4f (radius 4), %.4f (everywhere)\n",
+              near.velocity_flux / near.mass_gained_right, spread.velocity_flux / spread.mass_gained_right);
+  // Both keep the mass (to round-off over 40 hand-overs).
+  EXPECT_NEAR(spread.total_change, 0.0, 1e-10);
+  EXPECT_NEAR(near.total_change, 0.0, 1e-10);
+  // Within 4 cells: a hand-over changes no cell 40 cells away, and what the right half gains
+  // crosses the mid-section as flow — the velocity flux equals it within 5 % (the flux is the
+  // cell-centre velocity one cell off the exact face between x = 79 and 80, over a transient
+  // with waves; measured 1.009).
+  EXPECT_EQ(near.far_change, 0.0);
+  EXPECT_NEAR(near.velocity_flux, near.mass_gained_right, 0.05 * near.mass_gained_right);
+  // Spread over every fluid cell, the hand-over takes from the far cells at once and the
+  // pressure stays even: nothing needs to flow (measured 0.0000 of it).
+  EXPECT_GT(spread.far_change, 0.0);
+  EXPECT_LT(spread.velocity_flux, 0.7 * spread.mass_gained_right);
 }
 
 TEST(LatticeConservation, InjectionRaisesThePressureAsTheBulkModulusSays) {

@@ -64,6 +64,7 @@ class FluidParticipant final : public protocol::Solver {
   FluidLimits limits_;
   Collision collision_ = Collision::BGK;
   double trt_magic_ = 0.25;
+  int wall_mass_radius_cells_ = 0;
   double injection_rate_m2_per_s_ = 0;
   // Pressure-controlled injection instead, when set: p(t) = initial + rate t at the injection cell.
   std::optional<double> injection_pressure_pa_;

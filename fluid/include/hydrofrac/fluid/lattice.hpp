@@ -34,6 +34,15 @@ struct LatticeSettings {
   // Update runs of cells row-wise with the vectorised row kernels; false sends every cell
   // through the per-cell routine — the reference the row kernels are tested against.
   bool row_kernel = true;
+  // Where the mass goes when a partially saturated cell's fluid fraction changes (a wall moving
+  // by part of a cell). 0: spread over every fluid cell — the pressure evens out at once, and
+  // the fluid a far wall's opening needs arrives there without flowing (docs/results.md: in
+  // the KGD more than half of the outer crack's fluid, halving the viscous pressure drop).
+  // R > 0: over the fluid cells within R cells of it, so that what a wall draws flows to it; R
+  // must span the opening (at R = 6 of a 12-18 cell opening the wall cells' pressure lags the
+  // bulk and the crack's load falls 6 %; at 12 it does not). Cells that turn from wall to fluid
+  // or back are spread over every fluid cell either way (a flood, docs/fluid.md).
+  int wall_mass_radius_cells = 0;
 };
 
 class Lattice {
@@ -101,6 +110,7 @@ class Lattice {
   Collision collision_;
   double omega_minus_;
   bool row_kernel_;
+  int wall_mass_radius_;
   std::size_t stride_;  // padded cell count per direction
   std::vector<double> f_[2];
   int cur_ = 0;
