@@ -21,7 +21,7 @@ TEST(KgdVerification, ReducedSceneHasTheReferenceMeanPressureAndItsLengthInsideT
   ASSERT_GT(c.last_compared_m, c.first_compared_m + 0.005) << "growth after the transient";
   // Per window, the bounds argued in support/kgd_comparison.hpp: the wellbore pressure over the
   // mean pressure within [0, +2.0 %] (the reference's +1.6 % and the cell weighting; measured
-  // +0.9..+1.9 %, the source cells' own +4.4..+5.2 %), mean pressure within
+  // +0.6..+1.0 %, the source cells' own +4.4..+5.2 %), mean pressure within
   // [-0.1 %, +4.1 %] of the vertex (the reference's +1.6 %, the LB's cell weighting, the
   // criterion's and the mesh's share);
   // l_K(V) between the traction-free half-length and the half span (+-h); the wellbore

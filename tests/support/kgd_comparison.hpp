@@ -56,11 +56,10 @@ struct KgdComparison {
   // mean, and a cell average lies between the two (kCellWeighting, upwards only).
   // * wellbore pressure over the fluid's own mean pressure: between 1 (the flow runs from the
   //   wellbore outwards) and the reference's ratio at K = 4.12, 1.0164 (p0 over the length
-  //   mean; 1.0126 over the volume mean), plus the cell weighting. (With the lattice's default
-  //   hand-over of a moving wall's mass, spread over every cell, the LB's ratio was half the
-  //   reference's, +0.3..+1.0 %: part of the flow arrived without viscous loss; the shipped
-  //   scene's fluid.wall_mass_radius_cells = 12 keeps it near the wall, docs/results.md.) A
-  //   reading in the source cells, whose own pressure is 0.59 P_S high
+  //   mean; 1.0126 over the volume mean), plus the cell weighting. The LB's ratio is half the
+  //   reference's (+0.3..+1.0 %): its default hand-over of a moving wall's mass, spread over
+  //   every fluid cell, lets part of the flow arrive without viscous loss (docs/results.md).
+  //   A reading in the source cells, whose own pressure is 0.59 P_S high
   //   (fluid/wellbore_pressure.hpp; +4.4..+6.2 % here), fails it.
   static constexpr double kViscousMeanPressure = 0.0159, kViscousOpening = 0.0133, kCellWeighting = 0.0038;
   static constexpr double kViscousWellboreOverMean = 0.0164;
