@@ -37,12 +37,22 @@ TEST(Session, LateHeartbeatOfAFinalizedParticipantIsIgnored) {
   session.await_participants({Role::Solid, Role::Fluid});
 
   // Both answer Finalize with an Ack of the same sequence number; the solid's heartbeat
-  // connection sends one more Heartbeat after its Ack, as an exiting process's thread may.
-  std::atomic<bool> solid_done = false;
-  auto serve = [](DealerChannel& main, DealerChannel* beat_after, std::atomic<bool>* done) {
+  // connection sends one more Heartbeat after its Ack, as an exiting process's thread may. The
+  // fluid answers only once the session has seen that heartbeat (or after 5 s): the session's
+  // probe, which runs on its own thread at every pass of its wait loop, raises a flag when it
+  // has counted it. So the late heartbeat is read while the session waits for the fluid, on any
+  // machine load (a fixed sleep for ZeroMQ to queue it failed under load, 2026-12-18).
+  std::atomic<bool> solid_done = false, late_seen = false;
+  session.set_probe([&](const std::string&) {
+    if (session.late_frames_ignored() > 0) late_seen = true;
+  });
+  auto serve = [](DealerChannel& main, DealerChannel* beat_after, std::atomic<bool>* done, std::atomic<bool>* wait_for) {
     for (int tries = 0; tries < 200; ++tries) {
       const auto m = main.receive(std::chrono::milliseconds(25));
       if (!m || !std::holds_alternative<protocol::Finalize>(m->body)) continue;
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+      while (wait_for && !*wait_for && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
       main.send(Message{m->seq, protocol::Ack{}});
       if (done) *done = true;
       if (beat_after) {
@@ -52,21 +62,19 @@ TEST(Session, LateHeartbeatOfAFinalizedParticipantIsIgnored) {
       return;
     }
   };
-  std::thread solid_thread(serve, std::ref(solid), &solid_beat, &solid_done);
+  std::thread solid_thread(serve, std::ref(solid), &solid_beat, &solid_done, nullptr);
   RemoteParticipant(session, Role::Solid).finalize("done");
   session.forget(Role::Solid);
   solid_thread.join();
-  // The late heartbeat is in flight; 200 ms lets ZeroMQ's I/O thread queue it at the router even
-  // on a loaded machine.
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));
-  std::thread fluid_thread(serve, std::ref(fluid), nullptr, nullptr);
+  std::thread fluid_thread(serve, std::ref(fluid), nullptr, nullptr, &late_seen);
   EXPECT_EQ(session.late_frames_ignored(), 0u) << "nothing is read between the two finalizes";
   EXPECT_NO_THROW(RemoteParticipant(session, Role::Fluid).finalize("done"));
   fluid_thread.join();
   EXPECT_TRUE(solid_done);
-  // The race happened: the late heartbeat was queued before the fluid's Finalize went out, so
-  // the session read it while it waited for the fluid's Ack — and dropped it. Without this
-  // check the test would pass as well if the heartbeat had never arrived.
+  // The late heartbeat arrived while the session waited for the fluid's Ack and was dropped,
+  // exactly once — and the fluid's Finalize still succeeded. Without this check the test would
+  // pass as well if the heartbeat had never arrived.
+  EXPECT_TRUE(late_seen) << "the late heartbeat did not reach the session within 5 s";
   EXPECT_EQ(session.late_frames_ignored(), 1u);
 }
 
