@@ -44,7 +44,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from kgd_reference import mesh, opening_matrix  # noqa: E402
+from kgd_reference import Checks, mesh, opening_matrix  # noqa: E402
 
 
 class CohesiveLaw:
@@ -107,6 +107,13 @@ class RoundedDugdaleLaw(CohesiveLaw):
         return np.where(d < d1, s * d, s * d1 + s * x - s * x * x / (2.0 * (dc - d1)))
 
 
+def lefm_crack(e_prime_pa, phi_j_per_m2, volume_m2):
+    """Half-length and pressure of the LEFM crack of a volume: K_Ic = sqrt(E' phi) (PHYSICS §4)."""
+    k_ic = math.sqrt(e_prime_pa * phi_j_per_m2)
+    a = (e_prime_pa * volume_m2 / (2.0 * math.sqrt(math.pi) * k_ic)) ** (2.0 / 3.0)
+    return a, k_ic / math.sqrt(math.pi * a)
+
+
 class CohesiveCrack:
     def __init__(self, e_prime_pa, law, n=400, grading=3.0, notch_half_length_m=0.0, pressure_shape=None):
         """pressure_shape: None for a uniform pressure, or (x_m, shape) — the pressure along the
@@ -122,10 +129,6 @@ class CohesiveCrack:
         self.volume_row = per_element.sum(axis=0)                     # int_0^1 (E'/a) delta dxi
         self.k_row = np.arcsin(self.ends[1:]) - np.arcsin(self.ends[:-1])
 
-    def lefm(self, volume_m2):
-        k_ic = math.sqrt(self.E * self.law.phi)
-        a = (self.E * volume_m2 / (2.0 * math.sqrt(math.pi) * k_ic)) ** (2.0 / 3.0)
-        return a, k_ic / math.sqrt(math.pi * a)
 
     def cohesive_share(self, a):
         """Per element, the share of it outside the notch (|x| < a0 carries no cohesion), and
@@ -169,7 +172,7 @@ class CohesiveCrack:
     def guess(self, volume_m2):
         """The LEFM crack of the same volume, lengthened by half Rice's zone, with the law's
         traction at its opening."""
-        a_k, p_k = self.lefm(volume_m2)
+        a_k, p_k = lefm_crack(self.E, self.law.phi, volume_m2)
         a = max(a_k, self.a0) + 0.5 * math.pi / 8.0 * self.E * self.law.phi / self.law.sigma ** 2
         d = 4.0 * p_k / self.E * np.sqrt(np.maximum(a * a - (a * self.ends) ** 2, 0.0))
         mean, _, _ = self.law.mean_traction(d[:-1], d[1:])
@@ -239,30 +242,23 @@ def solve_volumes(e_prime_pa, law, volumes, n=400, grading=3.0, level_m=None, no
             state = crack.solve(V, state)
             out.setdefault(k, []).append(crack.measures(*state, level_m))
     rows = []
-    crack = CohesiveCrack(e_prime_pa, law, 8, grading)
     for k, V in enumerate(volumes):
         fine, coarse = out[k]
         row = {"volume_m2": V}
         change = 0.0
-        for k in fine:
-            row[k] = 2.0 * fine[k] - coarse[k]
-            if row[k] != 0:
-                change = max(change, abs(fine[k] - coarse[k]) / abs(row[k]))
-        a_k, p_k = crack.lefm(V)
+        for name in fine:
+            row[name] = 2.0 * fine[name] - coarse[name]
+            if row[name] != 0:
+                change = max(change, abs(fine[name] - coarse[name]) / abs(row[name]))
+        a_k, p_k = lefm_crack(e_prime_pa, law.phi, V)
         row.update({"lefm_half_length_m": a_k, "lefm_pressure_pa": p_k, "extrapolation_change": change})
         rows.append(row)
     return rows
 
 
 def self_test():
-    failures = []
-
-    def check(name, value, expected, rel):
-        err = abs(value - expected) / abs(expected)
-        ok = err <= rel
-        print(f"{'ok  ' if ok else 'FAIL'} {name}: {value:.7g} against {expected:.7g} (error {err:.2e}, bound {rel:.0e})")
-        if not ok:
-            failures.append(name)
+    check = Checks()
+    failures = check.failures
 
     E = 1.0e5
     # 1. Dugdale (constant sigma_c up to delta_c): exact for a crack under p on its whole face
@@ -302,7 +298,6 @@ def self_test():
     #    softening, l_ch = E' phi / sigma^2 = 10 mm; a_K from 0.1 m to 1.6 m).
     law = CohesiveLaw(1.0e4, 10.0, alpha=2.0)
     l_ch = E * law.phi / law.sigma ** 2
-    crack = CohesiveCrack(E, law)
     volumes = [2 * math.sqrt(math.pi) * math.sqrt(E * law.phi) * a ** 1.5 / E for a in (0.1, 0.4, 1.6)]
     rows = solve_volumes(E, law, volumes)
     previous = None

@@ -232,7 +232,10 @@ def main():
             if "fields" not in f or "walls" not in f["fields"] or "solid/traction_free_span_m" not in history:
                 sys.exit(f"compare_kgd.py: {args.result} has no wall snapshots or no solid/traction_free_span_m: "
                          "--cohesive needs both")
-            rows = cohesive_comparison(f, scene, h, args.snapshots_every)
+            try:
+                rows = cohesive_comparison(f, scene, h, args.snapshots_every)
+            except RuntimeError as e:  # the exact crack's Newton: its message names the volume
+                sys.exit(f"compare_kgd.py: --cohesive: {e}")
     if args.cohesive:
         verdict = check_cohesive(rows)
         if args.json:
@@ -252,7 +255,10 @@ def main():
     c = constants(tomllib.loads(text))
     f = kgd_reference.extrapolated([c["K"]])[0]
     rows = [compare_window(c, f, history, i) for i in range(0, len(history["time_s"]), max(args.every, 1))]
-    add_equivalent_length(rows, tomllib.loads(text), c, f, history, max(args.every, 1))
+    try:
+        add_equivalent_length(rows, tomllib.loads(text), c, f, history, max(args.every, 1))
+    except RuntimeError as e:
+        sys.exit(f"compare_kgd.py: the LEFM-equivalent length: {e}")
     if args.json:
         print(json.dumps({"K": c["K"], "reference": f, "rows": rows}, indent=1))
         return

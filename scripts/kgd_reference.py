@@ -288,15 +288,24 @@ def print_table(rows):
               f"{rat('gamma')} | {rat('omega0')} | {rat('pi0')} | {rat('pi_mean')} | {100 * r['correction']:.2f} % |")
 
 
-def self_test():
-    failures = []
+class Checks:
+    """A self-test's checks: each prints its value, the expected one, the relative error and the
+    bound, and a failed one is remembered by name (also used by cohesive_crack_reference.py)."""
 
-    def check(name, value, expected, rel):
+    def __init__(self):
+        self.failures = []
+
+    def __call__(self, name, value, expected, rel):
         err = abs(value - expected) / abs(expected)
         ok = err <= rel
         print(f"{'ok  ' if ok else 'FAIL'} {name}: {value:.7g} against {expected:.7g} (error {err:.2e}, bound {rel:.0e})")
         if not ok:
-            failures.append(name)
+            self.failures.append(name)
+
+
+def self_test():
+    check = Checks()
+    failures = check.failures
 
     # 1. Elasticity: a uniform pressure on the crack (l = 1, E' = 1) must give Sneddon's opening
     #    4 sqrt(1 - x^2) and K_I = sqrt(pi); the kernel is integrated exactly: 1e-9.
