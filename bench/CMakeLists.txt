@@ -10,3 +10,6 @@ target_link_libraries(hydrofrac-bench-lattice PRIVATE hydrofrac_fluid OpenMP::Op
 
 add_executable(hydrofrac-bench-geometry geometry_update.cpp)
 target_link_libraries(hydrofrac-bench-geometry PRIVATE hydrofrac_fluid)
+
+add_executable(hydrofrac-bench-crack-band crack_band.cpp)
+target_link_libraries(hydrofrac-bench-crack-band PRIVATE hydrofrac_fluid OpenMP::OpenMP_CXX)

@@ -32,7 +32,7 @@ Lattice::Lattice(const LatticeSettings& s)
   // Pad each direction's array by 8 doubles past a multiple of 8, so that power-of-two
   // windows do not alias in cache (DESIGN §10).
   stride_ = (static_cast<std::size_t>(cells()) + 7) / 8 * 8 + 8;
-  for (auto& f : f_) f.assign(stride_ * Q, 0.0);
+  for (int i = 0; i < 2; ++i) f_[i].assign(stride_ * Q + i * kSkew, 0.0);
   solid_fraction.assign(cells(), 0.0);
   wall_ux_lb.assign(cells(), 0.0);
   wall_uy_lb.assign(cells(), 0.0);
@@ -130,7 +130,7 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
     if (!pending_[c]) ++old_fluid, old_sum += pressure(c);
   auto fill = [&](int c, double p) {
     for (int q = 0; q < Q; ++q)
-      for (auto& f : f_) f[q * stride_ + c] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
+      for (int i = 0; i < 2; ++i) base(i)[q * stride_ + c] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
     moved -= (1.0 - solid_fraction[c]) * p0 + p;
   };
   // New cells are filled in waves outwards from the old fluid, each with the mean pressure of
@@ -162,7 +162,7 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
   if (moved != 0 && old_fluid > 0 && !active_.empty()) {
     const double per_cell = moved / static_cast<double>(active_.size());
     for (int c : active_)
-      for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + c] += w[q] * per_cell;
+      for (int q = 0; q < Q; ++q) base(cur_)[q * stride_ + c] += w[q] * per_cell;
   }
   // A wall that moves by part of a cell hands its mass to the fluid around it (settings:
   // wall_mass_radius_cells), which the flow then carries: the cells within R, itself included.
@@ -176,7 +176,7 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
         if (!wall_[y * nx_ + x] && (x - xc) * (x - xc) + (y - yc) * (y - yc) <= R * R) around.push_back(y * nx_ + x);
     const double share = d / static_cast<double>(around.size());  // c itself is a fluid cell: never empty
     for (int n : around)
-      for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + n] += w[q] * share;
+      for (int q = 0; q < Q; ++q) base(cur_)[q * stride_ + n] += w[q] * share;
   }
 }
 
@@ -215,6 +215,8 @@ void Lattice::classify(const std::vector<int>& changed, const std::vector<int>& 
         if (x + dx >= 0 && x + dx < nx_ && y + dy >= 0 && y + dy < ny_) kind_[c + dx + dy * nx_] = kind_of(c + dx + dy * nx_);
   }
   segments_.clear();
+  listed_plain_.cells.clear();
+  listed_mixed_.cells.clear();
   const int n = static_cast<int>(active_.size());
   for (int k = 0; k < n;) {
     Segment seg{k, 1, kind_[active_[k]]};
@@ -223,8 +225,61 @@ void Lattice::classify(const std::vector<int>& changed, const std::vector<int>& 
              active_[k + seg.length] == active_[k] + seg.length &&
              (active_[k] % nx_) + seg.length < nx_)  // runs stay within a row
         ++seg.length;
-    segments_.push_back(seg);
+    if (seg.kind != Kind::Single && seg.length < kShortRun) {
+      auto& list = seg.kind == Kind::Plain ? listed_plain_.cells : listed_mixed_.cells;
+      for (int i = 0; i < seg.length; ++i) list.push_back(active_[k + i]);
+    } else {
+      segments_.push_back(seg);
+    }
     k += seg.length;
+  }
+  build_gather(listed_plain_);
+  build_gather(listed_mixed_);
+}
+
+void Lattice::build_gather(ListedCells& list) const {
+  // Per block of kListBlock and direction: where in src each population comes from — the
+  // source cell's, or the cell's own opposite one where the source is a wall (half-way
+  // bounce-back) — and a link to that wall, whose velocity the kernel adds (it can change
+  // every window without a refresh). Plain cells have no wall neighbours.
+  const int listed = static_cast<int>(list.cells.size());
+  const auto stride = static_cast<std::ptrdiff_t>(stride_);
+  list.from.resize(static_cast<std::size_t>(listed) * Q);
+  list.links.clear();
+  list.link_begin.assign(1, 0);
+  for (int b = 0; b < listed; b += kListBlock) {
+    const int n = std::min(kListBlock, listed - b);
+    for (int q = 0; q < Q; ++q) {
+      const int off = cx[q] + cy[q] * nx_;
+      std::ptrdiff_t* from = list.from.data() + static_cast<std::size_t>(b) * Q + static_cast<std::size_t>(q) * n;
+      for (int i = 0; i < n; ++i) {
+        const int c = list.cells[b + i], s = c - off;
+        from[i] = wall_[s] ? opposite[q] * stride + c : q * stride + s;
+        if (wall_[s]) list.links.push_back({i, q, s});
+      }
+    }
+    list.link_begin.push_back(static_cast<int>(list.links.size()));
+  }
+}
+
+void Lattice::prefetch_block(const ListedCells& list, int first, const double* src, double* dst) const {
+  // A band across the rows meets a new row every few cells, and rows longer than 4 KiB are
+  // apart by more than the hardware prefetchers look (they stay within a page): every line
+  // would be a demand miss. The next block's lines are known, so ask for them now: the first
+  // cell of each run and every eighth cell (a line holds eight), each direction's source and
+  // destination.
+  const int listed = static_cast<int>(list.cells.size());
+  if (first >= listed) return;
+  const int n = std::min(kListBlock, listed - first);
+  const int* cell = list.cells.data() + first;
+  for (int q = 0; q < Q; ++q) {
+    const std::ptrdiff_t* from = list.from.data() + static_cast<std::size_t>(first) * Q + static_cast<std::size_t>(q) * n;
+    double* to = dst + q * stride_;
+    for (int i = 0; i < n; ++i)
+      if (i == 0 || cell[i] != cell[i - 1] + 1 || (cell[i] & 7) == 0) {
+        __builtin_prefetch(src + from[i], 0);
+        __builtin_prefetch(to + cell[i], 1);
+      }
   }
 }
 
@@ -244,37 +299,48 @@ void Lattice::update_plain_run(int first, int last, const double* src, double* d
 
 template <bool kTrt>
 void Lattice::update_plain_run(int first, int last, const double* src, double* dst) const {
-  // update_cell for a fluid cell with fluid neighbours, in one pass over the run with the nine
-  // directions written out (d2q9.hpp's numbering): p = sum f, j = sum c f, u = j / p0 + a / 2,
-  // then BGK, post = f - omega (f - feq) + (1 - omega/2) w c.a, or TRT. The same operations in
-  // the same order, except the products with a zero velocity component and the zero source,
-  // which add exactly nothing (the populations are equal to update_cell's to the last bit;
-  // tested), and 1.5 |u|^2 formed once per cell.
+  // The pulled populations of the run, direction by direction, and where the results go.
+  const double* in[Q];
+  double* out[Q];
+  for (int q = 0; q < Q; ++q) {
+    in[q] = src + q * stride_ + first - (cx[q] + cy[q] * nx_);
+    out[q] = dst + q * stride_ + first;
+  }
+  collide_plain<kTrt>(last - first, in, out);
+}
+
+template <bool kTrt>
+void Lattice::collide_plain(int n, const double* const* in, double* const* out) const {
+  // update_cell for a fluid cell with fluid neighbours, in one pass over n cells with the nine
+  // directions written out (d2q9.hpp's numbering): in[q][i] is cell i's pulled population q,
+  // out[q][i] its result. p = sum f, j = sum c f, u = j / p0 + a / 2, then BGK,
+  // post = f - omega (f - feq) + (1 - omega/2) w c.a, or TRT. The same operations in the same
+  // order, except the products with a zero velocity component and the zero source, which add
+  // exactly nothing (the populations are equal to update_cell's to the last bit; tested), and
+  // 1.5 |u|^2 formed once per cell.
   const double omega = 1.0 / tau_, omega_minus = omega_minus_;
-  const std::ptrdiff_t s = static_cast<std::ptrdiff_t>(stride_), row = nx_;
-  const double* __restrict f0 = src + first;
-  const double* __restrict f1 = src + 1 * s + first - 1;
-  const double* __restrict f2 = src + 2 * s + first - row;
-  const double* __restrict f3 = src + 3 * s + first + 1;
-  const double* __restrict f4 = src + 4 * s + first + row;
-  const double* __restrict f5 = src + 5 * s + first - 1 - row;
-  const double* __restrict f6 = src + 6 * s + first + 1 - row;
-  const double* __restrict f7 = src + 7 * s + first + 1 + row;
-  const double* __restrict f8 = src + 8 * s + first - 1 + row;
-  double* __restrict g0 = dst + first;
-  double* __restrict g1 = dst + 1 * s + first;
-  double* __restrict g2 = dst + 2 * s + first;
-  double* __restrict g3 = dst + 3 * s + first;
-  double* __restrict g4 = dst + 4 * s + first;
-  double* __restrict g5 = dst + 5 * s + first;
-  double* __restrict g6 = dst + 6 * s + first;
-  double* __restrict g7 = dst + 7 * s + first;
-  double* __restrict g8 = dst + 8 * s + first;
+  const double* __restrict f0 = in[0];
+  const double* __restrict f1 = in[1];
+  const double* __restrict f2 = in[2];
+  const double* __restrict f3 = in[3];
+  const double* __restrict f4 = in[4];
+  const double* __restrict f5 = in[5];
+  const double* __restrict f6 = in[6];
+  const double* __restrict f7 = in[7];
+  const double* __restrict f8 = in[8];
+  double* __restrict g0 = out[0];
+  double* __restrict g1 = out[1];
+  double* __restrict g2 = out[2];
+  double* __restrict g3 = out[3];
+  double* __restrict g4 = out[4];
+  double* __restrict g5 = out[5];
+  double* __restrict g6 = out[6];
+  double* __restrict g7 = out[7];
+  double* __restrict g8 = out[8];
   double force[Q];  // the body force, relaxed as the antisymmetric part is (omega for BGK)
   for (int q = 0; q < Q; ++q)
     force[q] = (1 - 0.5 * (kTrt ? omega_minus : omega)) * w[q] * (cx[q] * ax_ + cy[q] * ay_);
   const double ax = ax_, ay = ay_, w0 = w[0], w1 = w[1], w5 = w[5];
-  const int n = last - first;
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
     const double a0 = f0[i], a1 = f1[i], a2 = f2[i], a3 = f3[i], a4 = f4[i], a5 = f5[i], a6 = f6[i], a7 = f7[i],
@@ -317,41 +383,122 @@ void Lattice::update_plain_run(int first, int last, const double* src, double* d
 }
 
 void Lattice::update_mixed_run(int first, int last, const double* src, double* dst) const {
-  if (collision_ == Collision::TRT) update_mixed_run<true>(first, last, src, dst);
-  else update_mixed_run<false>(first, last, src, dst);
+  if (collision_ == Collision::TRT) update_mixed_cells<true, false>(nullptr, first, last, src, dst);
+  else update_mixed_cells<false, false>(nullptr, first, last, src, dst);
+}
+
+void Lattice::update_listed_mixed(int first, int last, const double* src, double* dst) const {
+  if (collision_ == Collision::TRT) update_mixed_cells<true, true>(listed_mixed_.cells.data(), first, last, src, dst);
+  else update_mixed_cells<false, true>(listed_mixed_.cells.data(), first, last, src, dst);
+}
+
+void Lattice::update_listed_plain(int first, int last, const double* src, double* dst) const {
+  if (collision_ == Collision::TRT) update_listed_plain<true>(first, last, src, dst);
+  else update_listed_plain<false>(first, last, src, dst);
 }
 
 template <bool kTrt>
-void Lattice::update_mixed_run(int first, int last, const double* src, double* dst) const {
+void Lattice::update_listed_plain(int first, int last, const double* src, double* dst) const {
+  // Listed plain cells (first is a block's start): gathered, the plain kernel's arithmetic on
+  // the block's arrays, scattered.
+  double f[Q][kListBlock], g[Q][kListBlock];
+  const double* in[Q];
+  double* out[Q];
+  const int n = last - first;
+  const int* cell = listed_plain_.cells.data() + first;
+  for (int q = 0; q < Q; ++q) {
+    const std::ptrdiff_t* from = listed_plain_.from.data() + static_cast<std::size_t>(first) * Q + static_cast<std::size_t>(q) * n;
+#pragma omp simd
+    for (int i = 0; i < n; ++i) f[q][i] = src[from[i]];
+    in[q] = f[q];
+    out[q] = g[q];
+  }
+  collide_plain<kTrt>(n, in, out);
+  scatter(cell, n, g, dst);
+}
+
+void Lattice::scatter(const int* cell, int n, const double (*g)[kListBlock], double* dst) const {
+  // Back run by run (the cells of a run are consecutive): contiguous stores. One store per
+  // cell and direction through the cell list cost twice the whole update of a crossing band.
+  for (int i = 0; i < n;) {
+    int len = 1;
+    while (i + len < n && cell[i + len] == cell[i] + len) ++len;
+    for (int q = 0; q < Q; ++q) {
+      double* to = dst + q * stride_ + cell[i];
+      const double* from = g[q] + i;
+      for (int j = 0; j < len; ++j) to[j] = from[j];
+    }
+    i += len;
+  }
+}
+
+template <bool kTrt, bool kListed>
+void Lattice::update_mixed_cells(const int* cells, int first, int last, const double* src, double* dst) const {
   // update_cell for cells inside the window, written out per direction so that the
   // compiler vectorises it: the gather selects the half-way bounce-back (with the moving-wall
   // term) where the source cell is a wall, and the collision is the partially saturated one with
   // B = 0 for fluid cells (exactly the plain BGK update: omega (1 - 0) = omega, 0 Omega_s = 0;
-  // under TRT the fluid cells take the TRT update instead).
+  // under TRT the fluid cells take the TRT update instead; a plain cell through here gets the
+  // plain kernel's populations to the last bit, tested).
+  //
+  // The cells are a run within a row, first .. last - 1 (kListed false), or any listed cells,
+  // cells[first .. last - 1] (kListed true: the short runs of a crack across the rows, gathered
+  // so that a block of 64 is not cut into runs of a few cells each). Either way the gather
+  // fills the block's arrays, the collision works on them alone, and the scatter writes back.
   constexpr int kBlock = 64;
   double f[Q][kBlock];
   double feq[Q][kBlock], feq_wall[Q][kBlock];  // each equilibrium once, as update_cell
   double p[kBlock], ux[kBlock], uy[kBlock], usq[kBlock], B[kBlock], wx[kBlock], wy[kBlock], wsq[kBlock], source[kBlock];
+  double eps[kBlock];
+  int cell[kBlock];
+  static_assert(kBlock == kListBlock, "a listed block is a kernel block");
+  double post[kListed ? Q : 1][kBlock];
   const double omega = 1.0 / tau_, t = tau_ - 0.5, relax_force = 1 - 0.5 * omega;
   const double omega_minus = omega_minus_, relax_force_minus = 1 - 0.5 * omega_minus_;
   const char* wall = wall_.data();
   const double* wall_ux = wall_ux_lb.data();
   const double* wall_uy = wall_uy_lb.data();
+  const double* solid = solid_fraction.data();
+  const char* is_source = is_source_.data();
+  const double per_source = source_per_cell_ * cs2;
   for (int b = first; b < last; b += kBlock) {
     const int n = std::min(kBlock, last - b);
+    for (int i = 0; i < n; ++i) cell[i] = kListed ? cells[b + i] : b + i;
     for (int q = 0; q < Q; ++q) {
       const int off = cx[q] + cy[q] * nx_;
-      const double* in = src + q * stride_ + b - off;
-      const double* back = src + opposite[q] * stride_ + b;
-      const char* from_wall = wall + b - off;
-      const double* sux = wall_ux + b - off;
-      const double* suy = wall_uy + b - off;
       const double ex = cx[q], ey = cy[q], k = 6.0 * w[q] * p0;
+      if constexpr (kListed) {
+        // Offsets into src made by classify(): the pulled population, or the cell's own
+        // opposite one where the source is a wall (its moving-wall term added below).
+        const std::ptrdiff_t* from = listed_mixed_.from.data() + static_cast<std::size_t>(b) * Q + static_cast<std::size_t>(q) * n;
+        (void)off, (void)ex, (void)ey, (void)k;
 #pragma omp simd
-      for (int i = 0; i < n; ++i) {  // both sides read, then selected: the compiler vectorises a select
-        const double bounced = back[i] + k * (ex * sux[i] + ey * suy[i]), pulled = in[i];
-        f[q][i] = from_wall[i] ? bounced : pulled;
+        for (int i = 0; i < n; ++i) f[q][i] = src[from[i]];
+      } else {
+        const double* in = src + q * stride_ + b - off;
+        const double* back = src + opposite[q] * stride_ + b;
+        const char* from_wall = wall + b - off;
+        const double* sux = wall_ux + b - off;
+        const double* suy = wall_uy + b - off;
+#pragma omp simd
+        for (int i = 0; i < n; ++i) {  // both sides read, then selected: the compiler vectorises a select
+          const double bounced = back[i] + k * (ex * sux[i] + ey * suy[i]), pulled = in[i];
+          f[q][i] = from_wall[i] ? bounced : pulled;
+        }
       }
+    }
+    if constexpr (kListed)
+      for (int l = listed_mixed_.link_begin[b / kBlock]; l < listed_mixed_.link_begin[b / kBlock + 1]; ++l) {
+        const WallLink& link = listed_mixed_.links[l];
+        const int q = link.direction;
+        f[q][link.position] += 6.0 * w[q] * p0 * (cx[q] * wall_ux[link.wall] + cy[q] * wall_uy[link.wall]);
+      }
+    for (int i = 0; i < n; ++i) {
+      const int c = cell[i];
+      eps[i] = solid[c];
+      wx[i] = wall_ux[c];
+      wy[i] = wall_uy[c];
+      source[i] = is_source[c] ? per_source : 0.0;
     }
 #pragma omp simd
     for (int i = 0; i < n; ++i) {  // the moments as in update_plain_run
@@ -359,9 +506,6 @@ void Lattice::update_mixed_run(int first, int last, const double* src, double* d
       ux[i] = f[1][i] - f[3][i] + f[5][i] - f[6][i] - f[7][i] + f[8][i];
       uy[i] = f[2][i] - f[4][i] + f[5][i] + f[6][i] - f[7][i] - f[8][i];
     }
-    const double* eps = solid_fraction.data() + b;
-    const char* is_source = is_source_.data() + b;
-    const double per_source = source_per_cell_ * cs2;
 #pragma omp simd
     for (int i = 0; i < n; ++i) {
       ux[i] = ux[i] / p0 + 0.5 * ax_;
@@ -369,10 +513,7 @@ void Lattice::update_mixed_run(int first, int last, const double* src, double* d
       usq[i] = 1.5 * (ux[i] * ux[i] + uy[i] * uy[i]);
       const double weight = eps[i] * t / ((1.0 - eps[i]) + t);
       B[i] = eps[i] > 0 ? weight : 0.0;
-      wx[i] = wall_ux[b + i];
-      wy[i] = wall_uy[b + i];
       wsq[i] = 1.5 * (wx[i] * wx[i] + wy[i] * wy[i]);
-      source[i] = is_source[i] ? per_source : 0.0;
     }
     for (int q = 0; q < Q; ++q) {
       const double ex = cx[q], ey = cy[q], wq = w[q];
@@ -387,7 +528,7 @@ void Lattice::update_mixed_run(int first, int last, const double* src, double* d
     for (int q = 0; q < Q; ++q) {
       const int o = opposite[q];
       const double wq = w[q], dot_a = cx[q] * ax_ + cy[q] * ay_;
-      double* out = dst + q * stride_ + b;
+      double* out = kListed ? post[q] : dst + q * stride_ + b;  // listed cells: scattered after the block
 #pragma omp simd
       for (int i = 0; i < n; ++i) {
         const double omega_s = f[o][i] - f[q][i] + feq_wall[q][i] - feq[o][i];
@@ -403,13 +544,14 @@ void Lattice::update_mixed_run(int first, int last, const double* src, double* d
         }
       }
     }
+    if constexpr (kListed) scatter(cell, n, post, dst);
   }
 }
 
 void Lattice::initialise(double p, double ux, double uy) {
   for (int c = 0; c < cells(); ++c)
     for (int q = 0; q < Q; ++q)
-      for (auto& f : f_) f[q * stride_ + c] = equilibrium(q, p, ux, uy);
+      for (int i = 0; i < 2; ++i) base(i)[q * stride_ + c] = equilibrium(q, p, ux, uy);
 }
 
 void Lattice::update_cell(int cell, const int* nb, const double* src, double* dst) const {
@@ -478,8 +620,8 @@ void Lattice::update_cell(int cell, const int* nb, const double* src, double* ds
 }
 
 void Lattice::step_dense() {
-  const double* src = f_[cur_].data();
-  double* dst = f_[1 - cur_].data();
+  const double* src = base(cur_);
+  double* dst = base(1 - cur_);
   int offset[Q];
   for (int q = 0; q < Q; ++q) offset[q] = cx[q] + cy[q] * nx_;
   // Pull scheme: every cell writes only its own populations, so rows can run on any number of
@@ -518,17 +660,28 @@ void Lattice::step_dense() {
 }
 
 void Lattice::step_active() {
-  const double* src = f_[cur_].data();
-  double* dst = f_[1 - cur_].data();
+  const double* src = base(cur_);
+  double* dst = base(1 - cur_);
   const int n = static_cast<int>(segments_.size());
+  const int plain = static_cast<int>(listed_plain_.cells.size()), mixed = static_cast<int>(listed_mixed_.cells.size());
 #pragma omp parallel
   {
-#pragma omp for schedule(static)
+#pragma omp for schedule(static) nowait
     for (int i = 0; i < n; ++i) {
       const Segment& seg = segments_[i];
       const int c = active_[seg.k];
       if (seg.kind != Kind::Single) update_run(seg.kind, c, c + seg.length, src, dst);
       else update_cell(c, &neighbours_[static_cast<std::size_t>(seg.k) * Q], src, dst);
+    }
+#pragma omp for schedule(static) nowait
+    for (int b = 0; b < plain; b += kListBlock) {
+      prefetch_block(listed_plain_, b + kListBlock, src, dst);
+      update_listed_plain(b, std::min(b + kListBlock, plain), src, dst);
+    }
+#pragma omp for schedule(static)
+    for (int b = 0; b < mixed; b += kListBlock) {
+      prefetch_block(listed_mixed_, b + kListBlock, src, dst);
+      update_listed_mixed(b, std::min(b + kListBlock, mixed), src, dst);
     }
   }
   cur_ = 1 - cur_;
@@ -539,7 +692,7 @@ double Lattice::impose_pressure(int cell, double p_lb) {
   const double before = pressure(cell);
   double ux, uy;
   velocity(cell, ux, uy);
-  for (int q = 0; q < Q; ++q) f_[cur_][q * stride_ + cell] = equilibrium(q, p_lb, ux, uy);
+  for (int q = 0; q < Q; ++q) base(cur_)[q * stride_ + cell] = equilibrium(q, p_lb, ux, uy);
   return p_lb - before;
 }
 
@@ -561,16 +714,17 @@ void Lattice::velocity(int cell, double& ux, double& uy) const {
   uy = jy / p0 - 0.5 * ay_;
 }
 
-Lattice::State Lattice::save() const { return {f_[cur_], solid_fraction, wall_ux_lb, wall_uy_lb, steps_}; }
+Lattice::State Lattice::save() const {
+  return {{base(cur_), base(cur_) + stride_ * Q}, solid_fraction, wall_ux_lb, wall_uy_lb, steps_};
+}
 
 void Lattice::load(const State& s) {
-  if (s.populations.size() != f_[0].size()) throw std::invalid_argument("lattice state of another size");
+  if (s.populations.size() != stride_ * Q) throw std::invalid_argument("lattice state of another size");
   solid_fraction = s.solid_fraction;
   wall_ux_lb = s.wall_ux;
   wall_uy_lb = s.wall_uy;
   update_geometry(all_cells(), false);  // the populations come with the state: no fill or hand-over
-  f_[cur_] = s.populations;
-  f_[1 - cur_] = s.populations;
+  for (int i = 0; i < 2; ++i) std::copy(s.populations.begin(), s.populations.end(), base(i));
   steps_ = s.steps;
 }
 

@@ -13,6 +13,7 @@
 //
 // Two kernels with identical results: dense (every cell of the window) and active (only the
 // listed non-solid cells, through a neighbour table), whose cost follows the wetted cells.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -88,7 +89,7 @@ class Lattice {
   const std::vector<int>& active_cells() const { return active_; }
   std::uint64_t steps() const { return steps_; }
 
-  double population(int q, int cell) const { return f_[cur_][static_cast<std::size_t>(q) * stride_ + cell]; }
+  double population(int q, int cell) const { return base(cur_)[static_cast<std::size_t>(q) * stride_ + cell]; }
 
   // Whole state, for checkpoints: populations, geometry, step count.
   struct State {
@@ -112,7 +113,10 @@ class Lattice {
   bool row_kernel_;
   int wall_mass_radius_;
   std::size_t stride_;  // padded cell count per direction
+  static constexpr std::size_t kSkew = 256;
   std::vector<double> f_[2];
+  double* base(int i) { return f_[i].data() + i * kSkew; }
+  const double* base(int i) const { return f_[i].data() + i * kSkew; }
   int cur_ = 0;
   double ax_ = 0, ay_ = 0;
   std::vector<int> source_cells_;
@@ -138,6 +142,24 @@ class Lattice {
     Kind kind = Kind::Single;
   };
   std::vector<Segment> segments_;
+  // Cells of runs shorter than kShortRun, in active order: a crack across the rows has a few
+  // cells per row, and the row kernels' setup per run would cost more than the cells. The
+  // kernels take them kListBlock at a time whatever rows they are in: gather into the block's
+  // arrays (offsets made by classify), the row kernels' arithmetic, scatter run by run.
+  static constexpr int kShortRun = 16, kListBlock = 64;
+  struct WallLink {
+    int position, direction, wall;  // in the block; q; the wall cell whose velocity enters
+  };
+  struct ListedCells {
+    std::vector<int> cells;
+    std::vector<std::ptrdiff_t> from;  // per block, direction, cell: the offset in src it pulls from
+    std::vector<WallLink> links;       // bounce-back from moving walls, by block
+    std::vector<int> link_begin;       // per block, into links (one past the end last)
+  };
+  ListedCells listed_plain_, listed_mixed_;
+  void build_gather(ListedCells& list) const;
+  void prefetch_block(const ListedCells& list, int first, const double* src, double* dst) const;
+  void scatter(const int* cells, int n, const double (*block)[kListBlock], double* dst) const;
   std::vector<char> pending_;  // fresh cells not filled yet, during a refresh
   std::vector<double> counted_fraction_;  // eps at the last refresh: the mass held is counted with it
   void update_geometry(const std::vector<int>& changed, bool hand_over);
@@ -149,9 +171,18 @@ class Lattice {
   void update_plain_run(int first, int last, const double* src, double* dst) const;
   template <bool kTrt>
   void update_plain_run(int first, int last, const double* src, double* dst) const;
-  void update_mixed_run(int first, int last, const double* src, double* dst) const;
+  // The plain kernel's arithmetic on n cells: in[q][i] pulled, out[q][i] written.
   template <bool kTrt>
+  void collide_plain(int n, const double* const* in, double* const* out) const;
   void update_mixed_run(int first, int last, const double* src, double* dst) const;
+  // The mixed kernel on a run (kListed false: cells first .. last - 1) or on listed cells
+  // (kListed true: cells[first .. last - 1], a block of listed_mixed_).
+  template <bool kTrt, bool kListed>
+  void update_mixed_cells(const int* cells, int first, int last, const double* src, double* dst) const;
+  void update_listed_mixed(int first, int last, const double* src, double* dst) const;
+  void update_listed_plain(int first, int last, const double* src, double* dst) const;
+  template <bool kTrt>
+  void update_listed_plain(int first, int last, const double* src, double* dst) const;
   std::uint64_t steps_ = 0;
 };
 
