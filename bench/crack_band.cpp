@@ -99,11 +99,11 @@ BandResult run_band(const Case& c, double budget_s) {
 double dense_mlups(double budget_s) {
   Lattice lattice({kWindowCells, kWindowCells, 0.8, true, true, Collision::TRT, 0.25});
   lattice.initialise(1e-3, 0, 0);
-  lattice.step_dense();
+  lattice.step_active();
   double updates = 0;
   const auto t = Clock::now();
   while (seconds_since(t) < budget_s) {
-    lattice.step_dense();
+    lattice.step_active();
     updates += lattice.cells();
   }
   return updates / seconds_since(t) / 1e6;

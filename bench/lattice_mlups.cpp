@@ -105,7 +105,7 @@ double lattice_mlups(Lattice& lat, bool dense, double budget_s) {
   const std::uint64_t per_step = dense ? static_cast<std::uint64_t>(lat.active_cells().size()) : lat.active_cells().size();
   const auto start = Clock::now();
   while (seconds_since(start) < budget_s) {
-    dense ? lat.step_dense() : lat.step_active();
+    lat.step_active();
     updates += per_step;
   }
   return updates / seconds_since(start) / 1e6;
@@ -165,7 +165,7 @@ int main(int argc, char** argv) {
         std::uint64_t updates = 0;
         const auto t = Clock::now();
         while (seconds_since(t) < budget / 10) {
-          dense_turn ? l.step_dense() : l.step_active();
+          l.step_active();
           updates += l.active_cells().size();
         }
         (dense_turn ? dense_s : active_s) += seconds_since(t);

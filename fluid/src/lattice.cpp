@@ -29,9 +29,8 @@ Lattice::Lattice(const LatticeSettings& s)
        << "dt, or refine dx less: tau* - 1/2 = 3 nu dt / dx^2";
     throw std::invalid_argument(os.str());
   }
-  // Pad each direction's array by 8 doubles past a multiple of 8, so that power-of-two
-  // windows do not alias in cache (DESIGN §10).
-  stride_ = (static_cast<std::size_t>(cells()) + 7) / 8 * 8 + 8;
+  slot_.assign(cells(), -1);
+  stride_ = padded(0);
   for (int i = 0; i < 2; ++i) f_[i].assign(stride_ * Q + i * kSkew, 0.0);
   solid_fraction.assign(cells(), 0.0);
   wall_ux_lb.assign(cells(), 0.0);
@@ -103,8 +102,10 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
     std::vector<int> kept;
     kept.reserve(active_.size());
     std::set_difference(active_.begin(), active_.end(), gone.begin(), gone.end(), std::back_inserter(kept));
-    active_.clear();
-    std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), std::back_inserter(active_));
+    std::vector<int> next;
+    next.reserve(kept.size() + fresh.size());
+    std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), std::back_inserter(next));
+    relayout(std::move(next), gone);
     neighbours_.assign(active_.size() * Q, kOutside);
     for (std::size_t k = 0; k < active_.size(); ++k) {
       const int c = active_[k];
@@ -130,7 +131,7 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
     if (!pending_[c]) ++old_fluid, old_sum += pressure(c);
   auto fill = [&](int c, double p) {
     for (int q = 0; q < Q; ++q)
-      for (int i = 0; i < 2; ++i) base(i)[q * stride_ + c] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
+      for (int i = 0; i < 2; ++i) base(i)[q * stride_ + slot_[c]] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
     moved -= (1.0 - solid_fraction[c]) * p0 + p;
   };
   // New cells are filled in waves outwards from the old fluid, each with the mean pressure of
@@ -161,8 +162,9 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
   // cells and the fluid would rush back at Mach ~0.3 (seen when a closed notch first opens).
   if (moved != 0 && old_fluid > 0 && !active_.empty()) {
     const double per_cell = moved / static_cast<double>(active_.size());
-    for (int c : active_)
-      for (int q = 0; q < Q; ++q) base(cur_)[q * stride_ + c] += w[q] * per_cell;
+    double* f = base(cur_);
+    for (std::size_t k = 0; k < active_.size(); ++k)
+      for (int q = 0; q < Q; ++q) f[q * stride_ + k] += w[q] * per_cell;
   }
   // A wall that moves by part of a cell hands its mass to the fluid around it (settings:
   // wall_mass_radius_cells), which the flow then carries: the cells within R, itself included.
@@ -176,8 +178,37 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
         if (!wall_[y * nx_ + x] && (x - xc) * (x - xc) + (y - yc) * (y - yc) <= R * R) around.push_back(y * nx_ + x);
     const double share = d / static_cast<double>(around.size());  // c itself is a fluid cell: never empty
     for (int n : around)
-      for (int q = 0; q < Q; ++q) base(cur_)[q * stride_ + n] += w[q] * share;
+      for (int q = 0; q < Q; ++q) base(cur_)[q * stride_ + slot_[n]] += w[q] * share;
   }
+}
+
+std::size_t Lattice::padded(std::size_t n) {
+  // A multiple of 8 doubles plus 8, so that the nine directions' arrays do not start at the
+  // same place modulo the cache's way size (DESIGN §10).
+  return (n + 7) / 8 * 8 + 8;
+}
+
+void Lattice::relayout(std::vector<int> next, const std::vector<int>& gone) {
+  // The populations are stored for the active cells only, in their order (slot k holds the
+  // cell active_[k]): a crack's cells lie together in memory whatever rows it crosses. When the
+  // active cells change, the current lattice moves to the new slots (the other is overwritten
+  // by the next step); a fresh cell starts at the state initialise() gave the window, until the
+  // hand-over fills it.
+  const std::size_t stride = padded(next.size());
+  std::vector<double> moved(stride * Q + cur_ * kSkew);
+  double* to = moved.data() + cur_ * kSkew;
+  const double* from = base(cur_);
+  for (std::size_t k = 0; k < next.size(); ++k) {
+    const int c = next[k], old = slot_[c];
+    for (int q = 0; q < Q; ++q)
+      to[q * stride + k] = old >= 0 ? from[q * stride_ + old] : equilibrium(q, initial_p_, initial_ux_, initial_uy_);
+  }
+  for (int c : gone) slot_[c] = -1;
+  for (std::size_t k = 0; k < next.size(); ++k) slot_[next[k]] = static_cast<int>(k);
+  f_[cur_] = std::move(moved);
+  f_[1 - cur_].assign(stride * Q + (1 - cur_) * kSkew, 0.0);
+  stride_ = stride;
+  active_ = std::move(next);
 }
 
 void Lattice::set_source(std::vector<int> cells_in, double volume_per_step_lb) {
@@ -225,9 +256,16 @@ void Lattice::classify(const std::vector<int>& changed, const std::vector<int>& 
              active_[k + seg.length] == active_[k] + seg.length &&
              (active_[k] % nx_) + seg.length < nx_)  // runs stay within a row
         ++seg.length;
-    if (seg.kind != Kind::Single && seg.length < kShortRun) {
-      auto& list = seg.kind == Kind::Plain ? listed_plain_.cells : listed_mixed_.cells;
-      for (int i = 0; i < seg.length; ++i) list.push_back(active_[k + i]);
+    // Listed, for the kernels that gather: plain cells in runs too short for the row kernel's
+    // setup (a crack across the rows), and every mixed cell — with the plain arithmetic where
+    // it is fluid without a source (only its bounce-back differs: the gather's), else with
+    // the partially saturated one.
+    if (seg.kind == Kind::Mixed || (seg.kind == Kind::Plain && seg.length < kShortRun)) {
+      for (int i = 0; i < seg.length; ++i) {
+        const int c = active_[k + i];
+        const bool fluid = solid_fraction[c] <= 0 && !is_source_[c];
+        (fluid ? listed_plain_ : listed_mixed_).cells.push_back(c);
+      }
     } else {
       segments_.push_back(seg);
     }
@@ -241,7 +279,7 @@ void Lattice::build_gather(ListedCells& list) const {
   // Per block of kListBlock and direction: where in src each population comes from — the
   // source cell's, or the cell's own opposite one where the source is a wall (half-way
   // bounce-back) — and a link to that wall, whose velocity the kernel adds (it can change
-  // every window without a refresh). Plain cells have no wall neighbours.
+  // every window without a refresh).
   const int listed = static_cast<int>(list.cells.size());
   const auto stride = static_cast<std::ptrdiff_t>(stride_);
   list.from.resize(static_cast<std::size_t>(listed) * Q);
@@ -254,38 +292,12 @@ void Lattice::build_gather(ListedCells& list) const {
       std::ptrdiff_t* from = list.from.data() + static_cast<std::size_t>(b) * Q + static_cast<std::size_t>(q) * n;
       for (int i = 0; i < n; ++i) {
         const int c = list.cells[b + i], s = c - off;
-        from[i] = wall_[s] ? opposite[q] * stride + c : q * stride + s;
+        from[i] = wall_[s] ? opposite[q] * stride + slot_[c] : q * stride + slot_[s];
         if (wall_[s]) list.links.push_back({i, q, s});
       }
     }
     list.link_begin.push_back(static_cast<int>(list.links.size()));
   }
-}
-
-void Lattice::prefetch_block(const ListedCells& list, int first, const double* src, double* dst) const {
-  // A band across the rows meets a new row every few cells, and rows longer than 4 KiB are
-  // apart by more than the hardware prefetchers look (they stay within a page): every line
-  // would be a demand miss. The next block's lines are known, so ask for them now: the first
-  // cell of each run and every eighth cell (a line holds eight), each direction's source and
-  // destination.
-  const int listed = static_cast<int>(list.cells.size());
-  if (first >= listed) return;
-  const int n = std::min(kListBlock, listed - first);
-  const int* cell = list.cells.data() + first;
-  for (int q = 0; q < Q; ++q) {
-    const std::ptrdiff_t* from = list.from.data() + static_cast<std::size_t>(first) * Q + static_cast<std::size_t>(q) * n;
-    double* to = dst + q * stride_;
-    for (int i = 0; i < n; ++i)
-      if (i == 0 || cell[i] != cell[i - 1] + 1 || (cell[i] & 7) == 0) {
-        __builtin_prefetch(src + from[i], 0);
-        __builtin_prefetch(to + cell[i], 1);
-      }
-  }
-}
-
-void Lattice::update_run(Kind kind, int first, int last, const double* src, double* dst) const {
-  if (kind == Kind::Plain) update_plain_run(first, last, src, dst);
-  else update_mixed_run(first, last, src, dst);
 }
 
 // The row kernels write the directions out in d2q9.hpp's numbering: it must not change under them.
@@ -303,8 +315,10 @@ void Lattice::update_plain_run(int first, int last, const double* src, double* d
   const double* in[Q];
   double* out[Q];
   for (int q = 0; q < Q; ++q) {
-    in[q] = src + q * stride_ + first - (cx[q] + cy[q] * nx_);
-    out[q] = dst + q * stride_ + first;
+    // A plain cell's neighbours are all fluid: each direction's sources are consecutive active
+    // cells, so consecutive slots.
+    in[q] = src + q * stride_ + slot_[first - (cx[q] + cy[q] * nx_)];
+    out[q] = dst + q * stride_ + slot_[first];
   }
   collide_plain<kTrt>(last - first, in, out);
 }
@@ -382,14 +396,9 @@ void Lattice::collide_plain(int n, const double* const* in, double* const* out) 
   }
 }
 
-void Lattice::update_mixed_run(int first, int last, const double* src, double* dst) const {
-  if (collision_ == Collision::TRT) update_mixed_cells<true, false>(nullptr, first, last, src, dst);
-  else update_mixed_cells<false, false>(nullptr, first, last, src, dst);
-}
-
 void Lattice::update_listed_mixed(int first, int last, const double* src, double* dst) const {
-  if (collision_ == Collision::TRT) update_mixed_cells<true, true>(listed_mixed_.cells.data(), first, last, src, dst);
-  else update_mixed_cells<false, true>(listed_mixed_.cells.data(), first, last, src, dst);
+  if (collision_ == Collision::TRT) update_listed_mixed<true>(first, last, src, dst);
+  else update_listed_mixed<false>(first, last, src, dst);
 }
 
 void Lattice::update_listed_plain(int first, int last, const double* src, double* dst) const {
@@ -399,8 +408,9 @@ void Lattice::update_listed_plain(int first, int last, const double* src, double
 
 template <bool kTrt>
 void Lattice::update_listed_plain(int first, int last, const double* src, double* dst) const {
-  // Listed plain cells (first is a block's start): gathered, the plain kernel's arithmetic on
-  // the block's arrays, scattered.
+  // Listed fluid cells without a source (first is a block's start): gathered, the moving walls'
+  // terms added to the bounced populations, the plain kernel's arithmetic on the block's
+  // arrays (update_cell's for eps = 0 to the last bit, tested), back run by run.
   double f[Q][kListBlock], g[Q][kListBlock];
   const double* in[Q];
   double* out[Q];
@@ -413,18 +423,30 @@ void Lattice::update_listed_plain(int first, int last, const double* src, double
     in[q] = f[q];
     out[q] = g[q];
   }
+  add_wall_terms(listed_plain_, first / kListBlock, f);
   collide_plain<kTrt>(n, in, out);
   scatter(cell, n, g, dst);
 }
 
+void Lattice::add_wall_terms(const ListedCells& list, int block, double (*f)[kListBlock]) const {
+  // Half-way bounce-back from a moving wall adds 6 w_q p0 (c_q . u_wall) (He-Luo form), as in
+  // update_cell; the velocities are read now (they change every window without a refresh).
+  for (int l = list.link_begin[block]; l < list.link_begin[block + 1]; ++l) {
+    const WallLink& link = list.links[l];
+    const int q = link.direction;
+    f[q][link.position] += 6.0 * w[q] * p0 * (cx[q] * wall_ux_lb[link.wall] + cy[q] * wall_uy_lb[link.wall]);
+  }
+}
+
 void Lattice::scatter(const int* cell, int n, const double (*g)[kListBlock], double* dst) const {
-  // Back run by run (the cells of a run are consecutive): contiguous stores. One store per
-  // cell and direction through the cell list cost twice the whole update of a crossing band.
+  // Back run by run of consecutive slots (a crossing band's listed cells are often consecutive
+  // across rows): contiguous stores. One store per cell and direction cost twice the whole
+  // update of a crossing band.
   for (int i = 0; i < n;) {
     int len = 1;
-    while (i + len < n && cell[i + len] == cell[i] + len) ++len;
+    while (i + len < n && slot_[cell[i + len]] == slot_[cell[i]] + len) ++len;
     for (int q = 0; q < Q; ++q) {
-      double* to = dst + q * stride_ + cell[i];
+      double* to = dst + q * stride_ + slot_[cell[i]];
       const double* from = g[q] + i;
       for (int j = 0; j < len; ++j) to[j] = from[j];
     }
@@ -432,137 +454,109 @@ void Lattice::scatter(const int* cell, int n, const double (*g)[kListBlock], dou
   }
 }
 
-template <bool kTrt, bool kListed>
-void Lattice::update_mixed_cells(const int* cells, int first, int last, const double* src, double* dst) const {
-  // update_cell for cells inside the window, written out per direction so that the
-  // compiler vectorises it: the gather selects the half-way bounce-back (with the moving-wall
-  // term) where the source cell is a wall, and the collision is the partially saturated one with
-  // B = 0 for fluid cells (exactly the plain BGK update: omega (1 - 0) = omega, 0 Omega_s = 0;
-  // under TRT the fluid cells take the TRT update instead; a plain cell through here gets the
-  // plain kernel's populations to the last bit, tested).
-  //
-  // The cells are a run within a row, first .. last - 1 (kListed false), or any listed cells,
-  // cells[first .. last - 1] (kListed true: the short runs of a crack across the rows, gathered
-  // so that a block of 64 is not cut into runs of a few cells each). Either way the gather
-  // fills the block's arrays, the collision works on them alone, and the scatter writes back.
-  constexpr int kBlock = 64;
+template <bool kTrt>
+void Lattice::update_listed_mixed(int first, int last, const double* src, double* dst) const {
+  // update_cell for listed mixed cells (first is a block's start), written out per direction so
+  // that the compiler vectorises it: the gather (offsets made by build_gather) takes the pulled
+  // population, or the cell's own opposite one where the source is a wall, to which the wall
+  // links add the moving-wall term (half-way bounce-back); the collision is the partially
+  // saturated one with B = 0 for fluid cells (exactly the plain BGK update: omega (1 - 0) =
+  // omega, 0 Omega_s = 0; under TRT the fluid cells take the TRT update instead); the results
+  // go back run by run.
+  constexpr int kBlock = kListBlock;
   double f[Q][kBlock];
   double feq[Q][kBlock], feq_wall[Q][kBlock];  // each equilibrium once, as update_cell
   double p[kBlock], ux[kBlock], uy[kBlock], usq[kBlock], B[kBlock], wx[kBlock], wy[kBlock], wsq[kBlock], source[kBlock];
-  double eps[kBlock];
-  int cell[kBlock];
-  static_assert(kBlock == kListBlock, "a listed block is a kernel block");
-  double post[kListed ? Q : 1][kBlock];
+  double eps[kBlock], post[Q][kBlock];
   const double omega = 1.0 / tau_, t = tau_ - 0.5, relax_force = 1 - 0.5 * omega;
   const double omega_minus = omega_minus_, relax_force_minus = 1 - 0.5 * omega_minus_;
-  const char* wall = wall_.data();
   const double* wall_ux = wall_ux_lb.data();
   const double* wall_uy = wall_uy_lb.data();
   const double* solid = solid_fraction.data();
   const char* is_source = is_source_.data();
   const double per_source = source_per_cell_ * cs2;
-  for (int b = first; b < last; b += kBlock) {
-    const int n = std::min(kBlock, last - b);
-    for (int i = 0; i < n; ++i) cell[i] = kListed ? cells[b + i] : b + i;
-    for (int q = 0; q < Q; ++q) {
-      const int off = cx[q] + cy[q] * nx_;
-      const double ex = cx[q], ey = cy[q], k = 6.0 * w[q] * p0;
-      if constexpr (kListed) {
-        // Offsets into src made by classify(): the pulled population, or the cell's own
-        // opposite one where the source is a wall (its moving-wall term added below).
-        const std::ptrdiff_t* from = listed_mixed_.from.data() + static_cast<std::size_t>(b) * Q + static_cast<std::size_t>(q) * n;
-        (void)off, (void)ex, (void)ey, (void)k;
+  const ListedCells& list = listed_mixed_;
+  const int n = last - first, block = first / kBlock;
+  const int* cell = list.cells.data() + first;
+  for (int q = 0; q < Q; ++q) {
+    const std::ptrdiff_t* from = list.from.data() + static_cast<std::size_t>(first) * Q + static_cast<std::size_t>(q) * n;
 #pragma omp simd
-        for (int i = 0; i < n; ++i) f[q][i] = src[from[i]];
-      } else {
-        const double* in = src + q * stride_ + b - off;
-        const double* back = src + opposite[q] * stride_ + b;
-        const char* from_wall = wall + b - off;
-        const double* sux = wall_ux + b - off;
-        const double* suy = wall_uy + b - off;
-#pragma omp simd
-        for (int i = 0; i < n; ++i) {  // both sides read, then selected: the compiler vectorises a select
-          const double bounced = back[i] + k * (ex * sux[i] + ey * suy[i]), pulled = in[i];
-          f[q][i] = from_wall[i] ? bounced : pulled;
-        }
-      }
-    }
-    if constexpr (kListed)
-      for (int l = listed_mixed_.link_begin[b / kBlock]; l < listed_mixed_.link_begin[b / kBlock + 1]; ++l) {
-        const WallLink& link = listed_mixed_.links[l];
-        const int q = link.direction;
-        f[q][link.position] += 6.0 * w[q] * p0 * (cx[q] * wall_ux[link.wall] + cy[q] * wall_uy[link.wall]);
-      }
-    for (int i = 0; i < n; ++i) {
-      const int c = cell[i];
-      eps[i] = solid[c];
-      wx[i] = wall_ux[c];
-      wy[i] = wall_uy[c];
-      source[i] = is_source[c] ? per_source : 0.0;
-    }
-#pragma omp simd
-    for (int i = 0; i < n; ++i) {  // the moments as in update_plain_run
-      p[i] = f[0][i] + f[1][i] + f[2][i] + f[3][i] + f[4][i] + f[5][i] + f[6][i] + f[7][i] + f[8][i];
-      ux[i] = f[1][i] - f[3][i] + f[5][i] - f[6][i] - f[7][i] + f[8][i];
-      uy[i] = f[2][i] - f[4][i] + f[5][i] + f[6][i] - f[7][i] - f[8][i];
-    }
-#pragma omp simd
-    for (int i = 0; i < n; ++i) {
-      ux[i] = ux[i] / p0 + 0.5 * ax_;
-      uy[i] = uy[i] / p0 + 0.5 * ay_;
-      usq[i] = 1.5 * (ux[i] * ux[i] + uy[i] * uy[i]);
-      const double weight = eps[i] * t / ((1.0 - eps[i]) + t);
-      B[i] = eps[i] > 0 ? weight : 0.0;
-      wsq[i] = 1.5 * (wx[i] * wx[i] + wy[i] * wy[i]);
-    }
-    for (int q = 0; q < Q; ++q) {
-      const double ex = cx[q], ey = cy[q], wq = w[q];
-#pragma omp simd
-      for (int i = 0; i < n; ++i) {
-        const double eu = ex * ux[i] + ey * uy[i];
-        feq[q][i] = wq * (p[i] + p0 * (3.0 * eu + 4.5 * eu * eu - usq[i]));
-        const double ew = ex * wx[i] + ey * wy[i];
-        feq_wall[q][i] = wq * (p[i] + p0 * (3.0 * ew + 4.5 * ew * ew - wsq[i]));
-      }
-    }
-    for (int q = 0; q < Q; ++q) {
-      const int o = opposite[q];
-      const double wq = w[q], dot_a = cx[q] * ax_ + cy[q] * ay_;
-      double* out = kListed ? post[q] : dst + q * stride_ + b;  // listed cells: scattered after the block
-#pragma omp simd
-      for (int i = 0; i < n; ++i) {
-        const double omega_s = f[o][i] - f[q][i] + feq_wall[q][i] - feq[o][i];
-        const double psm = f[q][i] - omega * (1.0 - B[i]) * (f[q][i] - feq[q][i]) + B[i] * omega_s +
-                           (1.0 - B[i]) * relax_force * wq * dot_a + wq * source[i];
-        if constexpr (kTrt) {  // TRT for fluid cells; partially saturated ones relax as under BGK (update_cell)
-          const double sym = 0.5 * (f[q][i] + f[o][i]) - 0.5 * (feq[q][i] + feq[o][i]);
-          const double anti = 0.5 * (f[q][i] - f[o][i]) - 0.5 * (feq[q][i] - feq[o][i]);
-          const double fluid = f[q][i] - omega * sym - omega_minus * anti + relax_force_minus * wq * dot_a + wq * source[i];
-          out[i] = eps[i] > 0 ? psm : fluid;
-        } else {
-          out[i] = psm;
-        }
-      }
-    }
-    if constexpr (kListed) scatter(cell, n, post, dst);
+    for (int i = 0; i < n; ++i) f[q][i] = src[from[i]];
   }
+  add_wall_terms(list, block, f);
+  for (int i = 0; i < n; ++i) {
+    const int c = cell[i];
+    eps[i] = solid[c];
+    wx[i] = wall_ux[c];
+    wy[i] = wall_uy[c];
+    source[i] = is_source[c] ? per_source : 0.0;
+  }
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {  // the moments as in update_plain_run
+    p[i] = f[0][i] + f[1][i] + f[2][i] + f[3][i] + f[4][i] + f[5][i] + f[6][i] + f[7][i] + f[8][i];
+    ux[i] = f[1][i] - f[3][i] + f[5][i] - f[6][i] - f[7][i] + f[8][i];
+    uy[i] = f[2][i] - f[4][i] + f[5][i] + f[6][i] - f[7][i] - f[8][i];
+  }
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    ux[i] = ux[i] / p0 + 0.5 * ax_;
+    uy[i] = uy[i] / p0 + 0.5 * ay_;
+    usq[i] = 1.5 * (ux[i] * ux[i] + uy[i] * uy[i]);
+    const double weight = eps[i] * t / ((1.0 - eps[i]) + t);
+    B[i] = eps[i] > 0 ? weight : 0.0;
+    wsq[i] = 1.5 * (wx[i] * wx[i] + wy[i] * wy[i]);
+  }
+  for (int q = 0; q < Q; ++q) {
+    const double ex = cx[q], ey = cy[q], wq = w[q];
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+      const double eu = ex * ux[i] + ey * uy[i];
+      feq[q][i] = wq * (p[i] + p0 * (3.0 * eu + 4.5 * eu * eu - usq[i]));
+      const double ew = ex * wx[i] + ey * wy[i];
+      feq_wall[q][i] = wq * (p[i] + p0 * (3.0 * ew + 4.5 * ew * ew - wsq[i]));
+    }
+  }
+  for (int q = 0; q < Q; ++q) {
+    const int o = opposite[q];
+    const double wq = w[q], dot_a = cx[q] * ax_ + cy[q] * ay_;
+    double* out = post[q];
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+      const double omega_s = f[o][i] - f[q][i] + feq_wall[q][i] - feq[o][i];
+      const double psm = f[q][i] - omega * (1.0 - B[i]) * (f[q][i] - feq[q][i]) + B[i] * omega_s +
+                         (1.0 - B[i]) * relax_force * wq * dot_a + wq * source[i];
+      if constexpr (kTrt) {  // TRT for fluid cells; partially saturated ones relax as under BGK (update_cell)
+        const double sym = 0.5 * (f[q][i] + f[o][i]) - 0.5 * (feq[q][i] + feq[o][i]);
+        const double anti = 0.5 * (f[q][i] - f[o][i]) - 0.5 * (feq[q][i] - feq[o][i]);
+        const double fluid = f[q][i] - omega * sym - omega_minus * anti + relax_force_minus * wq * dot_a + wq * source[i];
+        out[i] = eps[i] > 0 ? psm : fluid;
+      } else {
+        out[i] = psm;
+      }
+    }
+  }
+  scatter(cell, n, post, dst);
 }
 
 void Lattice::initialise(double p, double ux, double uy) {
-  for (int c = 0; c < cells(); ++c)
+  // The window's start state: the fluid cells now, and the cells that turn fluid later with no
+  // fluid next to them (refresh_geometry's hand-over).
+  initial_p_ = p, initial_ux_ = ux, initial_uy_ = uy;
+  for (std::size_t k = 0; k < active_.size(); ++k)
     for (int q = 0; q < Q; ++q)
-      for (int i = 0; i < 2; ++i) base(i)[q * stride_ + c] = equilibrium(q, p, ux, uy);
+      for (int i = 0; i < 2; ++i) base(i)[q * stride_ + k] = equilibrium(q, p, ux, uy);
 }
 
 void Lattice::update_cell(int cell, const int* nb, const double* src, double* dst) const {
   double f[Q];
+  const int k = slot_[cell];
   for (int q = 0; q < Q; ++q) {
     const int s = nb[q];
     if (s >= 0) {
-      f[q] = src[q * stride_ + s];
+      f[q] = src[q * stride_ + slot_[s]];
     } else {
       // Half-way bounce-back; a moving wall adds 6 w_q p0 (c_q . u_wall) (He-Luo form).
-      f[q] = src[opposite[q] * stride_ + cell];
+      f[q] = src[opposite[q] * stride_ + k];
       if (s <= -2) {
         const int wc = -2 - s;
         f[q] += 6.0 * w[q] * p0 * (cx[q] * wall_ux_lb[wc] + cy[q] * wall_uy_lb[wc]);
@@ -589,14 +583,14 @@ void Lattice::update_cell(int cell, const int* nb, const double* src, double* ds
         const int o = opposite[q];
         const double sym = 0.5 * (f[q] + f[o]) - 0.5 * (feq[q] + feq[o]);
         const double anti = 0.5 * (f[q] - f[o]) - 0.5 * (feq[q] - feq[o]);
-        dst[q * stride_ + cell] = f[q] - omega * sym - omega_minus_ * anti +
+        dst[q * stride_ + k] = f[q] - omega * sym - omega_minus_ * anti +
                                   (1 - 0.5 * omega_minus_) * w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
       }
       return;
     }
     for (int q = 0; q < Q; ++q) {
       const double feq = equilibrium(q, p, ux, uy);
-      dst[q * stride_ + cell] =
+      dst[q * stride_ + k] =
           f[q] - omega * (f[q] - feq) + (1 - 0.5 * omega) * w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
     }
     return;
@@ -614,49 +608,9 @@ void Lattice::update_cell(int cell, const int* nb, const double* src, double* ds
   for (int q = 0; q < Q; ++q) {
     const int o = opposite[q];
     const double omega_s = f[o] - f[q] + feq_wall[q] - feq[o];
-    dst[q * stride_ + cell] = f[q] - omega * (1.0 - B) * (f[q] - feq[q]) + B * omega_s +
+    dst[q * stride_ + k] = f[q] - omega * (1.0 - B) * (f[q] - feq[q]) + B * omega_s +
                               (1.0 - B) * (1 - 0.5 * omega) * w[q] * (cx[q] * ax_ + cy[q] * ay_) + w[q] * source;
   }
-}
-
-void Lattice::step_dense() {
-  const double* src = base(cur_);
-  double* dst = base(1 - cur_);
-  int offset[Q];
-  for (int q = 0; q < Q; ++q) offset[q] = cx[q] + cy[q] * nx_;
-  // Pull scheme: every cell writes only its own populations, so rows can run on any number of
-  // threads with bit-identical results.
-#pragma omp parallel
-  {
-    int nb[Q];
-#pragma omp for schedule(static)
-    for (int y = 0; y < ny_; ++y) {
-      const bool edge_row = y == 0 || y == ny_ - 1;
-      for (int x = 0; x < nx_; ++x) {
-        const int c = index(x, y);
-        const Kind kind = kind_[c];
-        if (kind == Kind::Plain || kind == Kind::Mixed) {  // a run of one kind, row-wise
-          int end = x;
-          while (end < nx_ && kind_[index(end, y)] == kind) ++end;
-          update_run(kind, c, index(end - 1, y) + 1, src, dst);
-          x = end - 1;
-          continue;
-        }
-        if (kind == Kind::Wall) continue;
-        if (edge_row || x == 0 || x == nx_ - 1) {
-          for (int q = 0; q < Q; ++q) nb[q] = neighbour(x, y, q);  // edges: periodic or walls
-        } else {
-          for (int q = 0; q < Q; ++q) {
-            const int s = c - offset[q];
-            nb[q] = wall_[s] ? wall_code(s) : s;
-          }
-        }
-        update_cell(c, nb, src, dst);
-      }
-    }
-  }
-  cur_ = 1 - cur_;
-  ++steps_;
 }
 
 void Lattice::step_active() {
@@ -670,19 +624,13 @@ void Lattice::step_active() {
     for (int i = 0; i < n; ++i) {
       const Segment& seg = segments_[i];
       const int c = active_[seg.k];
-      if (seg.kind != Kind::Single) update_run(seg.kind, c, c + seg.length, src, dst);
+      if (seg.kind == Kind::Plain) update_plain_run(c, c + seg.length, src, dst);
       else update_cell(c, &neighbours_[static_cast<std::size_t>(seg.k) * Q], src, dst);
     }
 #pragma omp for schedule(static) nowait
-    for (int b = 0; b < plain; b += kListBlock) {
-      prefetch_block(listed_plain_, b + kListBlock, src, dst);
-      update_listed_plain(b, std::min(b + kListBlock, plain), src, dst);
-    }
+    for (int b = 0; b < plain; b += kListBlock) update_listed_plain(b, std::min(b + kListBlock, plain), src, dst);
 #pragma omp for schedule(static)
-    for (int b = 0; b < mixed; b += kListBlock) {
-      prefetch_block(listed_mixed_, b + kListBlock, src, dst);
-      update_listed_mixed(b, std::min(b + kListBlock, mixed), src, dst);
-    }
+    for (int b = 0; b < mixed; b += kListBlock) update_listed_mixed(b, std::min(b + kListBlock, mixed), src, dst);
   }
   cur_ = 1 - cur_;
   ++steps_;
@@ -692,7 +640,8 @@ double Lattice::impose_pressure(int cell, double p_lb) {
   const double before = pressure(cell);
   double ux, uy;
   velocity(cell, ux, uy);
-  for (int q = 0; q < Q; ++q) base(cur_)[q * stride_ + cell] = equilibrium(q, p_lb, ux, uy);
+  if (slot_[cell] < 0) throw std::invalid_argument("lattice: impose_pressure on cell " + std::to_string(cell) + ", a wall");
+  for (int q = 0; q < Q; ++q) base(cur_)[q * stride_ + slot_[cell]] = equilibrium(q, p_lb, ux, uy);
   return p_lb - before;
 }
 
@@ -714,17 +663,28 @@ void Lattice::velocity(int cell, double& ux, double& uy) const {
   uy = jy / p0 - 0.5 * ay_;
 }
 
+// States (checkpoints, restart files) hold the whole window, direction-major with the padded
+// window stride (walls zero), whatever the storage inside.
 Lattice::State Lattice::save() const {
-  return {{base(cur_), base(cur_) + stride_ * Q}, solid_fraction, wall_ux_lb, wall_uy_lb, steps_};
+  const std::size_t window = padded(static_cast<std::size_t>(cells()));
+  State s{std::vector<double>(window * Q, 0.0), solid_fraction, wall_ux_lb, wall_uy_lb, steps_};
+  const double* f = base(cur_);
+  for (std::size_t k = 0; k < active_.size(); ++k)
+    for (int q = 0; q < Q; ++q) s.populations[q * window + active_[k]] = f[q * stride_ + k];
+  return s;
 }
 
 void Lattice::load(const State& s) {
-  if (s.populations.size() != stride_ * Q) throw std::invalid_argument("lattice state of another size");
+  const std::size_t window = padded(static_cast<std::size_t>(cells()));
+  if (s.populations.size() != window * Q || s.solid_fraction.size() != static_cast<std::size_t>(cells()))
+    throw std::invalid_argument("lattice state of another size");
   solid_fraction = s.solid_fraction;
   wall_ux_lb = s.wall_ux;
   wall_uy_lb = s.wall_uy;
   update_geometry(all_cells(), false);  // the populations come with the state: no fill or hand-over
-  for (int i = 0; i < 2; ++i) std::copy(s.populations.begin(), s.populations.end(), base(i));
+  for (std::size_t k = 0; k < active_.size(); ++k)
+    for (int q = 0; q < Q; ++q)
+      for (int i = 0; i < 2; ++i) base(i)[q * stride_ + k] = s.populations[q * window + active_[k]];
   steps_ = s.steps;
 }
 

@@ -7,10 +7,10 @@
 
 namespace hydrofrac::fluid::testing {
 
-void run_to_steady(Lattice& lat, bool active, double tol, int max_steps) {
+void run_to_steady(Lattice& lat, double tol, int max_steps) {
   std::vector<double> last(lat.cells(), 0.0);
   for (int s = 0; s < max_steps; s += 1000) {
-    for (int k = 0; k < 1000; ++k) active ? lat.step_active() : lat.step_dense();
+    for (int k = 0; k < 1000; ++k) lat.step_active();
     double change = 0, largest = 1e-300;
     for (int c : lat.active_cells()) {
       double ux, uy;
@@ -32,7 +32,7 @@ double poiseuille_error(int ny, double tau, Collision collision, double magic, i
   const double H = ny, a = 8 * nu * 1e-3 / (H * H);
   lat.set_body_acceleration(a, 0);
   lat.initialise(0, 0, 0);
-  run_to_steady(lat, true, 1e-11, max_steps);
+  run_to_steady(lat, 1e-11, max_steps);
   const double umax = a * H * H / (8 * nu);
   double worst = 0;
   for (int y = 0; y < ny; ++y) {
@@ -55,7 +55,7 @@ double fractional_wall_flow_error(int fluid_rows, double eps, double tau, int ma
   const double a = 8 * nu * 1e-4 / (h * h);
   lat.set_body_acceleration(a, 0);
   lat.initialise(0, 0, 0);
-  run_to_steady(lat, true, 1e-11, max_steps);
+  run_to_steady(lat, 1e-11, max_steps);
   double q = 0;
   for (int y = 0; y < ny; ++y) {
     double ux, uy;

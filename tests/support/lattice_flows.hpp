@@ -8,7 +8,7 @@ namespace hydrofrac::fluid::testing {
 
 // Runs until the largest x-velocity change over 1000 steps is below `tol` of the largest
 // velocity; throws if that takes more than `max_steps`.
-void run_to_steady(Lattice& lat, bool active = true, double tol = 1e-11, int max_steps = 400000);
+void run_to_steady(Lattice& lat, double tol = 1e-11, int max_steps = 400000);
 
 // Plane Poiseuille between the window's bottom and top edges (half-way bounce-back at y = -1/2
 // and y = ny - 1/2), periodic in x, driven by a body acceleration in diffusive scaling (the

@@ -231,25 +231,48 @@ TEST(LatticeConservation, InjectionRaisesThePressureAsTheBulkModulusSays) {
   EXPECT_NEAR(mean, d2q9::cs2 * dv * steps / lat.cells(), 1e-12);
 }
 
-TEST(LatticeKernels, DenseAndActiveKernelsGiveTheSamePopulations) {
-  Lattice dense({16, 9, 0.75, true, false}), active({16, 9, 0.75, true, false});
-  for (Lattice* lat : {&dense, &active}) {
-    for (int x = 3; x < 9; ++x) {
-      lat->solid_fraction[lat->index(x, 4)] = 1.0;
-      lat->solid_fraction[lat->index(x, 5)] = 0.3;
-      lat->wall_ux_lb[lat->index(x, 5)] = 2e-3;
-    }
-    lat->refresh_geometry();
-    lat->set_body_acceleration(1e-6, 0);
-    lat->set_source({lat->index(1, 1)}, 1e-3);
-    lat->initialise(0, 0, 0);
-  }
-  for (int s = 0; s < 500; ++s) {
-    dense.step_dense();
-    active.step_active();
-  }
-  for (int c : dense.active_cells())
-    for (int q = 0; q < d2q9::Q; ++q) ASSERT_EQ(dense.population(q, c), active.population(q, c)) << c << " " << q;
+TEST(LatticeKernels, AFluidRegionEvolvesTheSameInAnyWindowAroundIt) {
+  // The populations are stored for the fluid cells only, in slots that depend on the window
+  // and on the cells around: the same walled box (moving and partially saturated walls, a
+  // source, a body force) in a tight window and at an offset in a wide one, through a wall
+  // that opens halfway (cells turn fluid: new slots for all), must give the same populations
+  // to the last bit.
+  auto run = [](int nx, int ny, int x0, int y0) {
+    Lattice lat({nx, ny, 0.75, false, false, Collision::TRT, 0.25});
+    lat.solid_fraction.assign(lat.cells(), 1.0);
+    lat.refresh_geometry();
+    auto box = [&](int open) {
+      std::vector<int> changed;
+      for (int y = 0; y < 9; ++y)
+        for (int x = 0; x < 16; ++x) {
+          const int c = lat.index(x0 + x, y0 + y);
+          double eps = 1.0;
+          if (y >= 1 && y <= 7 && x >= 1 && x <= 14) eps = y == 7 ? 0.4 : 0.0;
+          if (x > 8 && y == 7) eps = open ? 0.2 : 1.0;  // part of the lid, opening later
+          if (eps != lat.solid_fraction[c]) changed.push_back(c);
+          lat.solid_fraction[c] = eps;
+          lat.wall_ux_lb[c] = y == 8 ? 2e-3 : 0.0;
+        }
+      std::sort(changed.begin(), changed.end());
+      lat.refresh_geometry(changed);
+    };
+    box(0);
+    lat.initialise(1e-3, 0, 0);
+    lat.set_body_acceleration(1e-6, 0);
+    lat.set_source({lat.index(x0 + 2, y0 + 2)}, 1e-3);
+    for (int s = 0; s < 300; ++s) lat.step_active();
+    box(1);
+    for (int s = 0; s < 200; ++s) lat.step_active();
+    std::vector<double> out;
+    for (int y = 0; y < 9; ++y)
+      for (int x = 0; x < 16; ++x)
+        for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, lat.index(x0 + x, y0 + y)));
+    return out;
+  };
+  const auto tight = run(16, 9, 0, 0), wide = run(300, 40, 123, 17);
+  ASSERT_EQ(tight.size(), wide.size());
+  for (std::size_t i = 0; i < tight.size(); ++i)
+    ASSERT_EQ(std::bit_cast<std::uint64_t>(tight[i]), std::bit_cast<std::uint64_t>(wide[i])) << i;
 }
 
 class RowKernels : public ::testing::TestWithParam<Collision> {};
@@ -274,7 +297,7 @@ TEST_P(RowKernels, EqualThePerCellRoutineBitForBit) {
     lat.set_body_acceleration(3e-6, -1e-6);
     lat.set_source({lat.index(30, 5), lat.index(14, 16)}, 2e-3);
     lat.initialise(1e-3, 0, 0);
-    for (int step = 0; step < 400; ++step) step % 3 ? lat.step_dense() : lat.step_active();
+    for (int step = 0; step < 400; ++step) lat.step_active();
     std::vector<double> out;
     for (int c : lat.active_cells())
       for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, c));
@@ -284,6 +307,40 @@ TEST_P(RowKernels, EqualThePerCellRoutineBitForBit) {
   ASSERT_EQ(rows.size(), cells.size());
   // The row kernels leave out products with a zero velocity component, which add exactly
   // nothing: the populations (none of them zero here) are equal to the last bit.
+  for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(std::bit_cast<std::uint64_t>(rows[i]), std::bit_cast<std::uint64_t>(cells[i])) << i;
+}
+
+TEST_P(RowKernels, OnABandAcrossTheRowsEqualThePerCellRoutineBitForBit) {
+  // A crack at 35 degrees to the rows: a few cells per row, so the kernels' listed blocks
+  // (every mixed cell, short plain runs) carry it; partially saturated walls of every fraction,
+  // moving, a source inside, a body force.
+  auto run = [](bool rows) {
+    LatticeSettings s{90, 70, 0.7, false, false, GetParam(), 0.25};
+    s.row_kernel = rows;
+    Lattice lat(s);
+    const double c = std::cos(0.61), sn = std::sin(0.61);
+    for (int y = 0; y < 70; ++y)
+      for (int x = 0; x < 90; ++x) {
+        const double X = x + 0.5 - 45, Y = y + 0.5 - 35.3;
+        const double along = X * c + Y * sn, across = -X * sn + Y * c;
+        const int cell = lat.index(x, y);
+        lat.solid_fraction[cell] = std::abs(along) < 40 ? std::clamp(std::abs(across) - 2.6 + 0.5, 0.0, 1.0) : 1.0;
+        lat.wall_ux_lb[cell] = -1e-3 * sn * (across > 0 ? 1 : -1);
+        lat.wall_uy_lb[cell] = 1e-3 * c * (across > 0 ? 1 : -1);
+      }
+    lat.refresh_geometry();
+    lat.set_body_acceleration(2e-6 * c, 2e-6 * sn);
+    lat.set_source({lat.index(45, 35)}, 1e-3);
+    lat.initialise(1e-3, 0, 0);
+    for (int step = 0; step < 300; ++step) lat.step_active();
+    std::vector<double> out;
+    for (int cell : lat.active_cells())
+      for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, cell));
+    return out;
+  };
+  const auto rows = run(true), cells = run(false);
+  ASSERT_EQ(rows.size(), cells.size());
+  ASSERT_GT(rows.size(), 9u * 300);  // the band is open
   for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(std::bit_cast<std::uint64_t>(rows[i]), std::bit_cast<std::uint64_t>(cells[i])) << i;
 }
 
@@ -299,7 +356,7 @@ TEST(LatticeKernels, ResultsDoNotDependOnTheThreadCount) {
     lat.set_body_acceleration(2e-6, 1e-6);
     lat.set_source({lat.index(5, 5)}, 1e-3);
     lat.initialise(0, 0, 0);
-    for (int s = 0; s < 300; ++s) s % 2 ? lat.step_dense() : lat.step_active();
+    for (int s = 0; s < 300; ++s) lat.step_active();
     std::vector<double> out;
     for (int c : lat.active_cells())
       for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, c));
@@ -349,7 +406,7 @@ TEST(LatticeGeometry, IncrementalRefreshEqualsTheFullRefresh) {
       full.refresh_geometry();
       for (int k = 0; k < 5; ++k) {
         incremental.step_active();
-        window % 2 ? full.step_dense() : full.step_active();
+        full.step_active();
       }
       ASSERT_EQ(incremental.active_cells(), full.active_cells()) << "window " << window;
       for (int c : full.active_cells())

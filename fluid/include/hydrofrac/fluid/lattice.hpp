@@ -11,8 +11,9 @@
 //   * window edges are static walls, or periodic per direction;
 //   * a uniform body acceleration and volume sources (injection).
 //
-// Two kernels with identical results: dense (every cell of the window) and active (only the
-// listed non-solid cells, through a neighbour table), whose cost follows the wetted cells.
+// Populations are stored for the non-solid (active) cells only, in row order, and a step
+// updates only those: its cost and memory follow the wetted cells, not the window, and a
+// fully wetted window is the dense case.
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -78,7 +79,7 @@ class Lattice {
   // injection); returns the change of the cell's pressure (the volume it took, times K_lb).
   double impose_pressure(int cell, double p_lb);
 
-  void step_dense();
+  // One LB step of every active cell (pull: stream, then collide).
   void step_active();
 
   // Macroscopic values of a cell (its current populations).
@@ -89,7 +90,11 @@ class Lattice {
   const std::vector<int>& active_cells() const { return active_; }
   std::uint64_t steps() const { return steps_; }
 
-  double population(int q, int cell) const { return base(cur_)[static_cast<std::size_t>(q) * stride_ + cell]; }
+  // Populations of a fluid cell (0 for a wall: walls hold none).
+  double population(int q, int cell) const {
+    const int k = slot_[cell];
+    return k < 0 ? 0.0 : base(cur_)[static_cast<std::size_t>(q) * stride_ + k];
+  }
 
   // Whole state, for checkpoints: populations, geometry, step count.
   struct State {
@@ -112,7 +117,19 @@ class Lattice {
   double omega_minus_;
   bool row_kernel_;
   int wall_mass_radius_;
-  std::size_t stride_;  // padded cell count per direction
+  // The populations are stored for the active cells only, slot k for active_[k] (relayout):
+  // a crack's cells lie together in memory, and in the order the kernels take them, whatever
+  // rows it crosses (docs/performance.md: across the rows of a full-window layout each cell
+  // touched its own cache lines, at a quarter of the dense kernel's speed).
+  std::vector<int> slot_;  // per cell: its slot, -1 for walls
+  std::size_t stride_;     // padded slot count per direction
+  static std::size_t padded(std::size_t n);
+  void relayout(std::vector<int> next, const std::vector<int>& gone);
+  double initial_p_ = 0, initial_ux_ = 0, initial_uy_ = 0;  // initialise()'s state, for fresh cells
+  // The two lattices, direction-major (q * stride_ + slot). The second starts kSkew doubles
+  // (2 KiB) into its allocation: both are page-aligned, and a slot's populations in one would
+  // lie at the same address modulo 4 KiB as in the other, so that the loads of the next cells
+  // wait on the stores of the last (4K aliasing; measured 1.4x on a band across the rows).
   static constexpr std::size_t kSkew = 256;
   std::vector<double> f_[2];
   double* base(int i) { return f_[i].data() + i * kSkew; }
@@ -128,9 +145,10 @@ class Lattice {
   // How a non-wall cell is updated. Both row kernels compute what update_cell computes, to the
   // last bit (same operations in the same order, less products that add exactly nothing), in
   // loops the compiler vectorises:
-  //   Plain: fluid (eps = 0), no source, no wall neighbour, inside the window: streaming only;
+  //   Plain: fluid (eps = 0), no source, no wall neighbour, inside the window: its sources
+  //          are consecutive slots, a run streams (listed when the run is short);
   //   Mixed: any other cell inside the window — partially saturated, next to a (moving) wall,
-  //          or a source: gathers with a per-direction bounce-back select;
+  //          or a source: listed, gathered with the bounce-back where a source is a wall;
   //   Single: window edges (periodic wrap or outside), and every cell with row_kernel off,
   //           through update_cell.
   enum class Kind : char { Wall, Plain, Mixed, Single };
@@ -142,10 +160,12 @@ class Lattice {
     Kind kind = Kind::Single;
   };
   std::vector<Segment> segments_;
-  // Cells of runs shorter than kShortRun, in active order: a crack across the rows has a few
-  // cells per row, and the row kernels' setup per run would cost more than the cells. The
-  // kernels take them kListBlock at a time whatever rows they are in: gather into the block's
-  // arrays (offsets made by classify), the row kernels' arithmetic, scatter run by run.
+  // Listed cells, in active order: every mixed cell, and plain ones in runs shorter than
+  // kShortRun (a crack across the rows has a few cells per row, and a run's setup would cost
+  // more than its cells); listed_plain_ takes the fluid cells without a source (the plain
+  // arithmetic after a gather with bounce-back), listed_mixed_ the rest. The kernels take them kListBlock at a time whatever rows they are
+  // in: gather into the block's arrays (offsets made by build_gather), the arithmetic, and back
+  // run by run.
   static constexpr int kShortRun = 16, kListBlock = 64;
   struct WallLink {
     int position, direction, wall;  // in the block; q; the wall cell whose velocity enters
@@ -158,7 +178,7 @@ class Lattice {
   };
   ListedCells listed_plain_, listed_mixed_;
   void build_gather(ListedCells& list) const;
-  void prefetch_block(const ListedCells& list, int first, const double* src, double* dst) const;
+  void add_wall_terms(const ListedCells& list, int block, double (*f)[kListBlock]) const;
   void scatter(const int* cells, int n, const double (*block)[kListBlock], double* dst) const;
   std::vector<char> pending_;  // fresh cells not filled yet, during a refresh
   std::vector<double> counted_fraction_;  // eps at the last refresh: the mass held is counted with it
@@ -167,18 +187,15 @@ class Lattice {
   Kind kind_of(int cell) const;
   // The kinds of `changed` and of the neighbourhoods of `walls_changed`, then the runs.
   void classify(const std::vector<int>& changed, const std::vector<int>& walls_changed);
-  void update_run(Kind kind, int first, int last, const double* src, double* dst) const;
   void update_plain_run(int first, int last, const double* src, double* dst) const;
   template <bool kTrt>
   void update_plain_run(int first, int last, const double* src, double* dst) const;
   // The plain kernel's arithmetic on n cells: in[q][i] pulled, out[q][i] written.
   template <bool kTrt>
   void collide_plain(int n, const double* const* in, double* const* out) const;
-  void update_mixed_run(int first, int last, const double* src, double* dst) const;
-  // The mixed kernel on a run (kListed false: cells first .. last - 1) or on listed cells
-  // (kListed true: cells[first .. last - 1], a block of listed_mixed_).
-  template <bool kTrt, bool kListed>
-  void update_mixed_cells(const int* cells, int first, int last, const double* src, double* dst) const;
+  // A block of listed cells, first .. last - 1 (first a multiple of kListBlock).
+  void update_listed_mixed(int first, int last, const double* src, double* dst) const;
+  template <bool kTrt>
   void update_listed_mixed(int first, int last, const double* src, double* dst) const;
   void update_listed_plain(int first, int last, const double* src, double* dst) const;
   template <bool kTrt>
