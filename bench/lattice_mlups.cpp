@@ -1,4 +1,4 @@
-// Lattice Boltzmann throughput: million lattice updates per second (MLUPS) of the dense kernel
+// Lattice Boltzmann throughput: million lattice updates per second (MLUPS) of the dense case (a fully wetted window)
 // on 256^2, 1024^2, 2048^2 windows and of the active-cell kernel on a thin band (1 % and 10 % of
 // a 1024^2 window wetted), against a plain two-lattice reference kernel (periodic, no walls) in
 // the same run, a streaming-only copy with the same access pattern, and the memory-bandwidth
@@ -99,10 +99,10 @@ double streaming_only_mlups(int n, double budget_s) {
   return updates / seconds_since(start) / 1e6;
 }
 
-double lattice_mlups(Lattice& lat, bool dense, double budget_s) {
+double lattice_mlups(Lattice& lat, double budget_s) {
   lat.initialise(1e-3, 1e-3, 0);
   std::uint64_t updates = 0;
-  const std::uint64_t per_step = dense ? static_cast<std::uint64_t>(lat.active_cells().size()) : lat.active_cells().size();
+  const std::uint64_t per_step = lat.active_cells().size();
   const auto start = Clock::now();
   while (seconds_since(start) < budget_s) {
     lat.step_active();
@@ -129,11 +129,11 @@ int main(int argc, char** argv) {
     std::printf("| streaming only (no collision) | %d^2 | %d | %.1f | %.0f %% |\n", n, (n - 2) * (n - 2), copy,
                 100 * copy / limit);
     Lattice lat({n, n, 0.8, true, true});
-    const double m = lattice_mlups(lat, true, budget);
+    const double m = lattice_mlups(lat, budget);
     std::printf("| hydrofrac dense | %d^2 | %d | %.1f | %.0f %% (%.0f %% of streaming only) |\n", n, n * n, m,
                 100 * m / limit, 100 * m / copy);
     Lattice trt({n, n, 0.8, true, true, Collision::TRT, 0.25});
-    const double t = lattice_mlups(trt, true, budget);
+    const double t = lattice_mlups(trt, budget);
     std::printf("| hydrofrac dense, TRT | %d^2 | %d | %.1f | %.0f %% (%.0f %% of streaming only) |\n", n, n * n, t,
                 100 * t / limit, 100 * t / copy);
     std::fflush(stdout);
@@ -176,9 +176,6 @@ int main(int argc, char** argv) {
     std::printf("| %s | %d^2, %.0f %% wetted | %zu | %.1f | %.0f %% (dense %d^2 in the same turns: %.1f, cost per "
                 "cell %.2fx dense) |\n",
                 name, n, 100 * share, lat.active_cells().size(), a, 100 * a / limit, n, dense, dense / a);
-    const double d = lattice_mlups(lat, true, budget);
-    std::printf("| hydrofrac dense, same band | %d^2, %.0f %% wetted | %zu | %.1f (per wetted cell) | |\n", n, 100 * share,
-                lat.active_cells().size(), d);
     std::fflush(stdout);
   }
   return 0;

@@ -115,7 +115,7 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
   std::vector<int> walls_changed;
   walls_changed.reserve(fresh.size() + gone.size());
   std::merge(fresh.begin(), fresh.end(), gone.begin(), gone.end(), std::back_inserter(walls_changed));
-  classify(changed, walls_changed);
+  classify(changed, walls_changed, first);
   if (first || !hand_over) return;
   // Cells whose fluid fraction changes keep that mass. A cell that turns from wall to fluid
   // starts at equilibrium with the mean pressure of its fluid neighbours and its wall
@@ -224,21 +224,30 @@ void Lattice::set_source(std::vector<int> cells_in, double volume_per_step_lb) {
   for (int c : source_cells_) is_source_[c] = 1;
   source_per_cell_ = source_cells_.empty() ? 0.0 : volume_per_step_lb / static_cast<double>(source_cells_.size());
   touched.insert(touched.end(), source_cells_.begin(), source_cells_.end());
-  classify(touched, {});
+  classify(touched, {}, true);
 }
 
 Lattice::Kind Lattice::kind_of(int c) const {
   if (wall_[c]) return Kind::Wall;
   const int x = c % nx_, y = c / nx_;
   if (!row_kernel_ || x == 0 || y == 0 || x == nx_ - 1 || y == ny_ - 1) return Kind::Single;
-  bool plain = solid_fraction[c] <= 0 && !is_source_[c];
-  for (int q = 1; q < Q && plain; ++q) plain = !wall_[c - (cx[q] + cy[q] * nx_)];
-  return plain ? Kind::Plain : Kind::Mixed;
+  if (solid_fraction[c] > 0 || is_source_[c]) return Kind::Mixed;
+  for (int q = 1; q < Q; ++q)
+    if (wall_[c - (cx[q] + cy[q] * nx_)]) return Kind::Bounce;
+  return Kind::Plain;
 }
 
-void Lattice::classify(const std::vector<int>& changed, const std::vector<int>& walls_changed) {
-  // A cell's kind depends on itself and on its neighbours' walls.
-  for (int c : changed) kind_[c] = kind_of(c);
+void Lattice::classify(const std::vector<int>& changed, const std::vector<int>& walls_changed, bool force) {
+  // A cell's kind depends on itself and on its neighbours' walls. Every window changes the
+  // solid fractions of the walls' partially saturated cells, which rarely changes a kind: then
+  // the runs and lists stand (their gather offsets change only with the walls, which move slots).
+  bool same = walls_changed.empty() && !force;
+  for (int c : changed) {
+    const Kind k = kind_of(c);
+    same = same && k == kind_[c];
+    kind_[c] = k;
+  }
+  if (same) return;
   for (int c : walls_changed) {
     const int x = c % nx_, y = c / nx_;
     for (int dy = -1; dy <= 1; ++dy)
@@ -257,15 +266,11 @@ void Lattice::classify(const std::vector<int>& changed, const std::vector<int>& 
              (active_[k] % nx_) + seg.length < nx_)  // runs stay within a row
         ++seg.length;
     // Listed, for the kernels that gather: plain cells in runs too short for the row kernel's
-    // setup (a crack across the rows), and every mixed cell — with the plain arithmetic where
-    // it is fluid without a source (only its bounce-back differs: the gather's), else with
-    // the partially saturated one.
-    if (seg.kind == Kind::Mixed || (seg.kind == Kind::Plain && seg.length < kShortRun)) {
-      for (int i = 0; i < seg.length; ++i) {
-        const int c = active_[k + i];
-        const bool fluid = solid_fraction[c] <= 0 && !is_source_[c];
-        (fluid ? listed_plain_ : listed_mixed_).cells.push_back(c);
-      }
+    // setup (a crack across the rows) and bounce cells, with the plain arithmetic (only their
+    // bounce-back differs: the gather's), and mixed cells, with the partially saturated one.
+    if (seg.kind == Kind::Mixed || seg.kind == Kind::Bounce || (seg.kind == Kind::Plain && seg.length < kShortRun)) {
+      auto& list = seg.kind == Kind::Mixed ? listed_mixed_ : listed_plain_;
+      for (int i = 0; i < seg.length; ++i) list.cells.push_back(active_[k + i]);
     } else {
       segments_.push_back(seg);
     }
@@ -285,6 +290,8 @@ void Lattice::build_gather(ListedCells& list) const {
   list.from.resize(static_cast<std::size_t>(listed) * Q);
   list.links.clear();
   list.link_begin.assign(1, 0);
+  list.runs.clear();
+  list.run_begin.assign(1, 0);
   for (int b = 0; b < listed; b += kListBlock) {
     const int n = std::min(kListBlock, listed - b);
     for (int q = 0; q < Q; ++q) {
@@ -297,6 +304,13 @@ void Lattice::build_gather(ListedCells& list) const {
       }
     }
     list.link_begin.push_back(static_cast<int>(list.links.size()));
+    for (int i = 0; i < n;) {  // runs of consecutive slots, for the stores back
+      int len = 1;
+      while (i + len < n && slot_[list.cells[b + i + len]] == slot_[list.cells[b + i]] + len) ++len;
+      list.runs.push_back({i, slot_[list.cells[b + i]], len});
+      i += len;
+    }
+    list.run_begin.push_back(static_cast<int>(list.runs.size()));
   }
 }
 
@@ -415,7 +429,6 @@ void Lattice::update_listed_plain(int first, int last, const double* src, double
   const double* in[Q];
   double* out[Q];
   const int n = last - first;
-  const int* cell = listed_plain_.cells.data() + first;
   for (int q = 0; q < Q; ++q) {
     const std::ptrdiff_t* from = listed_plain_.from.data() + static_cast<std::size_t>(first) * Q + static_cast<std::size_t>(q) * n;
 #pragma omp simd
@@ -425,7 +438,7 @@ void Lattice::update_listed_plain(int first, int last, const double* src, double
   }
   add_wall_terms(listed_plain_, first / kListBlock, f);
   collide_plain<kTrt>(n, in, out);
-  scatter(cell, n, g, dst);
+  scatter(listed_plain_, first / kListBlock, g, dst);
 }
 
 void Lattice::add_wall_terms(const ListedCells& list, int block, double (*f)[kListBlock]) const {
@@ -438,19 +451,17 @@ void Lattice::add_wall_terms(const ListedCells& list, int block, double (*f)[kLi
   }
 }
 
-void Lattice::scatter(const int* cell, int n, const double (*g)[kListBlock], double* dst) const {
+void Lattice::scatter(const ListedCells& list, int block, const double (*g)[kListBlock], double* dst) const {
   // Back run by run of consecutive slots (a crossing band's listed cells are often consecutive
   // across rows): contiguous stores. One store per cell and direction cost twice the whole
   // update of a crossing band.
-  for (int i = 0; i < n;) {
-    int len = 1;
-    while (i + len < n && slot_[cell[i + len]] == slot_[cell[i]] + len) ++len;
+  for (int r = list.run_begin[block]; r < list.run_begin[block + 1]; ++r) {
+    const Run& run = list.runs[r];
     for (int q = 0; q < Q; ++q) {
-      double* to = dst + q * stride_ + slot_[cell[i]];
-      const double* from = g[q] + i;
-      for (int j = 0; j < len; ++j) to[j] = from[j];
+      double* to = dst + q * stride_ + run.slot;
+      const double* from = g[q] + run.position;
+      for (int j = 0; j < run.length; ++j) to[j] = from[j];
     }
-    i += len;
   }
 }
 
@@ -535,7 +546,7 @@ void Lattice::update_listed_mixed(int first, int last, const double* src, double
       }
     }
   }
-  scatter(cell, n, post, dst);
+  scatter(list, block, post, dst);
 }
 
 void Lattice::initialise(double p, double ux, double uy) {

@@ -147,11 +147,13 @@ class Lattice {
   // loops the compiler vectorises:
   //   Plain: fluid (eps = 0), no source, no wall neighbour, inside the window: its sources
   //          are consecutive slots, a run streams (listed when the run is short);
-  //   Mixed: any other cell inside the window — partially saturated, next to a (moving) wall,
-  //          or a source: listed, gathered with the bounce-back where a source is a wall;
+  //   Bounce: fluid (eps = 0), no source, next to a (moving) wall: listed, gathered with the
+  //          bounce-back where a source is a wall, then the plain arithmetic;
+  //   Mixed: partially saturated or a source, inside the window: listed, gathered likewise,
+  //          the partially saturated collision;
   //   Single: window edges (periodic wrap or outside), and every cell with row_kernel off,
   //           through update_cell.
-  enum class Kind : char { Wall, Plain, Mixed, Single };
+  enum class Kind : char { Wall, Plain, Bounce, Mixed, Single };
   std::vector<Kind> kind_;
   // The active list cut into runs of one kind within a row (Single runs have one cell).
   struct Segment {
@@ -162,31 +164,37 @@ class Lattice {
   std::vector<Segment> segments_;
   // Listed cells, in active order: every mixed cell, and plain ones in runs shorter than
   // kShortRun (a crack across the rows has a few cells per row, and a run's setup would cost
-  // more than its cells); listed_plain_ takes the fluid cells without a source (the plain
-  // arithmetic after a gather with bounce-back), listed_mixed_ the rest. The kernels take them kListBlock at a time whatever rows they are
+  // more than its cells); listed_plain_ takes those and the bounce cells, listed_mixed_ the
+  // mixed ones. The kernels take them kListBlock at a time whatever rows they are
   // in: gather into the block's arrays (offsets made by build_gather), the arithmetic, and back
   // run by run.
   static constexpr int kShortRun = 16, kListBlock = 64;
   struct WallLink {
     int position, direction, wall;  // in the block; q; the wall cell whose velocity enters
   };
+  struct Run {
+    int position, slot, length;  // in the block; the first cell's slot; cells
+  };
   struct ListedCells {
     std::vector<int> cells;
     std::vector<std::ptrdiff_t> from;  // per block, direction, cell: the offset in src it pulls from
     std::vector<WallLink> links;       // bounce-back from moving walls, by block
     std::vector<int> link_begin;       // per block, into links (one past the end last)
+    std::vector<Run> runs;             // consecutive slots, by block: the stores back
+    std::vector<int> run_begin;        // per block, into runs
   };
   ListedCells listed_plain_, listed_mixed_;
   void build_gather(ListedCells& list) const;
   void add_wall_terms(const ListedCells& list, int block, double (*f)[kListBlock]) const;
-  void scatter(const int* cells, int n, const double (*block)[kListBlock], double* dst) const;
+  void scatter(const ListedCells& list, int block, const double (*values)[kListBlock], double* dst) const;
   std::vector<char> pending_;  // fresh cells not filled yet, during a refresh
   std::vector<double> counted_fraction_;  // eps at the last refresh: the mass held is counted with it
   void update_geometry(const std::vector<int>& changed, bool hand_over);
   std::vector<int> all_cells() const;  // 0 .. cells() - 1
   Kind kind_of(int cell) const;
   // The kinds of `changed` and of the neighbourhoods of `walls_changed`, then the runs.
-  void classify(const std::vector<int>& changed, const std::vector<int>& walls_changed);
+  // Runs and lists are rebuilt only when a kind changed, walls did, or `force`.
+  void classify(const std::vector<int>& changed, const std::vector<int>& walls_changed, bool force);
   void update_plain_run(int first, int last, const double* src, double* dst) const;
   template <bool kTrt>
   void update_plain_run(int first, int last, const double* src, double* dst) const;
