@@ -7,6 +7,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <omp.h>
+
 namespace hydrofrac::fluid {
 
 using namespace d2q9;
@@ -278,6 +280,42 @@ void Lattice::classify(const std::vector<int>& changed, const std::vector<int>& 
   }
   build_gather(listed_plain_);
   build_gather(listed_mixed_);
+  schedule_work();
+}
+
+void Lattice::schedule_work() {
+  // The step's work in pieces — row runs (long ones cut to kPiece cells), single cells, listed
+  // blocks — ordered by rows or, for a flat band, along x, so that each thread takes a
+  // contiguous stretch of the region (split by cells at step time). A flat band cut by rows (as
+  // a loop over the runs did) gave every cell neighbours of the other thread's, and the cache
+  // lines went back and forth each step.
+  constexpr int kPiece = 128;
+  work_.clear();
+  int x_lo = nx_, x_hi = -1, y_lo = ny_, y_hi = -1;
+  for (int c : active_) {
+    const int x = c % nx_, y = c / nx_;
+    x_lo = std::min(x_lo, x), x_hi = std::max(x_hi, x), y_lo = std::min(y_lo, y), y_hi = std::max(y_hi, y);
+  }
+  // Row order, unless the region is a flat band (a horizontal crack): its few rows would give
+  // each thread its own rows, whose neighbours are the other's; along x it splits lengthwise.
+  const bool along_x = 16 * (y_hi - y_lo + 1) < x_hi - x_lo + 1;
+  auto position = [&](int c) { return along_x ? c % nx_ : c / nx_; };
+  for (const Segment& seg : segments_) {
+    if (seg.kind != Kind::Plain) {
+      work_.push_back({Work::Single, seg.k, 1, position(active_[seg.k])});
+      continue;
+    }
+    for (int i = 0; i < seg.length; i += kPiece)
+      work_.push_back({Work::Run, seg.k + i, std::min(kPiece, seg.length - i), position(active_[seg.k + i])});
+  }
+  for (const auto& [list, what] : {std::pair{&listed_plain_, Work::ListedPlain}, std::pair{&listed_mixed_, Work::ListedMixed}}) {
+    const int listed = static_cast<int>(list->cells.size());
+    for (int b = 0; b < listed; b += kListBlock)
+      work_.push_back({what, b, std::min(kListBlock, listed - b), position(list->cells[b])});
+  }
+  std::stable_sort(work_.begin(), work_.end(), [](const Work& a, const Work& b) { return a.position < b.position; });
+  work_cells_.assign(1, 0);
+  for (const Work& item : work_) work_cells_.push_back(work_cells_.back() + item.cells);
 }
 
 void Lattice::build_gather(ListedCells& list) const {
@@ -627,21 +665,30 @@ void Lattice::update_cell(int cell, const int* nb, const double* src, double* ds
 void Lattice::step_active() {
   const double* src = base(cur_);
   double* dst = base(1 - cur_);
-  const int n = static_cast<int>(segments_.size());
-  const int plain = static_cast<int>(listed_plain_.cells.size()), mixed = static_cast<int>(listed_mixed_.cells.size());
+  // Each thread a contiguous stretch of the work (schedule_work), of as many cells as the
+  // others; every cell is updated once whoever takes it, so the results do not depend on the
+  // thread count (tested).
+  const std::size_t total = static_cast<std::size_t>(work_cells_.back());
 #pragma omp parallel
   {
-#pragma omp for schedule(static) nowait
-    for (int i = 0; i < n; ++i) {
-      const Segment& seg = segments_[i];
-      const int c = active_[seg.k];
-      if (seg.kind == Kind::Plain) update_plain_run(c, c + seg.length, src, dst);
-      else update_cell(c, &neighbours_[static_cast<std::size_t>(seg.k) * Q], src, dst);
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads()), t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto begin = std::lower_bound(work_cells_.begin(), work_cells_.end() - 1, static_cast<int>(total * t / threads));
+    const auto end = std::lower_bound(work_cells_.begin(), work_cells_.end() - 1, static_cast<int>(total * (t + 1) / threads));
+    for (auto i = begin - work_cells_.begin(); i < end - work_cells_.begin(); ++i) {
+      const Work& item = work_[static_cast<std::size_t>(i)];
+      switch (item.what) {
+        case Work::Run: {
+          const int c = active_[item.first];
+          update_plain_run(c, c + item.cells, src, dst);
+          break;
+        }
+        case Work::Single:
+          update_cell(active_[item.first], &neighbours_[static_cast<std::size_t>(item.first) * Q], src, dst);
+          break;
+        case Work::ListedPlain: update_listed_plain(item.first, item.first + item.cells, src, dst); break;
+        case Work::ListedMixed: update_listed_mixed(item.first, item.first + item.cells, src, dst); break;
+      }
     }
-#pragma omp for schedule(static) nowait
-    for (int b = 0; b < plain; b += kListBlock) update_listed_plain(b, std::min(b + kListBlock, plain), src, dst);
-#pragma omp for schedule(static)
-    for (int b = 0; b < mixed; b += kListBlock) update_listed_mixed(b, std::min(b + kListBlock, mixed), src, dst);
   }
   cur_ = 1 - cur_;
   ++steps_;

@@ -162,6 +162,16 @@ class Lattice {
     Kind kind = Kind::Single;
   };
   std::vector<Segment> segments_;
+  // The step's work, in order through the wetted region (schedule_work), and the cells before
+  // each item (one more entry than items): threads split it by cells.
+  struct Work {
+    enum What : char { Run, Single, ListedPlain, ListedMixed } what;
+    int first, cells;  // position in active_ (Run, Single) or in the list (Listed*); cells
+    int position;      // its row, or its column in a flat band
+  };
+  std::vector<Work> work_;
+  std::vector<int> work_cells_{0};
+  void schedule_work();
   // Listed cells, in active order: every mixed cell, and plain ones in runs shorter than
   // kShortRun (a crack across the rows has a few cells per row, and a run's setup would cost
   // more than its cells); listed_plain_ takes those and the bounce cells, listed_mixed_ the
