@@ -267,9 +267,33 @@ void Lattice::classify(const std::vector<int>& changed, const std::vector<int>& 
              active_[k + seg.length] == active_[k] + seg.length &&
              (active_[k] % nx_) + seg.length < nx_)  // runs stay within a row
         ++seg.length;
-    // Listed, for the kernels that gather: plain cells in runs too short for the row kernel's
-    // setup (a crack across the rows) and bounce cells, with the plain arithmetic (only their
-    // bounce-back differs: the gather's), and mixed cells, with the partially saturated one.
+    // A long run of bounce or mixed cells whose every direction is bounced for all its cells
+    // or pulled for all (along a straight crack) streams as a run. The rest is listed, for the
+    // kernels that gather: plain cells in runs too short for a run's setup (a crack across the
+    // rows) and bounce cells, with the plain arithmetic (only their bounce-back differs), and
+    // mixed cells, with the partially saturated one.
+    if ((seg.kind == Kind::Mixed || seg.kind == Kind::Bounce) && seg.length >= kShortRun) {
+      // Cut into stretches of one pattern of bounced directions; the long ones stream, the
+      // rest (a crack's ends, where the wall turns) is listed.
+      auto bounced = [&](int c) {
+        unsigned short m = 0;
+        for (int q = 1; q < Q; ++q)
+          if (wall_[c - (cx[q] + cy[q] * nx_)]) m |= static_cast<unsigned short>(1u << q);
+        return m;
+      };
+      for (int i = 0; i < seg.length;) {
+        const unsigned short m = bounced(active_[k + i]);
+        int len = 1;
+        while (i + len < seg.length && bounced(active_[k + i + len]) == m) ++len;
+        auto& list = seg.kind == Kind::Mixed ? listed_mixed_ : listed_plain_;
+        if (len >= kShortRun) segments_.push_back({k + i, len, seg.kind, m});
+        else
+          for (int j = 0; j < len; ++j) list.cells.push_back(active_[k + i + j]);
+        i += len;
+      }
+      k += seg.length;
+      continue;
+    }
     if (seg.kind == Kind::Mixed || seg.kind == Kind::Bounce || (seg.kind == Kind::Plain && seg.length < kShortRun)) {
       auto& list = seg.kind == Kind::Mixed ? listed_mixed_ : listed_plain_;
       for (int i = 0; i < seg.length; ++i) list.cells.push_back(active_[k + i]);
@@ -301,12 +325,14 @@ void Lattice::schedule_work() {
   const bool along_x = 16 * (y_hi - y_lo + 1) < x_hi - x_lo + 1;
   auto position = [&](int c) { return along_x ? c % nx_ : c / nx_; };
   for (const Segment& seg : segments_) {
-    if (seg.kind != Kind::Plain) {
+    if (seg.kind == Kind::Single) {
       work_.push_back({Work::Single, seg.k, 1, position(active_[seg.k])});
       continue;
     }
+    const auto what = seg.kind == Kind::Plain ? Work::Run : Work::UniformRun;
     for (int i = 0; i < seg.length; i += kPiece)
-      work_.push_back({Work::Run, seg.k + i, std::min(kPiece, seg.length - i), position(active_[seg.k + i])});
+      work_.push_back({what, seg.k + i, std::min(kPiece, seg.length - i), position(active_[seg.k + i]), seg.kind,
+                       seg.bounced});
   }
   for (const auto& [list, what] : {std::pair{&listed_plain_, Work::ListedPlain}, std::pair{&listed_mixed_, Work::ListedMixed}}) {
     const int listed = static_cast<int>(list->cells.size());
@@ -505,27 +531,13 @@ void Lattice::scatter(const ListedCells& list, int block, const double (*g)[kLis
 
 template <bool kTrt>
 void Lattice::update_listed_mixed(int first, int last, const double* src, double* dst) const {
-  // update_cell for listed mixed cells (first is a block's start), written out per direction so
-  // that the compiler vectorises it: the gather (offsets made by build_gather) takes the pulled
-  // population, or the cell's own opposite one where the source is a wall, to which the wall
-  // links add the moving-wall term (half-way bounce-back); the collision is the partially
-  // saturated one with B = 0 for fluid cells (exactly the plain BGK update: omega (1 - 0) =
-  // omega, 0 Omega_s = 0; under TRT the fluid cells take the TRT update instead); the results
-  // go back run by run.
-  constexpr int kBlock = kListBlock;
-  double f[Q][kBlock];
-  double feq[Q][kBlock], feq_wall[Q][kBlock];  // each equilibrium once, as update_cell
-  double p[kBlock], ux[kBlock], uy[kBlock], usq[kBlock], B[kBlock], wx[kBlock], wy[kBlock], wsq[kBlock], source[kBlock];
-  double eps[kBlock], post[Q][kBlock];
-  const double omega = 1.0 / tau_, t = tau_ - 0.5, relax_force = 1 - 0.5 * omega;
-  const double omega_minus = omega_minus_, relax_force_minus = 1 - 0.5 * omega_minus_;
-  const double* wall_ux = wall_ux_lb.data();
-  const double* wall_uy = wall_uy_lb.data();
-  const double* solid = solid_fraction.data();
-  const char* is_source = is_source_.data();
-  const double per_source = source_per_cell_ * cs2;
+  // Listed mixed cells (first is a block's start): gathered (offsets made by build_gather: the
+  // pulled population, or the cell's own opposite one where the source is a wall, to which the
+  // wall links add the moving-wall term), the partially saturated collision, back run by run.
+  double f[Q][kListBlock], post[Q][kListBlock];
+  double eps[kListBlock], wx[kListBlock], wy[kListBlock], source[kListBlock];
   const ListedCells& list = listed_mixed_;
-  const int n = last - first, block = first / kBlock;
+  const int n = last - first, block = first / kListBlock;
   const int* cell = list.cells.data() + first;
   for (int q = 0; q < Q; ++q) {
     const std::ptrdiff_t* from = list.from.data() + static_cast<std::size_t>(first) * Q + static_cast<std::size_t>(q) * n;
@@ -533,13 +545,84 @@ void Lattice::update_listed_mixed(int first, int last, const double* src, double
     for (int i = 0; i < n; ++i) f[q][i] = src[from[i]];
   }
   add_wall_terms(list, block, f);
+  const double per_source = source_per_cell_ * cs2;
   for (int i = 0; i < n; ++i) {
     const int c = cell[i];
-    eps[i] = solid[c];
-    wx[i] = wall_ux[c];
-    wy[i] = wall_uy[c];
-    source[i] = is_source[c] ? per_source : 0.0;
+    eps[i] = solid_fraction[c];
+    wx[i] = wall_ux_lb[c];
+    wy[i] = wall_uy_lb[c];
+    source[i] = is_source_[c] ? per_source : 0.0;
   }
+  double* out[Q];
+  for (int q = 0; q < Q; ++q) out[q] = post[q];
+  collide_mixed<kTrt>(n, f, eps, wx, wy, source, out);
+  scatter(list, block, post, dst);
+}
+
+void Lattice::update_uniform_run(const Work& run, const double* src, double* dst) const {
+  if (collision_ == Collision::TRT) update_uniform_run<true>(run, src, dst);
+  else update_uniform_run<false>(run, src, dst);
+}
+
+template <bool kTrt>
+void Lattice::update_uniform_run(const Work& run, const double* src, double* dst) const {
+  // A long run of bounce or mixed cells whose every direction comes from walls for all of its
+  // cells or from fluid for all (a partially saturated row along a straight crack): the
+  // gather is contiguous — the pulled populations from consecutive slots, or the cells' own
+  // opposite ones plus the moving-wall term of the wall cells beside them — and the results go
+  // straight to the run's slots.
+  const int c0 = active_[run.first], slot0 = run.first;
+  double f[Q][kListBlock];
+  double eps[kListBlock], wx[kListBlock], wy[kListBlock], source[kListBlock];
+  const double per_source = source_per_cell_ * cs2;
+  for (int b = 0; b < run.cells; b += kListBlock) {
+    const int n = std::min(kListBlock, run.cells - b);
+    for (int q = 0; q < Q; ++q) {
+      const int off = cx[q] + cy[q] * nx_;
+      if (run.bounced >> q & 1) {
+        const double* back = src + opposite[q] * stride_ + slot0 + b;
+        const double* sux = wall_ux_lb.data() + c0 + b - off;
+        const double* suy = wall_uy_lb.data() + c0 + b - off;
+        const double ex = cx[q], ey = cy[q], k = 6.0 * w[q] * p0;
+#pragma omp simd
+        for (int i = 0; i < n; ++i) f[q][i] = back[i] + k * (ex * sux[i] + ey * suy[i]);
+      } else {
+        const double* in = src + q * stride_ + slot_[c0 + b - off];
+#pragma omp simd
+        for (int i = 0; i < n; ++i) f[q][i] = in[i];
+      }
+    }
+    double* out[Q];
+    for (int q = 0; q < Q; ++q) out[q] = dst + q * stride_ + slot0 + b;
+    if (run.kind == Kind::Bounce) {
+      const double* in[Q];
+      for (int q = 0; q < Q; ++q) in[q] = f[q];
+      collide_plain<kTrt>(n, in, out);
+      continue;
+    }
+    for (int i = 0; i < n; ++i) {
+      const int c = c0 + b + i;
+      eps[i] = solid_fraction[c];
+      wx[i] = wall_ux_lb[c];
+      wy[i] = wall_uy_lb[c];
+      source[i] = is_source_[c] ? per_source : 0.0;
+    }
+    collide_mixed<kTrt>(n, f, eps, wx, wy, source, out);
+  }
+}
+
+template <bool kTrt>
+void Lattice::collide_mixed(int n, const double (*f)[kListBlock], const double* eps, const double* wx, const double* wy,
+                            const double* source, double* const* out) const {
+  // update_cell's collision for n gathered cells, written out per direction so that the
+  // compiler vectorises it: the partially saturated one with B = 0 for fluid cells (exactly the
+  // plain BGK update: omega (1 - 0) = omega, 0 Omega_s = 0; under TRT the fluid cells take the
+  // TRT update instead), each equilibrium once.
+  constexpr int kBlock = kListBlock;
+  double feq[Q][kBlock], feq_wall[Q][kBlock];
+  double p[kBlock], ux[kBlock], uy[kBlock], usq[kBlock], B[kBlock], wsq[kBlock];
+  const double omega = 1.0 / tau_, t = tau_ - 0.5, relax_force = 1 - 0.5 * omega;
+  const double omega_minus = omega_minus_, relax_force_minus = 1 - 0.5 * omega_minus_;
 #pragma omp simd
   for (int i = 0; i < n; ++i) {  // the moments as in update_plain_run
     p[i] = f[0][i] + f[1][i] + f[2][i] + f[3][i] + f[4][i] + f[5][i] + f[6][i] + f[7][i] + f[8][i];
@@ -568,7 +651,7 @@ void Lattice::update_listed_mixed(int first, int last, const double* src, double
   for (int q = 0; q < Q; ++q) {
     const int o = opposite[q];
     const double wq = w[q], dot_a = cx[q] * ax_ + cy[q] * ay_;
-    double* out = post[q];
+    double* to = out[q];
 #pragma omp simd
     for (int i = 0; i < n; ++i) {
       const double omega_s = f[o][i] - f[q][i] + feq_wall[q][i] - feq[o][i];
@@ -578,13 +661,12 @@ void Lattice::update_listed_mixed(int first, int last, const double* src, double
         const double sym = 0.5 * (f[q][i] + f[o][i]) - 0.5 * (feq[q][i] + feq[o][i]);
         const double anti = 0.5 * (f[q][i] - f[o][i]) - 0.5 * (feq[q][i] - feq[o][i]);
         const double fluid = f[q][i] - omega * sym - omega_minus * anti + relax_force_minus * wq * dot_a + wq * source[i];
-        out[i] = eps[i] > 0 ? psm : fluid;
+        to[i] = eps[i] > 0 ? psm : fluid;
       } else {
-        out[i] = psm;
+        to[i] = psm;
       }
     }
   }
-  scatter(list, block, post, dst);
 }
 
 void Lattice::initialise(double p, double ux, double uy) {
@@ -682,6 +764,7 @@ void Lattice::step_active() {
           update_plain_run(c, c + item.cells, src, dst);
           break;
         }
+        case Work::UniformRun: update_uniform_run(item, src, dst); break;
         case Work::Single:
           update_cell(active_[item.first], &neighbours_[static_cast<std::size_t>(item.first) * Q], src, dst);
           break;

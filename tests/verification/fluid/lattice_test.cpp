@@ -310,37 +310,49 @@ TEST_P(RowKernels, EqualThePerCellRoutineBitForBit) {
   for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(std::bit_cast<std::uint64_t>(rows[i]), std::bit_cast<std::uint64_t>(cells[i])) << i;
 }
 
+// A crack at `angle` to the rows, 5.2 cells across with partially saturated walls of every
+// fraction, its walls moving apart, a source inside, a body force along it: the populations of
+// its cells after 300 steps, through the row kernels and listed blocks or the per-cell routine.
+std::vector<double> band_populations(Collision collision, bool rows, double angle) {
+  LatticeSettings s{90, 70, 0.7, false, false, collision, 0.25};
+  s.row_kernel = rows;
+  Lattice lat(s);
+  const double c = std::cos(angle), sn = std::sin(angle);
+  for (int y = 0; y < 70; ++y)
+    for (int x = 0; x < 90; ++x) {
+      const double X = x + 0.5 - 45, Y = y + 0.5 - 35.3;
+      const double along = X * c + Y * sn, across = -X * sn + Y * c;
+      const int cell = lat.index(x, y);
+      lat.solid_fraction[cell] = std::abs(along) < 40 ? std::clamp(std::abs(across) - 2.6 + 0.5, 0.0, 1.0) : 1.0;
+      lat.wall_ux_lb[cell] = -1e-3 * sn * (across > 0 ? 1 : -1);
+      lat.wall_uy_lb[cell] = 1e-3 * c * (across > 0 ? 1 : -1);
+    }
+  lat.refresh_geometry();
+  lat.set_body_acceleration(2e-6 * c, 2e-6 * sn);
+  lat.set_source({lat.index(45, 35)}, 1e-3);
+  lat.initialise(1e-3, 0, 0);
+  for (int step = 0; step < 300; ++step) lat.step_active();
+  std::vector<double> out;
+  for (int cell : lat.active_cells())
+    for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, cell));
+  return out;
+}
+
 TEST_P(RowKernels, OnABandAcrossTheRowsEqualThePerCellRoutineBitForBit) {
-  // A crack at 35 degrees to the rows: a few cells per row, so the kernels' listed blocks
-  // (every mixed cell, short plain runs) carry it; partially saturated walls of every fraction,
-  // moving, a source inside, a body force.
-  auto run = [](bool rows) {
-    LatticeSettings s{90, 70, 0.7, false, false, GetParam(), 0.25};
-    s.row_kernel = rows;
-    Lattice lat(s);
-    const double c = std::cos(0.61), sn = std::sin(0.61);
-    for (int y = 0; y < 70; ++y)
-      for (int x = 0; x < 90; ++x) {
-        const double X = x + 0.5 - 45, Y = y + 0.5 - 35.3;
-        const double along = X * c + Y * sn, across = -X * sn + Y * c;
-        const int cell = lat.index(x, y);
-        lat.solid_fraction[cell] = std::abs(along) < 40 ? std::clamp(std::abs(across) - 2.6 + 0.5, 0.0, 1.0) : 1.0;
-        lat.wall_ux_lb[cell] = -1e-3 * sn * (across > 0 ? 1 : -1);
-        lat.wall_uy_lb[cell] = 1e-3 * c * (across > 0 ? 1 : -1);
-      }
-    lat.refresh_geometry();
-    lat.set_body_acceleration(2e-6 * c, 2e-6 * sn);
-    lat.set_source({lat.index(45, 35)}, 1e-3);
-    lat.initialise(1e-3, 0, 0);
-    for (int step = 0; step < 300; ++step) lat.step_active();
-    std::vector<double> out;
-    for (int cell : lat.active_cells())
-      for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, cell));
-    return out;
-  };
-  const auto rows = run(true), cells = run(false);
+  // At 35 degrees: a few cells per row, so the listed blocks (every mixed and bounce cell,
+  // short plain runs) carry it.
+  const auto rows = band_populations(GetParam(), true, 0.61), cells = band_populations(GetParam(), false, 0.61);
   ASSERT_EQ(rows.size(), cells.size());
   ASSERT_GT(rows.size(), 9u * 300);  // the band is open
+  for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(std::bit_cast<std::uint64_t>(rows[i]), std::bit_cast<std::uint64_t>(cells[i])) << i;
+}
+
+TEST_P(RowKernels, OnABandAlongTheRowsEqualThePerCellRoutineBitForBit) {
+  // Along the rows: long runs of partially saturated and bounce cells whose directions come
+  // from walls or from fluid for the whole run (uniform runs), ends and source listed.
+  const auto rows = band_populations(GetParam(), true, 0.0), cells = band_populations(GetParam(), false, 0.0);
+  ASSERT_EQ(rows.size(), cells.size());
+  ASSERT_GT(rows.size(), 9u * 300);
   for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(std::bit_cast<std::uint64_t>(rows[i]), std::bit_cast<std::uint64_t>(cells[i])) << i;
 }
 

@@ -160,14 +160,17 @@ class Lattice {
     int k = 0;       // position in active_
     int length = 1;  // cells
     Kind kind = Kind::Single;
+    unsigned short bounced = 0;  // bounce or mixed runs: bit q set = direction q from walls for every cell
   };
   std::vector<Segment> segments_;
   // The step's work, in order through the wetted region (schedule_work), and the cells before
   // each item (one more entry than items): threads split it by cells.
   struct Work {
-    enum What : char { Run, Single, ListedPlain, ListedMixed } what;
-    int first, cells;  // position in active_ (Run, Single) or in the list (Listed*); cells
+    enum What : char { Run, UniformRun, Single, ListedPlain, ListedMixed } what;
+    int first, cells;  // position in active_ (runs, Single) or in the list (Listed*); cells
     int position;      // its row, or its column in a flat band
+    Kind kind = Kind::Plain;     // UniformRun: Bounce or Mixed
+    unsigned short bounced = 0;  // UniformRun: as Segment::bounced
   };
   std::vector<Work> work_;
   std::vector<int> work_cells_{0};
@@ -211,6 +214,13 @@ class Lattice {
   // The plain kernel's arithmetic on n cells: in[q][i] pulled, out[q][i] written.
   template <bool kTrt>
   void collide_plain(int n, const double* const* in, double* const* out) const;
+  // The partially saturated collision (TRT for eps = 0 under TRT) on n gathered cells.
+  template <bool kTrt>
+  void collide_mixed(int n, const double (*f)[kListBlock], const double* eps, const double* wx, const double* wy,
+                     const double* source, double* const* out) const;
+  void update_uniform_run(const Work& run, const double* src, double* dst) const;
+  template <bool kTrt>
+  void update_uniform_run(const Work& run, const double* src, double* dst) const;
   // A block of listed cells, first .. last - 1 (first a multiple of kListBlock).
   void update_listed_mixed(int first, int last, const double* src, double* dst) const;
   template <bool kTrt>
