@@ -113,6 +113,7 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
                window_.ny, units_.dx_m, units_.tau(), units_.bulk_modulus_pa(), units_.sound_speed_m_per_s());
   for (const std::string& w : check(FluidState{units_.tau()}, limits_, 0))
     std::fprintf(stderr, "[fluid] warning: %s\n", w.c_str());
+  snapshot_.discard();
   fields_.reset();
   if (!request.fields_path.empty()) fields_ = std::make_unique<LatticeFields>(request.fields_path, window_, units_);
   protocol::Ack ack;
@@ -253,7 +254,7 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
                            {"mass_balance_error_m2", state.mass_balance_error_m2},
                            {"wetted_cells", static_cast<double>(lattice_->active_cells().size())},
                            {"capped_wall_cells", static_cast<double>(capped_wall_cells_)}};
-  if (request.write_fields && fields_) fields_->write(r.t_end_s, *lattice_);
+  if (request.write_fields) snapshot_.requested(r.t_end_s, request.repeatable);
   return r;
 }
 
@@ -270,7 +271,10 @@ void FluidParticipant::load(const Saved& s) {
   have_initial_ = s.have_initial;
 }
 
-void FluidParticipant::checkpoint(std::uint32_t id) { checkpoints_[id] = save(); }
+void FluidParticipant::checkpoint(std::uint32_t id) {
+  snapshot_.accepted();  // the coupler checkpoints an accepted state (deferred_snapshot.hpp)
+  checkpoints_[id] = save();
+}
 
 void FluidParticipant::restore(std::uint32_t id) {
   auto it = checkpoints_.find(id);
@@ -280,6 +284,7 @@ void FluidParticipant::restore(std::uint32_t id) {
 
 // The restart file holds what a checkpoint holds, entry by entry (docs/reliability.md).
 void FluidParticipant::write_restart(const std::string& path) {
+  snapshot_.accepted();
   const Saved s = save();
   protocol::StateWriter w;
   w.put_text("fluid/scene", scene_text_);

@@ -139,6 +139,7 @@ int run_participant(Solver& solver, const ParticipantOptions& options) {
         else solver.read_restart(r->path);
         channel.send(Message{seq, Ack{}});
       } else if (std::holds_alternative<Finalize>(in->body)) {
+        solver.finish();
         channel.send(Message{seq, Ack{}});
         return 0;
       } else if (auto* e = std::get_if<Error>(&in->body)) {

@@ -82,6 +82,7 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
   volume_start_s_ = request.start_time_s;
   controlled_pressure_pa_ = scene_.initial_pressure_pa;
   make_solver(dt_s_, substeps_);
+  snapshot_.discard();
   fields_.reset();
   fields_path_ = request.fields_path;
   time_s_ = request.start_time_s;
@@ -274,7 +275,7 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
                                    loaded ? pressure / loaded : 0.0);
   result.diagnostics.converged = r.residual <= request.tolerance;
   time_s_ = result.t_end_s;
-  if (request.write_fields && fields_) fields_->write(result.t_end_s, m);
+  if (request.write_fields) snapshot_.requested(result.t_end_s, request.repeatable);
   return result;
 }
 
@@ -410,7 +411,10 @@ void SolidParticipant::load(const Saved& s) {
   time_s_ = s.time_s;
 }
 
-void SolidParticipant::checkpoint(std::uint32_t id) { checkpoints_[id] = save(); }
+void SolidParticipant::checkpoint(std::uint32_t id) {
+  snapshot_.accepted();  // the coupler checkpoints an accepted state (deferred_snapshot.hpp)
+  checkpoints_[id] = save();
+}
 
 void SolidParticipant::restore(std::uint32_t id) {
   auto it = checkpoints_.find(id);
@@ -420,6 +424,7 @@ void SolidParticipant::restore(std::uint32_t id) {
 
 // The restart file holds what a checkpoint holds, entry by entry (docs/reliability.md).
 void SolidParticipant::write_restart(const std::string& path) {
+  snapshot_.accepted();
   const Saved s = save();
   protocol::StateWriter w;
   w.put_text("solid/scene", scene_text_);

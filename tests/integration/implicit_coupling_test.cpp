@@ -115,8 +115,12 @@ TEST(ImplicitCoupling, TheLbFluidOnAGrowingCrackConvergesUnderSerialIqnIls) {
   // switching in or out from one iteration to the next made it a step function and windows
   // stalled (docs/coupling.md). Goal of docs/coupling.md: at most 8 iterations per window on
   // average; measured 4.3 over 0.02 s (one start-up window at the limit of 30).
-  const std::string scene = implicit_kgd_verification_scene(0.01);
-  H5Reader h5(run_to_result(scene, "implicit_lb_kgd", kLongestRunWaitS));
+  std::string scene = implicit_kgd_verification_scene(0.01);
+  const auto off = scene.find("fields = false");
+  ASSERT_NE(off, std::string::npos);
+  scene.replace(off, 14, "fields = true");  // the field files are checked at the end
+  const std::string result = run_to_result(scene, "implicit_lb_kgd", kLongestRunWaitS);
+  H5Reader h5(result);
   const auto iterations = h5.column("history/coupler/iterations");
   const auto converged = h5.column("history/coupler/converged");
   const auto inserted = h5.column("history/solid/inserted");
@@ -134,6 +138,20 @@ TEST(ImplicitCoupling, TheLbFluidOnAGrowingCrackConvergesUnderSerialIqnIls) {
   // The balance is exact to round-off, as in tests/integration/coupled_kgd_test.cpp.
   for (std::size_t i = 0; i < error.size(); ++i)
     EXPECT_LT(std::abs(error[i]), 1e-9 * (injected[i] + volume[i])) << "window " << i;
+  // Each solver's field file holds one snapshot per output window, the accepted state's, not
+  // one per coupling iteration (deferred_snapshot.hpp; before: 4-5 at each output time).
+  auto snapshots = [](const H5Reader& file, const std::string& group) {
+    std::size_t n = 0;
+    while (file.exists(group + std::string(6 - std::to_string(n).size(), '0') + std::to_string(n))) ++n;
+    return n;
+  };
+  const std::size_t walls = snapshots(h5, "fields/walls/");
+  const std::string dir = result.substr(0, result.rfind('/'));
+  ASSERT_GT(walls, 10u);
+  // The coupler's crack snapshots and the solid's start with the initial state; the fluid's
+  // start at the first output.
+  EXPECT_EQ(snapshots(H5Reader(dir + "/run.fluid.h5"), "fields/"), walls - 1);
+  EXPECT_EQ(snapshots(H5Reader(dir + "/run.solid.h5"), "fields/"), walls);
 }
 
 TEST(ImplicitCoupling, RockAndWaterAtAValidLbStepStayStableUnderSerialIqnIls) {

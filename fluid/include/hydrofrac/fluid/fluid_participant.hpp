@@ -14,6 +14,7 @@
 #include "hydrofrac/fluid/lattice_units.hpp"
 #include "hydrofrac/fluid/lattice_walls.hpp"
 #include "hydrofrac/fluid/wall_rasterizer.hpp"
+#include "hydrofrac/messages/deferred_snapshot.hpp"
 #include "hydrofrac/messages/solver.hpp"
 
 namespace hydrofrac::fluid {
@@ -36,6 +37,7 @@ class FluidParticipant final : public protocol::Solver {
   protocol::AdvanceResult advance(const protocol::Advance& request) override;
   void checkpoint(std::uint32_t id) override;
   void restore(std::uint32_t id) override;
+  void finish() override { snapshot_.accepted(); }
   std::vector<std::string> capabilities() const override { return {"checkpoint", "restart"}; }
   void write_restart(const std::string& path) override;
   void read_restart(const std::string& path) override;
@@ -78,9 +80,12 @@ class FluidParticipant final : public protocol::Solver {
   double injection_radius_m_ = 0;  // rate injection spreads over the fluid cells this close
   double max_wall_mach_ = 0.1;     // imposed wall velocities are capped at this times c_s
   std::size_t capped_wall_cells_ = 0;
-  std::set<std::string> warned_;
-  std::unique_ptr<LatticeFields> fields_;  // when the coupler gave a fields path  // kinds of run-time warning already printed
+  std::set<std::string> warned_;            // kinds of run-time warning already printed
+  std::unique_ptr<LatticeFields> fields_;  // when the coupler gave a fields path
   std::map<std::uint32_t, Saved> checkpoints_;
+  protocol::DeferredSnapshot snapshot_{[this](double t_s) {
+    if (fields_) fields_->write(t_s, *lattice_);
+  }};
 };
 
 }  // namespace hydrofrac::fluid

@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 
+#include "hydrofrac/messages/deferred_snapshot.hpp"
 #include "hydrofrac/messages/solver.hpp"
 #include "hydrofrac/solid/newton_solver.hpp"
 #include "hydrofrac/solid/solid_fields.hpp"
@@ -24,6 +25,7 @@ class SolidParticipant final : public protocol::Solver {
   protocol::AdvanceResult advance(const protocol::Advance& request) override;
   void checkpoint(std::uint32_t id) override;
   void restore(std::uint32_t id) override;
+  void finish() override { snapshot_.accepted(); }
   void write_restart(const std::string& path) override;
   void read_restart(const std::string& path) override;
 
@@ -90,11 +92,14 @@ class SolidParticipant final : public protocol::Solver {
   double dt_s_ = 0;
   std::uint32_t substeps_ = 1;
   std::map<std::uint32_t, Saved> checkpoints_;
-  std::vector<double> facet_length_by_law_;
-  int crack_groups_ = 0;
+  std::vector<double> facet_length_by_law_;  // interior facet length per fracture law [m]
+  int crack_groups_ = 0;                     // separate cracks among the notches (1: all flaws joined)
   std::string fields_path_;
   double time_s_ = 0;  // of the current state: Configure's start, then each window's end
-  std::unique_ptr<SolidFields> fields_;  // when the coupler gave a fields path  // separate cracks among the notches (1: all flaws joined)  // interior facet length per fracture law [m]
+  std::unique_ptr<SolidFields> fields_;  // when the coupler gave a fields path
+  protocol::DeferredSnapshot snapshot_{[this](double t_s) {
+    if (fields_) fields_->write(t_s, *built_.model);
+  }};
 };
 
 }  // namespace hydrofrac::solid
