@@ -648,23 +648,34 @@ void Lattice::collide_mixed(int n, const double (*f)[kListBlock], const double* 
       feq_wall[q][i] = wq * (p[i] + p0 * (3.0 * ew + 4.5 * ew * ew - wsq[i]));
     }
   }
+  // Under TRT a block of partially saturated cells only (a crack a few cells across is nearly
+  // all of them) needs no fluid update, and one without any no partially saturated one: each
+  // branch computes exactly what the select would keep.
+  bool all_partial = true, any_partial = false;
+  for (int i = 0; i < n; ++i) all_partial = all_partial && eps[i] > 0, any_partial = any_partial || eps[i] > 0;
   for (int q = 0; q < Q; ++q) {
     const int o = opposite[q];
     const double wq = w[q], dot_a = cx[q] * ax_ + cy[q] * ay_;
     double* to = out[q];
-#pragma omp simd
-    for (int i = 0; i < n; ++i) {
+    auto psm = [&](int i) {
       const double omega_s = f[o][i] - f[q][i] + feq_wall[q][i] - feq[o][i];
-      const double psm = f[q][i] - omega * (1.0 - B[i]) * (f[q][i] - feq[q][i]) + B[i] * omega_s +
-                         (1.0 - B[i]) * relax_force * wq * dot_a + wq * source[i];
-      if constexpr (kTrt) {  // TRT for fluid cells; partially saturated ones relax as under BGK (update_cell)
-        const double sym = 0.5 * (f[q][i] + f[o][i]) - 0.5 * (feq[q][i] + feq[o][i]);
-        const double anti = 0.5 * (f[q][i] - f[o][i]) - 0.5 * (feq[q][i] - feq[o][i]);
-        const double fluid = f[q][i] - omega * sym - omega_minus * anti + relax_force_minus * wq * dot_a + wq * source[i];
-        to[i] = eps[i] > 0 ? psm : fluid;
-      } else {
-        to[i] = psm;
-      }
+      return f[q][i] - omega * (1.0 - B[i]) * (f[q][i] - feq[q][i]) + B[i] * omega_s +
+             (1.0 - B[i]) * relax_force * wq * dot_a + wq * source[i];
+    };
+    auto fluid = [&](int i) {  // TRT for fluid cells; partially saturated ones relax as under BGK (update_cell)
+      const double sym = 0.5 * (f[q][i] + f[o][i]) - 0.5 * (feq[q][i] + feq[o][i]);
+      const double anti = 0.5 * (f[q][i] - f[o][i]) - 0.5 * (feq[q][i] - feq[o][i]);
+      return f[q][i] - omega * sym - omega_minus * anti + relax_force_minus * wq * dot_a + wq * source[i];
+    };
+    if (!kTrt || all_partial) {
+#pragma omp simd
+      for (int i = 0; i < n; ++i) to[i] = psm(i);
+    } else if (!any_partial) {
+#pragma omp simd
+      for (int i = 0; i < n; ++i) to[i] = fluid(i);
+    } else {
+#pragma omp simd
+      for (int i = 0; i < n; ++i) to[i] = eps[i] > 0 ? psm(i) : fluid(i);
     }
   }
 }
