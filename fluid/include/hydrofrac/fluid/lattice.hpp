@@ -119,8 +119,8 @@ class Lattice {
   int wall_mass_radius_;
   // The populations are stored for the active cells only, slot k for active_[k] (relayout):
   // a crack's cells lie together in memory, and in the order the kernels take them, whatever
-  // rows it crosses (docs/performance.md: across the rows of a full-window layout each cell
-  // touched its own cache lines, at a quarter of the dense kernel's speed).
+  // rows it crosses (docs/performance.md, "The LB on a crack": across the rows, a window-sized
+  // layout ran at 8-30 % of the dense speed).
   std::vector<int> slot_;  // per cell: its slot, -1 for walls
   std::size_t stride_;     // padded slot count per direction
   static std::size_t padded(std::size_t n);
@@ -142,15 +142,17 @@ class Lattice {
   std::vector<int> active_;
   std::vector<int> neighbours_;  // active_.size() x Q, source cell or wall code
   std::vector<char> wall_;       // solid_fraction >= 1 at the last refresh, per cell
-  // How a non-wall cell is updated. Both row kernels compute what update_cell computes, to the
+  // How a non-wall cell is updated. Every kernel computes what update_cell computes, to the
   // last bit (same operations in the same order, less products that add exactly nothing), in
   // loops the compiler vectorises:
   //   Plain: fluid (eps = 0), no source, no wall neighbour, inside the window: its sources
   //          are consecutive slots, a run streams (listed when the run is short);
-  //   Bounce: fluid (eps = 0), no source, next to a (moving) wall: listed, gathered with the
-  //          bounce-back where a source is a wall, then the plain arithmetic;
-  //   Mixed: partially saturated or a source, inside the window: listed, gathered likewise,
-  //          the partially saturated collision;
+  //   Bounce: fluid (eps = 0), no source, next to a (moving) wall: the bounce-back where a
+  //          source is a wall, then the plain arithmetic;
+  //   Mixed: partially saturated or a source, inside the window: the same gather, the
+  //          partially saturated collision;
+  //   (bounce and mixed cells stream in uniform runs where a long run's cells all take the
+  //   same directions from walls, as along a straight crack; else they are listed)
   //   Single: window edges (periodic wrap or outside), and every cell with row_kernel off,
   //           through update_cell.
   enum class Kind : char { Wall, Plain, Bounce, Mixed, Single };
