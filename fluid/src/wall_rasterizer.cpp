@@ -118,9 +118,20 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
       }
       return true;
     };
+    // A cell with all four corners beyond one edge of a convex quadrilateral misses it: no
+    // clipping (an inclined element's bounding box is mostly such cells).
+    auto beyond_an_edge = [&](double x0, double y0, double x1, double y1) {
+      for (int k = 0; k < 4; ++k) {
+        const Point &a = quad[k], &b = quad[(k + 1) % 4];
+        auto out = [&](double x, double y) { return (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x) < 0; };
+        if (out(x0, y0) && out(x1, y0) && out(x1, y1) && out(x0, y1)) return true;
+      }
+      return false;
+    };
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
         const double x0 = window.x0_m + i * dx, y0 = window.y0_m + j * dx, x1 = x0 + dx, y1 = y0 + dx;
+        if (convex && beyond_an_edge(x0, y0, x1, y1)) continue;
         const bool whole = convex && inside(x0, y0) && inside(x1, y0) && inside(x1, y1) && inside(x0, y1);
         const double a = whole ? (x1 - x0) * (y1 - y0) : e.area_m2 > 0 ? clipped_area(quad, x0, y0, x1, y1) : 0.0;
         if (a <= 0) continue;
