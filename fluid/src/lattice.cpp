@@ -108,11 +108,6 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
     next.reserve(kept.size() + fresh.size());
     std::merge(kept.begin(), kept.end(), fresh.begin(), fresh.end(), std::back_inserter(next));
     relayout(std::move(next), gone);
-    neighbours_.assign(active_.size() * Q, kOutside);
-    for (std::size_t k = 0; k < active_.size(); ++k) {
-      const int c = active_[k];
-      for (int q = 0; q < Q; ++q) neighbours_[k * Q + q] = neighbour(c % nx_, c / nx_, q);
-    }
   }
   std::vector<int> walls_changed;
   walls_changed.reserve(fresh.size() + gone.size());
@@ -315,6 +310,7 @@ void Lattice::schedule_work() {
   // lines went back and forth each step.
   constexpr int kPiece = 128;
   work_.clear();
+  single_neighbours_.clear();
   int x_lo = nx_, x_hi = -1, y_lo = ny_, y_hi = -1;
   for (int c : active_) {
     const int x = c % nx_, y = c / nx_;
@@ -326,7 +322,11 @@ void Lattice::schedule_work() {
   auto position = [&](int c) { return along_x ? c % nx_ : c / nx_; };
   for (const Segment& seg : segments_) {
     if (seg.kind == Kind::Single) {
-      work_.push_back({Work::Single, seg.k, 1, position(active_[seg.k])});
+      // The per-cell routine's neighbour codes (periodic wrap or outside): built here, with the
+      // runs, for these cells only.
+      const int c = active_[seg.k], entry = static_cast<int>(single_neighbours_.size());
+      for (int q = 0; q < Q; ++q) single_neighbours_.push_back(neighbour(c % nx_, c / nx_, q));
+      work_.push_back({Work::Single, seg.k, 1, position(c), Kind::Single, 0, entry});
       continue;
     }
     const auto what = seg.kind == Kind::Plain ? Work::Run : Work::UniformRun;
@@ -493,21 +493,23 @@ void Lattice::update_listed_plain(int first, int last, const double* src, double
   const double* in[Q];
   double* out[Q];
   const int n = last - first;
-  for (int q = 0; q < Q; ++q) {
-    const std::ptrdiff_t* from = listed_plain_.from.data() + static_cast<std::size_t>(first) * Q + static_cast<std::size_t>(q) * n;
-#pragma omp simd
-    for (int i = 0; i < n; ++i) f[q][i] = src[from[i]];
-    in[q] = f[q];
-    out[q] = g[q];
-  }
-  add_wall_terms(listed_plain_, first / kListBlock, f);
+  gather(listed_plain_, first, n, src, f);
+  for (int q = 0; q < Q; ++q) in[q] = f[q], out[q] = g[q];
   collide_plain<kTrt>(n, in, out);
   scatter(listed_plain_, first / kListBlock, g, dst);
 }
 
-void Lattice::add_wall_terms(const ListedCells& list, int block, double (*f)[kListBlock]) const {
-  // Half-way bounce-back from a moving wall adds 6 w_q p0 (c_q . u_wall) (He-Luo form), as in
-  // update_cell; the velocities are read now (they change every window without a refresh).
+void Lattice::gather(const ListedCells& list, int first, int n, const double* src, double (*f)[kListBlock]) const {
+  // Through the offsets build_gather made: the pulled population, or the cell's own opposite
+  // one where the source is a wall, to which half-way bounce-back from a moving wall adds
+  // 6 w_q p0 (c_q . u_wall) (He-Luo form), as in update_cell; the velocities are read now (they
+  // change every window without a refresh).
+  for (int q = 0; q < Q; ++q) {
+    const std::ptrdiff_t* from = list.from.data() + static_cast<std::size_t>(first) * Q + static_cast<std::size_t>(q) * n;
+#pragma omp simd
+    for (int i = 0; i < n; ++i) f[q][i] = src[from[i]];
+  }
+  const int block = first / kListBlock;
   for (int l = list.link_begin[block]; l < list.link_begin[block + 1]; ++l) {
     const WallLink& link = list.links[l];
     const int q = link.direction;
@@ -537,26 +539,27 @@ void Lattice::update_listed_mixed(int first, int last, const double* src, double
   double f[Q][kListBlock], post[Q][kListBlock];
   double eps[kListBlock], wx[kListBlock], wy[kListBlock], source[kListBlock];
   const ListedCells& list = listed_mixed_;
-  const int n = last - first, block = first / kListBlock;
+  const int n = last - first;
   const int* cell = list.cells.data() + first;
-  for (int q = 0; q < Q; ++q) {
-    const std::ptrdiff_t* from = list.from.data() + static_cast<std::size_t>(first) * Q + static_cast<std::size_t>(q) * n;
-#pragma omp simd
-    for (int i = 0; i < n; ++i) f[q][i] = src[from[i]];
-  }
-  add_wall_terms(list, block, f);
+  gather(list, first, n, src, f);
+  cell_terms(n, [&](int i) { return cell[i]; }, eps, wx, wy, source);
+  double* out[Q];
+  for (int q = 0; q < Q; ++q) out[q] = post[q];
+  collide_mixed<kTrt>(n, f, eps, wx, wy, source, out);
+  scatter(list, first / kListBlock, post, dst);
+}
+
+template <class CellOf>
+void Lattice::cell_terms(int n, CellOf cell_of, double* eps, double* wx, double* wy, double* source) const {
+  // What the partially saturated collision needs of each cell besides its populations.
   const double per_source = source_per_cell_ * cs2;
   for (int i = 0; i < n; ++i) {
-    const int c = cell[i];
+    const int c = cell_of(i);
     eps[i] = solid_fraction[c];
     wx[i] = wall_ux_lb[c];
     wy[i] = wall_uy_lb[c];
     source[i] = is_source_[c] ? per_source : 0.0;
   }
-  double* out[Q];
-  for (int q = 0; q < Q; ++q) out[q] = post[q];
-  collide_mixed<kTrt>(n, f, eps, wx, wy, source, out);
-  scatter(list, block, post, dst);
 }
 
 void Lattice::update_uniform_run(const Work& run, const double* src, double* dst) const {
@@ -574,7 +577,6 @@ void Lattice::update_uniform_run(const Work& run, const double* src, double* dst
   const int c0 = active_[run.first], slot0 = run.first;
   double f[Q][kListBlock];
   double eps[kListBlock], wx[kListBlock], wy[kListBlock], source[kListBlock];
-  const double per_source = source_per_cell_ * cs2;
   for (int b = 0; b < run.cells; b += kListBlock) {
     const int n = std::min(kListBlock, run.cells - b);
     for (int q = 0; q < Q; ++q) {
@@ -600,13 +602,7 @@ void Lattice::update_uniform_run(const Work& run, const double* src, double* dst
       collide_plain<kTrt>(n, in, out);
       continue;
     }
-    for (int i = 0; i < n; ++i) {
-      const int c = c0 + b + i;
-      eps[i] = solid_fraction[c];
-      wx[i] = wall_ux_lb[c];
-      wy[i] = wall_uy_lb[c];
-      source[i] = is_source_[c] ? per_source : 0.0;
-    }
+    cell_terms(n, [&](int i) { return c0 + b + i; }, eps, wx, wy, source);
     collide_mixed<kTrt>(n, f, eps, wx, wy, source, out);
   }
 }
@@ -777,7 +773,7 @@ void Lattice::step_active() {
         }
         case Work::UniformRun: update_uniform_run(item, src, dst); break;
         case Work::Single:
-          update_cell(active_[item.first], &neighbours_[static_cast<std::size_t>(item.first) * Q], src, dst);
+          update_cell(active_[item.first], &single_neighbours_[static_cast<std::size_t>(item.neighbours)], src, dst);
           break;
         case Work::ListedPlain: update_listed_plain(item.first, item.first + item.cells, src, dst); break;
         case Work::ListedMixed: update_listed_mixed(item.first, item.first + item.cells, src, dst); break;

@@ -21,6 +21,23 @@ namespace {
 using testing::poiseuille_error;
 using testing::run_to_steady;
 
+// The populations of every fluid cell, in active order.
+std::vector<double> active_populations(const Lattice& lat) {
+  std::vector<double> out;
+  for (int c : lat.active_cells())
+    for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, c));
+  return out;
+}
+
+// Equal to the last bit, element by element: a difference in the last bit, or a NaN, shows.
+::testing::AssertionResult same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return ::testing::AssertionFailure() << "sizes " << a.size() << " and " << b.size();
+  for (std::size_t i = 0; i < a.size(); ++i)
+    if (std::bit_cast<std::uint64_t>(a[i]) != std::bit_cast<std::uint64_t>(b[i]))
+      return ::testing::AssertionFailure() << "element " << i << ": " << a[i] << " and " << b[i];
+  return ::testing::AssertionSuccess();
+}
+
 TEST(LatticeFlows, PoiseuilleConvergesAtSecondOrder) {
   // BGK with half-way bounce-back has a tau-dependent wall slip that falls like 1/H^2.
   // Measured at tau = 0.8: 8.1e-3, 2.0e-3, 5.1e-4 for 8, 16, 32 cells across.
@@ -269,10 +286,7 @@ TEST(LatticeKernels, AFluidRegionEvolvesTheSameInAnyWindowAroundIt) {
         for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, lat.index(x0 + x, y0 + y)));
     return out;
   };
-  const auto tight = run(16, 9, 0, 0), wide = run(300, 40, 123, 17);
-  ASSERT_EQ(tight.size(), wide.size());
-  for (std::size_t i = 0; i < tight.size(); ++i)
-    ASSERT_EQ(std::bit_cast<std::uint64_t>(tight[i]), std::bit_cast<std::uint64_t>(wide[i])) << i;
+  EXPECT_TRUE(same_bits(run(16, 9, 0, 0), run(300, 40, 123, 17)));
 }
 
 class RowKernels : public ::testing::TestWithParam<Collision> {};
@@ -298,16 +312,11 @@ TEST_P(RowKernels, EqualThePerCellRoutineBitForBit) {
     lat.set_source({lat.index(30, 5), lat.index(14, 16)}, 2e-3);
     lat.initialise(1e-3, 0, 0);
     for (int step = 0; step < 400; ++step) lat.step_active();
-    std::vector<double> out;
-    for (int c : lat.active_cells())
-      for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, c));
-    return out;
+    return active_populations(lat);
   };
-  const auto rows = run(true), cells = run(false);
-  ASSERT_EQ(rows.size(), cells.size());
   // The row kernels leave out products with a zero velocity component, which add exactly
   // nothing: the populations (none of them zero here) are equal to the last bit.
-  for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(std::bit_cast<std::uint64_t>(rows[i]), std::bit_cast<std::uint64_t>(cells[i])) << i;
+  EXPECT_TRUE(same_bits(run(true), run(false)));
 }
 
 // A crack at `angle` to the rows, 5.2 cells across with partially saturated walls of every
@@ -332,28 +341,23 @@ std::vector<double> band_populations(Collision collision, bool rows, double angl
   lat.set_source({lat.index(45, 35)}, 1e-3);
   lat.initialise(1e-3, 0, 0);
   for (int step = 0; step < 300; ++step) lat.step_active();
-  std::vector<double> out;
-  for (int cell : lat.active_cells())
-    for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, cell));
-  return out;
+  return active_populations(lat);
 }
 
 TEST_P(RowKernels, OnABandAcrossTheRowsEqualThePerCellRoutineBitForBit) {
   // At 35 degrees: a few cells per row, so the listed blocks (every mixed and bounce cell,
   // short plain runs) carry it.
-  const auto rows = band_populations(GetParam(), true, 0.61), cells = band_populations(GetParam(), false, 0.61);
-  ASSERT_EQ(rows.size(), cells.size());
+  const auto rows = band_populations(GetParam(), true, 0.61);
   ASSERT_GT(rows.size(), 9u * 300);  // the band is open
-  for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(std::bit_cast<std::uint64_t>(rows[i]), std::bit_cast<std::uint64_t>(cells[i])) << i;
+  EXPECT_TRUE(same_bits(rows, band_populations(GetParam(), false, 0.61)));
 }
 
 TEST_P(RowKernels, OnABandAlongTheRowsEqualThePerCellRoutineBitForBit) {
   // Along the rows: long runs of partially saturated and bounce cells whose directions come
   // from walls or from fluid for the whole run (uniform runs), ends and source listed.
-  const auto rows = band_populations(GetParam(), true, 0.0), cells = band_populations(GetParam(), false, 0.0);
-  ASSERT_EQ(rows.size(), cells.size());
+  const auto rows = band_populations(GetParam(), true, 0.0);
   ASSERT_GT(rows.size(), 9u * 300);
-  for (std::size_t i = 0; i < rows.size(); ++i) ASSERT_EQ(std::bit_cast<std::uint64_t>(rows[i]), std::bit_cast<std::uint64_t>(cells[i])) << i;
+  EXPECT_TRUE(same_bits(rows, band_populations(GetParam(), false, 0.0)));
 }
 
 INSTANTIATE_TEST_SUITE_P(BgkAndTrt, RowKernels, ::testing::Values(Collision::BGK, Collision::TRT),
@@ -369,15 +373,11 @@ TEST(LatticeKernels, ResultsDoNotDependOnTheThreadCount) {
     lat.set_source({lat.index(5, 5)}, 1e-3);
     lat.initialise(0, 0, 0);
     for (int s = 0; s < 300; ++s) lat.step_active();
-    std::vector<double> out;
-    for (int c : lat.active_cells())
-      for (int q = 0; q < d2q9::Q; ++q) out.push_back(lat.population(q, c));
-    return out;
+    return active_populations(lat);
   };
   const auto one = run(1), two = run(2);
   omp_set_num_threads(1);
-  ASSERT_EQ(one.size(), two.size());
-  for (std::size_t i = 0; i < one.size(); ++i) ASSERT_EQ(one[i], two[i]) << i;
+  EXPECT_TRUE(same_bits(one, two));
 }
 
 TEST(LatticeGeometry, IncrementalRefreshEqualsTheFullRefresh) {

@@ -140,7 +140,7 @@ class Lattice {
   std::vector<char> is_source_;
   double source_per_cell_ = 0;
   std::vector<int> active_;
-  std::vector<int> neighbours_;  // active_.size() x Q, source cell or wall code
+  std::vector<int> single_neighbours_;  // Q per Single cell (schedule_work): source cell or wall code
   std::vector<char> wall_;       // solid_fraction >= 1 at the last refresh, per cell
   // How a non-wall cell is updated. Every kernel computes what update_cell computes, to the
   // last bit (same operations in the same order, less products that add exactly nothing), in
@@ -173,6 +173,7 @@ class Lattice {
     int position;      // its row, or its column in a flat band
     Kind kind = Kind::Plain;     // UniformRun: Bounce or Mixed
     unsigned short bounced = 0;  // UniformRun: as Segment::bounced
+    int neighbours = 0;          // Single: its Q codes' start in single_neighbours_
   };
   std::vector<Work> work_;
   std::vector<int> work_cells_{0};
@@ -200,7 +201,10 @@ class Lattice {
   };
   ListedCells listed_plain_, listed_mixed_;
   void build_gather(ListedCells& list) const;
-  void add_wall_terms(const ListedCells& list, int block, double (*f)[kListBlock]) const;
+  // A listed block's populations, bounce-back and moving-wall terms included.
+  void gather(const ListedCells& list, int first, int n, const double* src, double (*f)[kListBlock]) const;
+  template <class CellOf>
+  void cell_terms(int n, CellOf cell_of, double* eps, double* wx, double* wy, double* source) const;
   void scatter(const ListedCells& list, int block, const double (*values)[kListBlock], double* dst) const;
   std::vector<char> pending_;  // fresh cells not filled yet, during a refresh
   std::vector<double> counted_fraction_;  // eps at the last refresh: the mass held is counted with it
