@@ -4,6 +4,7 @@
 
 add_library(hydrofrac_fluid
   src/lattice.cpp
+  src/auto_time_step.cpp
   src/fluid_diagnostics.cpp
   src/fluid_participant.cpp
   src/lattice_fields.cpp

@@ -40,6 +40,7 @@ add_executable(hydrofrac_unit_tests
   unit/solid/gmsh_mesh_test.cpp
   unit/solid/solid_participant_test.cpp
   unit/fluid/fluid_participant_test.cpp
+  unit/fluid/auto_time_step_test.cpp
   unit/fluid/lubrication_test.cpp)
 target_link_libraries(hydrofrac_unit_tests PRIVATE
   hydrofrac_coupler hydrofrac_solid hydrofrac_solid_participant hydrofrac_fluid hydrofrac_reference_solid hydrofrac_reference_fluid hydrofrac_lubrication hydrofrac_test_support GTest::gtest_main)

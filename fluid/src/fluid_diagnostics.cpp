@@ -41,13 +41,6 @@ void check_settings(const LatticeUnits& units) {
   }
 }
 
-double auto_time_step(const LatticeUnits& u, const AutoStep& a) {
-  double dt = u.dx_m * std::sqrt(u.density_kg_per_m3 * a.target_compressibility / (3.0 * a.expected_pressure_pa));
-  if (a.expected_velocity_m_per_s > 0)
-    dt = std::min(dt, a.max_mach * u.dx_m / (std::sqrt(3.0) * a.expected_velocity_m_per_s));
-  return dt;
-}
-
 std::vector<std::string> check(const FluidState& s, const FluidLimits& limits, std::uint64_t step) {
   std::ostringstream at;
   at << " at fluid step " << step;
@@ -97,7 +90,7 @@ std::vector<std::string> check(const FluidState& s, const FluidLimits& limits, s
     os.str("");
   }
   if (s.tau - 0.5 < limits.warn_tau_margin) {
-    os << "tau* - 1/2 = " << s.tau - 0.5 << " < " << limits.warn_tau_margin << ": BGK is close to instability";
+    os << "tau* - 1/2 = " << s.tau - 0.5 << " < " << limits.warn_tau_margin << ": the collision amplifies velocity oscillations this close to 1/2 (BGK first, TRT too at higher Mach)";
     warnings.push_back(os.str());
   }
   return warnings;

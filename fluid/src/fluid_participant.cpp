@@ -7,6 +7,7 @@
 #include "hydrofrac/messages/scene_table.hpp"
 #include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
+#include "hydrofrac/fluid/auto_time_step.hpp"
 #include "hydrofrac/fluid/wellbore_pressure.hpp"
 
 namespace hydrofrac::fluid {
@@ -41,21 +42,30 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
   units_.dt_s = request.dt_s;
   units_.density_kg_per_m3 = s.number("density_kg_per_m3", Bounds::positive());
   units_.viscosity_m2_per_s = s.number("viscosity_m2_per_s", Bounds::positive());
-  const bool choose_dt = request.dt_s == 0;  // run.dt_s = "auto" (docs/protocol.md)
-  if (choose_dt) {
-    const auto a = s.optional_section("auto_dt");
-    if (!a)
-      throw protocol::SceneError("scene: run.dt_s = \"auto\" needs a [fluid.auto_dt] table with expected_pressure_pa "
-                                 "(and optionally target_compressibility, expected_velocity_m_per_s, max_mach)");
-    AutoStep as;
-    as.expected_pressure_pa = a->number("expected_pressure_pa", Bounds::positive());
-    as.target_compressibility = a->number_or("target_compressibility", as.target_compressibility, Bounds::positive());
-    as.expected_velocity_m_per_s = a->number_or("expected_velocity_m_per_s", 0.0, Bounds::at_least(0));
-    as.max_mach = a->number_or("max_mach", as.max_mach, Bounds::positive());
-    units_.dt_s = auto_time_step(units_, as);
-    std::fprintf(stderr, "[fluid] dt = auto: %.6g s for p_max / K <= %g at %g Pa%s -> tau* = %.6g\n", units_.dt_s,
-                 as.target_compressibility, as.expected_pressure_pa,
-                 as.expected_velocity_m_per_s > 0 ? " and the Mach limit" : "", units_.tau());
+  const std::string collision = s.string_or("collision", "bgk");
+  if (collision != "bgk" && collision != "trt")
+    throw protocol::SceneError("scene: key 'fluid.collision' = \"" + collision + "\" must be \"bgk\" or \"trt\"");
+  collision_ = collision == "trt" ? Collision::TRT : Collision::BGK;
+  if (request.dt_s == 0) {  // run.dt_s = "auto" (docs/protocol.md, auto_time_step.hpp)
+    AutoStepRequest ar;
+    ar.collision_given = s.has("collision");
+    ar.collision = collision_;
+    ar.starting_pressure_pa = s.has("injection_pressure_pa")
+                                  ? s.number("injection_pressure_pa", Bounds::at_least(0))
+                                  : s.number_or("initial_pressure_pa", 0.0, Bounds::at_least(0));
+    ar.injection_rate_m2_per_s = s.number_or("injection_rate_m2_per_s", 0.0, Bounds::at_least(0));
+    ar.injection_radius_m = s.number_or("injection_radius_m", 0.0, Bounds::at_least(0));
+    if (const auto a = s.optional_section("auto_dt")) {
+      ar.expected_pressure_pa = a->number_or("expected_pressure_pa", 0.0, Bounds::positive());
+      ar.target_compressibility = a->number_or("target_compressibility", ar.target_compressibility, Bounds::positive());
+      ar.expected_velocity_m_per_s = a->number_or("expected_velocity_m_per_s", 0.0, Bounds::at_least(0));
+      ar.max_mach = a->number_or("max_mach", ar.max_mach, Bounds::positive());
+      ar.narrowest_opening_m = a->number_or("narrowest_opening_m", 0.0, Bounds::positive());
+    }
+    const AutoStepChoice choice = choose_time_step(units_, ar);
+    units_.dt_s = choice.dt_s;
+    collision_ = choice.collision;
+    std::fprintf(stderr, "[fluid] %s\n", choice.reason.c_str());
   }
   check_settings(units_);
   const auto win = s.numbers("window", 4);  // x0, y0, width, height [m]
@@ -74,10 +84,6 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
     injection_pressure_rate_pa_per_s_ = s.number_or("injection_pressure_rate_pa_per_s", 0.0);
   }
   limits_.max_mach = s.number_or("max_mach", limits_.max_mach, Bounds::positive());
-  const std::string collision = s.string_or("collision", "bgk");
-  if (collision != "bgk" && collision != "trt")
-    throw protocol::SceneError("scene: key 'fluid.collision' = \"" + collision + "\" must be \"bgk\" or \"trt\"");
-  collision_ = collision == "trt" ? Collision::TRT : Collision::BGK;
   trt_magic_ = s.number_or("trt_magic", 0.25, Bounds::positive());
   // fluid.wall_mass_radius_cells: where a moving wall's mass goes (lattice.hpp); 0 = everywhere.
   wall_mass_radius_cells_ = static_cast<int>(s.integer_or("wall_mass_radius_cells", 0, {0, 1000}));

@@ -156,15 +156,19 @@ TEST(ImplicitCoupling, TheLbFluidOnAGrowingCrackConvergesUnderSerialIqnIls) {
 
 TEST(ImplicitCoupling, RockAndWaterAtAValidLbStepStayStableUnderSerialIqnIls) {
   // configs/kgd_rock.toml (the paper's 5.1: E 5 GPa, sigma 1 MPa, water, LB dx 10 um at
-  // dt = 5.8e-8 s, p / K ~ 0.1) for its first 0.2 ms: 35 windows of 100 LB steps, the notch at
+  // dt = "auto", p / K ~ 0.1) for its first 0.2 ms: 35 windows of 100 LB steps, the notch at
   // rest under 0.65 MPa below breakdown. The plain serial-explicit scheme diverges here within
   // milliseconds (the implicit-coupling issue measured the pressure swinging between -1.8 and
   // +5.2 MPa); serial-implicit IQN-ILS converges every window in a few iterations (measured:
   // 3-5), the pressure stays positive, the crack grows only at its tips and symmetrically, and
   // the fluid's mass balance is exact. The 5 ms run is in docs/coupling.md.
-  std::string scene = replace_all(read_config("kgd_rock.toml"), "end_time_s = 5.0e-3          # 86 207 LB steps, 862 windows",
+  std::string scene = replace_all(read_config("kgd_rock.toml"), "end_time_s = 5.0e-3          # 86 603 LB steps, 867 windows",
                                   "end_time_s = 2.0e-4\nfields = false");
   H5Reader h5(run_to_result(scene, "implicit_rock", kLongestRunWaitS));
+  // The step the fluid chose and the coupler ran: p_max / K = 0.1 at the scene's expected
+  // 1 MPa, K = rho dx^2 / (3 dt^2) (DESIGN §6), for water on 10 um cells.
+  const double dt = 1e-5 * std::sqrt(1000 * 0.1 / (3 * 1.0e6));
+  EXPECT_NEAR(h5.number_attribute("dt_s"), dt, 1e-12 * dt);
   const auto iterations = h5.column("history/coupler/iterations");
   const auto converged = h5.column("history/coupler/converged");
   const auto pressure = h5.column("history/fluid/injection_pressure_pa");

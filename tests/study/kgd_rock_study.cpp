@@ -18,7 +18,7 @@ namespace hydrofrac::testing {
 namespace {
 
 TEST(KgdRockStudy, RockAndWaterStayStableForFiveMillisecondsUnderSerialIqnIls) {
-  const std::string scene = replace_all(read_config("kgd_rock.toml"), "end_time_s = 5.0e-3          # 86 207 LB steps, 862 windows",
+  const std::string scene = replace_all(read_config("kgd_rock.toml"), "end_time_s = 5.0e-3          # 86 603 LB steps, 867 windows",
                                         "end_time_s = 5.0e-3\nfields = false");
   H5Reader h5(run_to_result(scene, "kgd_rock_study", 7200));
   const auto t = h5.column("history/time_s");

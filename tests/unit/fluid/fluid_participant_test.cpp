@@ -303,14 +303,22 @@ TEST(FluidParticipant, AutoTimeStepMeetsTheCompressibilityTargetAndTheMachLimit)
   EXPECT_NEAR(scalar(a2.diagnostics, "tau"), 3 * 1e-6 * dt_fast / 4e-10 + 0.5, 1e-12);
 }
 
-TEST(FluidGuards, AutoTimeStepWithoutItsTableIsNamed) {
+TEST(FluidGuards, AutoTimeStepWithNoPressureToGoByNamesTheKey) {
+  // No [fluid.auto_dt] and no initial pressure: nothing says how stiff the fluid must be.
   FluidParticipant fluid;
   try {
     fluid.configure({scene(), 0, 0.0, 1, 1, 0.1, 5});
     FAIL();
   } catch (const protocol::SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("[fluid.auto_dt]"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fluid.auto_dt.expected_pressure_pa"), std::string::npos) << e.what();
   }
+  // With an initial pressure the defaults apply (p_max = 1.5 p0, p_max / K = 0.1).
+  FluidParticipant primed;
+  std::string s = scene();
+  s.insert(s.find("[slot]"), "initial_pressure_pa = 2.0\n");
+  const protocol::Ack ack = primed.configure({s, 0, 0.0, 1, 1, 0.1, 5});
+  const double dt = scalar(ack.diagnostics, "dt_s");
+  EXPECT_NEAR(3.0 / (1000 * 4e-10 / (3 * dt * dt)), 0.1, 1e-12);
 }
 
 TEST(FluidParticipant, TrtCollisionGivesTheSameStoredVolume) {

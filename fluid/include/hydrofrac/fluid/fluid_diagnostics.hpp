@@ -14,7 +14,7 @@ struct FluidLimits {
   double max_mach = 0.3;                // hard: stop above it
   double warn_mach = 0.1;               // doubtful above it
   double warn_compressibility = 0.1;    // p_max / K above it: most injected volume is stored by compression
-  double warn_tau_margin = 0.01;        // tau* - 1/2 below it: BGK close to instability
+  double warn_tau_margin = 0.01;        // tau* - 1/2 below it: close to instability with flow (BGK first)
   double warn_cells_across = 2;         // fewer cells across the opening: the flow across it is not resolved
   double warn_mass_balance = 0.1;       // |mass balance error| / fluid volume above it: doubtful
 };
@@ -42,16 +42,5 @@ std::vector<std::string> check(const FluidState& state, const FluidLimits& limit
 
 // Validates the settings before the first step (tau, Mach of the injection), same messages.
 void check_settings(const LatticeUnits& units);
-
-// dt = "auto" (DESIGN §6): the largest step for which the LB fluid is stiff enough,
-// p_max / K <= target, i.e. dt <= dx sqrt(rho target / (3 p_max)), and slow enough,
-// u_max / c_s <= max_mach, i.e. dt <= max_mach dx / (sqrt(3) u_max) (skipped when u_max = 0).
-struct AutoStep {
-  double expected_pressure_pa = 1e6;
-  double target_compressibility = 0.01;
-  double expected_velocity_m_per_s = 0;
-  double max_mach = 0.1;
-};
-double auto_time_step(const LatticeUnits& units, const AutoStep& a);
 
 }  // namespace hydrofrac::fluid
