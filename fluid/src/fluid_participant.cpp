@@ -195,7 +195,7 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
   if (!have_initial_ && !lattice_->active_cells().empty()) {
     // The balance counts changes from here: the first wetted walls' volume and what it stores
     // (a notch that starts closed holds no fluid; what first fills it was not injected).
-    initial_volume_m2_ = geometry_.fluid_area_m2;
+    initial_volume_m2_ = geometry_.lattice_area_m2;
     initial_stored_m2_ = measure(*lattice_, units_, 0.0).stored_by_compression_m2;
     have_initial_ = true;
   }
@@ -228,9 +228,12 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
     if (len > 0) opening = std::max(opening, e.area_m2 / len);
   }
   FluidState state = measure(*lattice_, units_, opening);
-  const double fracture = geometry_.fluid_area_m2 - initial_volume_m2_;
+  // The balance counts the volume the cells hold: where elements overlap (a junction of cracks)
+  // a cell holds one cell of fluid however many elements cover it; the walls' own sum is
+  // fracture_volume_m2, and the difference is reported as wall_overlap_m2.
+  const double fracture = geometry_.lattice_area_m2 - initial_volume_m2_;
   state.mass_balance_error_m2 = injected_m2_ - fracture - (state.stored_by_compression_m2 - initial_stored_m2_);
-  state.fluid_volume_m2 = have_initial_ ? geometry_.fluid_area_m2 : 0.0;
+  state.fluid_volume_m2 = have_initial_ ? geometry_.lattice_area_m2 : 0.0;
   for (const std::string& w : check(state, limits_, request.step + request.n_steps))
     warn_once(w);
 
@@ -256,6 +259,8 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
                            {"injected_m2", injected_m2_},
                            {"fracture_volume_m2", geometry_.fluid_area_m2},
                            {"fracture_volume_change_m2", fracture},
+                           {"lattice_volume_m2", geometry_.lattice_area_m2},
+                           {"wall_overlap_m2", geometry_.fluid_area_m2 - geometry_.lattice_area_m2},
                            {"stored_by_compression_m2", state.stored_by_compression_m2},
                            {"mass_balance_error_m2", state.mass_balance_error_m2},
                            {"wetted_cells", static_cast<double>(lattice_->active_cells().size())},

@@ -41,7 +41,42 @@ double shoelace(const Point* poly, int n) {
 
 double shoelace(const std::vector<Point>& poly) { return shoelace(poly.data(), static_cast<int>(poly.size())); }
 
+// Where segments p0 -> p1 and q0 -> q1 cross strictly inside both, the crossing point.
+bool crossing(const Point& p0, const Point& p1, const Point& q0, const Point& q1, Point& at) {
+  const double rx = p1.x - p0.x, ry = p1.y - p0.y, sx = q1.x - q0.x, sy = q1.y - q0.y;
+  const double d = rx * sy - ry * sx;
+  if (d == 0) return false;
+  const double t = ((q0.x - p0.x) * sy - (q0.y - p0.y) * sx) / d;
+  const double u = ((q0.x - p0.x) * ry - (q0.y - p0.y) * rx) / d;
+  if (!(t > 0 && t < 1 && u > 0 && u < 1)) return false;
+  at = {p0.x + t * rx, p0.y + t * ry};
+  return true;
+}
+
 }  // namespace
+
+std::vector<Point> open_region(const std::vector<Point>& quad) {
+  // Where two opposite edges cross, the quadrilateral is a bow-tie of two triangles of opposite
+  // orientation: the open lobe (counter-clockwise) and the overlapped one (the faces have passed
+  // each other there: the solid's contact penalty allows a little). Its shoelace would count the
+  // overlap as negative fluid and clipping it per cell as positive — the lattice then held fluid
+  // the balance's volume did not count (discontinuity_weak: 5.8e-7 m^2, 0.06 %). Only the open
+  // lobe holds fluid.
+  Point x;
+  std::vector<Point> a, b;
+  if (crossing(quad[0], quad[1], quad[2], quad[3], x)) {
+    a = {x, quad[1], quad[2]};
+    b = {x, quad[3], quad[0]};
+  } else if (crossing(quad[1], quad[2], quad[3], quad[0], x)) {
+    a = {x, quad[2], quad[3]};
+    b = {x, quad[0], quad[1]};
+  } else {
+    return shoelace(quad) > 0 ? quad : std::vector<Point>{};
+  }
+  if (shoelace(a) > 0) return a;
+  if (shoelace(b) > 0) return b;
+  return {};
+}
 
 double clipped_area(const std::vector<Point>& polygon, double x0, double y0, double x1, double y1) {
   auto lerp = [](const Point& p, const Point& q, double t) { return Point{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}; };
@@ -94,35 +129,38 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
     const protocol::WallNode* n[4] = {&walls.nodes[index.at(s0.n1)], &walls.nodes[index.at(s0.n2)],
                                       &walls.nodes[index.at(s1.n1)], &walls.nodes[index.at(s1.n2)]};
     // Fluid on the left of both segments: s0.n1 -> s0.n2 -> s1.n1 -> s1.n2 runs round it.
-    const std::vector<Point> quad = {{n[0]->x, n[0]->y}, {n[1]->x, n[1]->y}, {n[2]->x, n[2]->y}, {n[3]->x, n[3]->y}};
-    e.area_m2 = std::max(0.0, shoelace(quad));
+    const std::vector<Point> region =
+        open_region({{n[0]->x, n[0]->y}, {n[1]->x, n[1]->y}, {n[2]->x, n[2]->y}, {n[3]->x, n[3]->y}});
+    const int corners = static_cast<int>(region.size());
+    e.area_m2 = corners ? shoelace(region) : 0.0;
     double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
-    for (const Point& p : quad) lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y),
-                                hi_y = std::max(hi_y, p.y);
+    for (const Point& p : region) lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y),
+                                  hi_y = std::max(hi_y, p.y);
+    if (!corners) lo_x = lo_y = 1, hi_x = hi_y = 0;  // no cells
     const int i0 = std::max(0, static_cast<int>(std::floor((lo_x - window.x0_m) / dx)));
     const int i1 = std::min(window.nx - 1, static_cast<int>(std::floor((hi_x - window.x0_m) / dx)));
     const int j0 = std::max(0, static_cast<int>(std::floor((lo_y - window.y0_m) / dx)));
     const int j1 = std::min(window.ny - 1, static_cast<int>(std::floor((hi_y - window.y0_m) / dx)));
-    // A strictly convex quadrilateral (counter-clockwise) contains a cell whose four corners
-    // it contains: that cell's area is the whole cell's, without clipping (most covered cells
-    // of an open crack). Other shapes (a face crossing the other) are always clipped.
+    // A strictly convex region (counter-clockwise) contains a cell whose four corners it
+    // contains: that cell's area is the whole cell's, without clipping (most covered cells of an
+    // open crack). Other shapes (a reflex corner) are always clipped.
     bool convex = e.area_m2 > 0;
-    for (int k = 0; k < 4 && convex; ++k) {
-      const Point &a = quad[k], &b = quad[(k + 1) % 4], &c = quad[(k + 2) % 4];
+    for (int k = 0; k < corners && convex; ++k) {
+      const Point &a = region[k], &b = region[(k + 1) % corners], &c = region[(k + 2) % corners];
       convex = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) > 0;
     }
     auto inside = [&](double x, double y) {
-      for (int k = 0; k < 4; ++k) {
-        const Point &a = quad[k], &b = quad[(k + 1) % 4];
+      for (int k = 0; k < corners; ++k) {
+        const Point &a = region[k], &b = region[(k + 1) % corners];
         if ((b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x) < 0) return false;
       }
       return true;
     };
-    // A cell with all four corners beyond one edge of a convex quadrilateral misses it: no
-    // clipping (an inclined element's bounding box is mostly such cells).
+    // A cell with all four corners beyond one edge of a convex region misses it: no clipping
+    // (an inclined element's bounding box is mostly such cells).
     auto beyond_an_edge = [&](double x0, double y0, double x1, double y1) {
-      for (int k = 0; k < 4; ++k) {
-        const Point &a = quad[k], &b = quad[(k + 1) % 4];
+      for (int k = 0; k < corners; ++k) {
+        const Point &a = region[k], &b = region[(k + 1) % corners];
         auto out = [&](double x, double y) { return (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x) < 0; };
         if (out(x0, y0) && out(x1, y0) && out(x1, y1) && out(x0, y1)) return true;
       }
@@ -133,7 +171,7 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
         const double x0 = window.x0_m + i * dx, y0 = window.y0_m + j * dx, x1 = x0 + dx, y1 = y0 + dx;
         if (convex && beyond_an_edge(x0, y0, x1, y1)) continue;
         const bool whole = convex && inside(x0, y0) && inside(x1, y0) && inside(x1, y1) && inside(x0, y1);
-        const double a = whole ? (x1 - x0) * (y1 - y0) : e.area_m2 > 0 ? clipped_area(quad, x0, y0, x1, y1) : 0.0;
+        const double a = whole ? (x1 - x0) * (y1 - y0) : e.area_m2 > 0 ? clipped_area(region, x0, y0, x1, y1) : 0.0;
         if (a <= 0) continue;
         const int c = j * window.nx + i;
         e.overlaps.push_back({c, a});
@@ -179,6 +217,7 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
     // Moving walls act through their partially saturated cells.
     if (share < kSliver) continue;
     g.solid_fraction = share > 1 - kSliver ? 0.0 : 1.0 - share;
+    r.lattice_area_m2 += (1.0 - g.solid_fraction) * cell_area;
     r.cells.push_back(g);
   }
   return r;

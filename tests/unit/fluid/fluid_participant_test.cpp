@@ -119,6 +119,66 @@ TEST(FluidParticipant, MassBalanceClosesWithWallsOpeningHalfACellPerWindow) {
   std::printf("[ balance  ] largest |error| %.3g m^2\n", largest);
 }
 
+// A branched crack: the slot of scene() along x and a branch from its centre at 60 degrees,
+// both opening at `rate`; node and element ids of the branch offset past the slot's.
+protocol::WallMesh branched_crack(double t_s, double rate) {
+  const double w0 = 2.0e-4;
+  protocol::WallMesh m = PrescribedSlot{{-1.0e-3, 0.0}, {1.0e-3, 0.0}, w0, rate, 20}.at(t_s);
+  const double c = std::cos(M_PI / 3), s = std::sin(M_PI / 3);
+  const protocol::WallMesh b = PrescribedSlot{{0.0, 0.0}, {0.9e-3 * c, 0.9e-3 * s}, w0, rate, 9}.at(t_s);
+  const auto node_offset = static_cast<std::uint32_t>(m.nodes.size()), element_offset = 20u;
+  for (protocol::WallNode n : b.nodes) {
+    n.id += node_offset;
+    m.nodes.push_back(n);
+  }
+  for (protocol::WallSegment g : b.segments) {
+    g.n1 += node_offset;
+    g.n2 += node_offset;
+    g.element += element_offset;
+    m.segments.push_back(g);
+  }
+  m.injection_points = {{0.0, 0.0}};
+  return m;
+}
+
+TEST(FluidParticipant, MassBalanceClosesOnABranchingCrackWhoseElementsOverlapAtTheJunction) {
+  // The branch's first elements overlap the slot's around the junction: the walls' areas add
+  // up to more than the region the fluid fills (a cell holds one cell of fluid however many
+  // elements cover it). The balance counts the cells' volume, so it closes to round-off while
+  // both cracks open by half a cell per window; the overlap is reported apart. Bound: 1e-9 of
+  // the injected plus the fluid volume, as for the straight slot.
+  FluidParticipant fluid;
+  const double dt = 4e-5;
+  const int n = 100;
+  const double rate = 0.5 * 2e-5 / (n * dt);
+  std::string s = scene(1e-8);
+  s = s.substr(0, s.find("[slot]"));
+  s.replace(s.find("window = [-1.2e-3, -0.2e-3, 2.4e-3, 0.4e-3]"), std::string("window = [-1.2e-3, -0.2e-3, 2.4e-3, 0.4e-3]").size(),
+            "window = [-1.2e-3, -0.4e-3, 2.4e-3, 1.4e-3]");
+  fluid.configure({s, 0, dt, 1, 1, 0.1, 5});
+  double overlap = 0;
+  for (int k = 0; k < 2000; k += n) {
+    protocol::Advance a = window(k, dt, n);
+    a.input.wall_mesh = branched_crack(k * dt, rate);
+    const protocol::AdvanceResult r = fluid.advance(a);
+    const double bound = 1e-9 * (scalar(r.diagnostics, "injected_m2") + scalar(r.diagnostics, "lattice_volume_m2"));
+    EXPECT_LT(std::abs(scalar(r.diagnostics, "mass_balance_error_m2")), bound) << "window at step " << k;
+    // What the overlap is: the walls' sum less the cells' volume, never negative.
+    EXPECT_NEAR(scalar(r.diagnostics, "wall_overlap_m2"),
+                scalar(r.diagnostics, "fracture_volume_m2") - scalar(r.diagnostics, "lattice_volume_m2"), 1e-15);
+    EXPECT_GE(scalar(r.diagnostics, "wall_overlap_m2"), -1e-9 * scalar(r.diagnostics, "lattice_volume_m2"));
+    overlap = std::max(overlap, scalar(r.diagnostics, "wall_overlap_m2"));
+  }
+  // The junction does overlap (else the test would not test the accounting): at least a
+  // fraction of one cell.
+  EXPECT_GT(overlap, 0.1 * 2e-5 * 2e-5);
+  // And the fluid fills the branch: cells wetted beyond the slot's walls, up the branch.
+  const int nx = 120;  // 2.4 mm of 20 um cells, rows from y = -0.4 mm
+  int up_the_branch = 0;
+  for (int c : fluid.lattice().active_cells()) up_the_branch += -0.4e-3 + (c / nx + 0.5) * 2e-5 > 0.5e-3;
+  EXPECT_GT(up_the_branch, 100);
+}
+
 TEST(FluidParticipant, SegmentLoadsMakeConservativeNodalForcesOfPTimesLength) {
   FluidParticipant fluid;
   const double dt = 4e-5;
@@ -165,6 +225,30 @@ TEST(FluidParticipant, WallsAtFractionalPositionsRasteriseToTheExactArea) {
   int partial = 0;
   for (const CellGeometry& g : r.cells) partial += g.solid_fraction > 0 && g.solid_fraction < 1;
   EXPECT_EQ(partial, 2 * 100);
+}
+
+TEST(FluidParticipant, AnElementWhoseFacesHaveCrossedHoldsFluidInItsOpenPartOnly) {
+  // One element from x = 0 to 1 mm, open 0.2 mm at x = 0, its faces crossed at the other end
+  // (the upper face at y = -d, the lower at +d: the solid's contact penalty lets faces pass a
+  // little). The open part is the triangle up to the crossing at y = 0, x_c = L h / (h + d);
+  // the overlapped triangle beyond it holds nothing. Before, its bow-tie's shoelace gave the
+  // element A_open - A_overlap while the cells took A_open + A_overlap.
+  const double L = 1e-3, h = 1e-4, d = 0.5e-4, x_c = L * h / (h + d), open = h * x_c;
+  protocol::WallMesh m;
+  m.topology_version = 1;
+  m.nodes = {{0, L, -d, 0, 0}, {1, 0, h, 0, 0}, {2, 0, -h, 0, 0}, {3, L, d, 0, 0}};
+  m.segments = {{0, 1, 0, 0}, {2, 3, 0, 1}};
+  LatticeUnits u;
+  u.dx_m = 2e-5;
+  const Window window{-2e-4, -2e-4, 70, 20};
+  const Rasterized r = rasterize(m, window, u);
+  ASSERT_EQ(r.elements.size(), 1u);
+  EXPECT_NEAR(r.elements[0].area_m2, open, 1e-12 * open);
+  EXPECT_NEAR(r.lattice_area_m2, open, 1e-9 * open);
+  for (const CellGeometry& g : r.cells) {
+    const double x0 = window.x0_m + (g.cell % window.nx) * u.dx_m;
+    EXPECT_LT(x0, x_c) << "fluid in a cell wholly beyond the crossing";
+  }
 }
 
 TEST(FluidParticipant, InclinedSlotRasterisesAsCellByCellClipping) {

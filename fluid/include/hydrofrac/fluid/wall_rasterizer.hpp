@@ -27,7 +27,7 @@ struct ElementRegion {
   std::uint32_t element = 0;
   int segment[2] = {-1, -1};         // wall-mesh segments of side 0 and side 1
   std::vector<CellOverlap> overlaps;
-  double area_m2 = 0;                // the quadrilateral's area (the opening times the length)
+  double area_m2 = 0;                // the open region's area (the opening times the length)
 };
 
 // A cell the fluid region touches: its solid fraction (< 1) and wall velocity.
@@ -42,8 +42,14 @@ struct CellGeometry {
 struct Rasterized {
   std::vector<CellGeometry> cells;  // by cell index
   std::vector<ElementRegion> elements;
-  double fluid_area_m2 = 0;
+  double fluid_area_m2 = 0;     // the elements' areas added up
+  double lattice_area_m2 = 0;   // what the cells hold: sum of (1 - eps) dx^2 (capped at a whole cell)
 };
+
+// The part of an element's quadrilateral (s0.n1, s0.n2, s1.n1, s1.n2) that holds fluid: the
+// quadrilateral, or where two opposite edges cross (faces that have passed each other at one
+// end) the counter-clockwise lobe; empty where nothing is open.
+std::vector<protocol::Point> open_region(const std::vector<protocol::Point>& quad);
 
 // Area of the intersection of a polygon with an axis-aligned rectangle (Sutherland-Hodgman).
 double clipped_area(const std::vector<protocol::Point>& polygon, double x0, double y0, double x1, double y1);
