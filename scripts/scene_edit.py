@@ -83,9 +83,9 @@ def edit(text, changes):
     return text
 
 
-def run_scene(root, scene_text, name, work_dir, timeout_s):
-    """Runs the scene through build/bin/hydrofrac-coupler; returns (exit code, wall seconds,
-    the coupler's and solvers' stderr, result file path)."""
+def run_scene(root, scene_text, name, work_dir, timeout_s, bin_dir=None):
+    """Runs the scene through build/bin/hydrofrac-coupler (or bin_dir's); returns (exit code,
+    wall seconds, the coupler's and solvers' stderr, result file path)."""
     os.makedirs(work_dir, exist_ok=True)
     result = os.path.join(work_dir, name + ".h5")
     scene = os.path.join(work_dir, name + ".toml")
@@ -94,7 +94,7 @@ def run_scene(root, scene_text, name, work_dir, timeout_s):
         f.write(scene_text)
     if os.path.exists(result):
         os.remove(result)  # a run that stops before writing must not be read from an older one
-    coupler = os.path.join(root, "build", "bin", "hydrofrac-coupler")
+    coupler = os.path.join(bin_dir or os.path.join(root, "build", "bin"), "hydrofrac-coupler")
     t0 = time.monotonic()
     try:
         p = subprocess.run([coupler, scene, "--quiet"], cwd=root, capture_output=True, text=True, timeout=timeout_s)

@@ -269,8 +269,13 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
   return r;
 }
 
-FluidParticipant::Saved FluidParticipant::save() const {
-  return {lattice_->save(), walls_->covered(), injected_m2_, initial_volume_m2_, initial_stored_m2_, have_initial_};
+void FluidParticipant::save(Saved& s) const {
+  lattice_->save(s.lattice);
+  s.covered = walls_->covered();
+  s.injected_m2 = injected_m2_;
+  s.initial_volume_m2 = initial_volume_m2_;
+  s.initial_stored_m2 = initial_stored_m2_;
+  s.have_initial = have_initial_;
 }
 
 void FluidParticipant::load(const Saved& s) {
@@ -284,7 +289,7 @@ void FluidParticipant::load(const Saved& s) {
 
 void FluidParticipant::checkpoint(std::uint32_t id) {
   snapshot_.accepted();  // the coupler checkpoints an accepted state (deferred_snapshot.hpp)
-  checkpoints_[id] = save();
+  save(checkpoints_[id]);  // into the last one of this id: its storage is reused
 }
 
 void FluidParticipant::restore(std::uint32_t id) {
@@ -296,9 +301,11 @@ void FluidParticipant::restore(std::uint32_t id) {
 // The restart file holds what a checkpoint holds, entry by entry (docs/reliability.md).
 void FluidParticipant::write_restart(const std::string& path) {
   snapshot_.accepted();
-  const Saved s = save();
+  Saved s;
+  save(s);
   protocol::StateWriter w;
   w.put_text("fluid/scene", scene_text_);
+  w.put_integers("fluid/active_cells", s.lattice.active);
   w.put("fluid/populations", s.lattice.populations);
   w.put("fluid/solid_fraction", s.lattice.solid_fraction);
   w.put("fluid/wall_ux", s.lattice.wall_ux);
@@ -319,23 +326,26 @@ void FluidParticipant::read_restart(const std::string& path) {
     throw std::runtime_error("fluid: the restart file '" + path + "' was written with another [fluid] section than "
                              "this run's; restart with the scene the run was started with");
   Saved s;
+  for (std::int64_t c : r.integers("fluid/active_cells")) s.lattice.active.push_back(static_cast<int>(c));
   s.lattice.populations = r.doubles("fluid/populations");
   s.lattice.solid_fraction = r.doubles("fluid/solid_fraction");
   s.lattice.wall_ux = r.doubles("fluid/wall_ux");
   s.lattice.wall_uy = r.doubles("fluid/wall_uy");
   s.lattice.steps = static_cast<std::uint64_t>(r.integer("fluid/steps"));
-  const Lattice::State current = lattice_->save();
-  if (s.lattice.populations.size() != current.populations.size() ||
-      s.lattice.solid_fraction.size() != current.solid_fraction.size())
+  if (s.lattice.solid_fraction.size() != static_cast<std::size_t>(lattice_->cells()))
     throw std::runtime_error("fluid: the restart file '" + path + "' holds " +
                              std::to_string(s.lattice.solid_fraction.size()) + " cells, this lattice has " +
-                             std::to_string(current.solid_fraction.size()));
+                             std::to_string(lattice_->cells()));
   for (std::int64_t c : r.integers("fluid/covered")) s.covered.push_back(static_cast<int>(c));
   s.injected_m2 = r.scalar("fluid/injected_m2");
   s.initial_volume_m2 = r.scalar("fluid/initial_volume_m2");
   s.initial_stored_m2 = r.scalar("fluid/initial_stored_m2");
   s.have_initial = r.integer("fluid/have_initial") != 0;
-  load(s);
+  try {
+    load(s);
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error("fluid: the restart file '" + path + "' does not hold a state of this lattice: " + e.what());
+  }
 }
 
 }  // namespace hydrofrac::fluid

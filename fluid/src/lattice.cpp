@@ -813,26 +813,46 @@ void Lattice::velocity(int cell, double& ux, double& uy) const {
 
 // States (checkpoints, restart files) hold the whole window, direction-major with the padded
 // window stride (walls zero), whatever the storage inside.
-Lattice::State Lattice::save() const {
-  const std::size_t window = padded(static_cast<std::size_t>(cells()));
-  State s{std::vector<double>(window * Q, 0.0), solid_fraction, wall_ux_lb, wall_uy_lb, steps_};
+void Lattice::save(State& s) const {
+  s.active = active_;
+  const std::size_t n = active_.size();
+  s.populations.resize(n * Q);
   const double* f = base(cur_);
-  for (std::size_t k = 0; k < active_.size(); ++k)
-    for (int q = 0; q < Q; ++q) s.populations[q * window + active_[k]] = f[q * stride_ + k];
+  for (int q = 0; q < Q; ++q) std::copy_n(f + q * stride_, n, s.populations.begin() + q * n);
+  s.solid_fraction = solid_fraction;
+  s.wall_ux = wall_ux_lb;
+  s.wall_uy = wall_uy_lb;
+  s.steps = steps_;
+}
+
+Lattice::State Lattice::save() const {
+  State s;
+  save(s);
   return s;
 }
 
 void Lattice::load(const State& s) {
-  const std::size_t window = padded(static_cast<std::size_t>(cells()));
-  if (s.populations.size() != window * Q || s.solid_fraction.size() != static_cast<std::size_t>(cells()))
-    throw std::invalid_argument("lattice state of another size");
+  const auto window = static_cast<std::size_t>(cells());
+  if (s.solid_fraction.size() != window || s.wall_ux.size() != window || s.wall_uy.size() != window ||
+      s.populations.size() != s.active.size() * Q)
+    throw std::invalid_argument("lattice state of another size: " + std::to_string(s.solid_fraction.size()) +
+                                " cells for a window of " + std::to_string(window));
+  for (std::size_t k = 0; k < s.active.size(); ++k)
+    if (s.active[k] < 0 || static_cast<std::size_t>(s.active[k]) >= window || (k && s.active[k] <= s.active[k - 1]))
+      throw std::invalid_argument("lattice state: its fluid cells are not ascending cell indices of the window");
+  // Only a cell fluid now or in the state can change kind: the rest are walls in both.
+  std::vector<int> changed;
+  changed.reserve(active_.size() + s.active.size());
+  std::set_union(active_.begin(), active_.end(), s.active.begin(), s.active.end(), std::back_inserter(changed));
   solid_fraction = s.solid_fraction;
   wall_ux_lb = s.wall_ux;
   wall_uy_lb = s.wall_uy;
-  update_geometry(all_cells(), false);  // the populations come with the state: no fill or hand-over
-  for (std::size_t k = 0; k < active_.size(); ++k)
-    for (int q = 0; q < Q; ++q)
-      for (int i = 0; i < 2; ++i) base(i)[q * stride_ + k] = s.populations[q * window + active_[k]];
+  update_geometry(changed, false);  // the populations come with the state: no fill or hand-over
+  if (active_ != s.active)
+    throw std::invalid_argument("lattice state: its fluid cells are not those its solid fractions make");
+  const std::size_t n = active_.size();
+  for (int q = 0; q < Q; ++q)
+    for (int i = 0; i < 2; ++i) std::copy_n(s.populations.begin() + q * n, n, base(i) + q * stride_);
   steps_ = s.steps;
 }
 

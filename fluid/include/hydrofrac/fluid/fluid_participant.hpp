@@ -52,7 +52,7 @@ class FluidParticipant final : public protocol::Solver {
     double injected_m2 = 0, initial_volume_m2 = 0, initial_stored_m2 = 0;
     bool have_initial = false;
   };
-  Saved save() const;
+  void save(Saved& into) const;  // reuses into's storage
   void load(const Saved& s);
 
   void apply_walls(const protocol::WallMesh& walls);

@@ -96,12 +96,18 @@ class Lattice {
     return k < 0 ? 0.0 : base(cur_)[static_cast<std::size_t>(q) * stride_ + k];
   }
 
-  // Whole state, for checkpoints: populations, geometry, step count.
+  // Whole state, for checkpoints: the fluid cells' populations (the cost follows the crack,
+  // not the window: a coupling iteration restores one), the window's geometry, the step count.
   struct State {
-    std::vector<double> populations, solid_fraction, wall_ux, wall_uy;
+    std::vector<int> active;          // the fluid cells, ascending: the slots' order
+    std::vector<double> populations;  // direction-major, Q x active.size()
+    std::vector<double> solid_fraction, wall_ux, wall_uy;  // per window cell
     std::uint64_t steps = 0;
   };
+  void save(State& into) const;  // reuses into's storage
   State save() const;
+  // Only the cells fluid before or after are re-kinded. Throws std::invalid_argument for a state
+  // of another window, or whose fluid cells are not those its solid fractions make.
   void load(const State& state);
 
  private:
