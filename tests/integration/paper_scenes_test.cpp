@@ -47,20 +47,26 @@ void expect_completed(Subprocess& run) {
 
 double last(const H5Reader& h5, const std::string& column) { return h5.column(column).back(); }
 
-// The LB's mass balance over the run: the largest |error| of any window over the fracture volume
-// in the lattice then. docs/results.md reports 0.06 % (discontinuity_weak) and 0.01 %
-// (inclusions), a remainder not traced yet (kgd_small's is round-off); held at 0.1 %, the
-// documented figure's order, so that the claim is checked rather than restated.
+// The LB's mass balance over the run: injected = change of the volume the cells hold + stored by
+// compression + error, the error at every window within 1e-9 of the fluid volume then (round-off
+// over 1 500 windows; measured 1.7e-12 in both scenes, docs/fluid.md "Mass balance"). Before the
+// crossed faces and the overlap were traced it was 0.06 % and 0.01 %. The walls' overlap at the
+// junctions (their summed areas less the cells' volume) is held to what is documented: never
+// negative, below 0.1 % (measured 4.0e-4 and 8.8e-5).
 void expect_mass_balance_as_documented(const H5Reader& h5) {
   const auto error = h5.column("history/fluid/mass_balance_error_m2");
-  const auto volume = h5.column("history/fluid/fracture_volume_m2");
-  double worst = 0;
+  const auto volume = h5.column("history/fluid/lattice_volume_m2");
+  const auto overlap = h5.column("history/fluid/wall_overlap_m2");
+  double worst = 0, most_overlap = 0;
   for (std::size_t i = 0; i < error.size(); ++i) {
     const double relative = std::abs(error[i]) / volume[i];
     ASSERT_TRUE(std::isfinite(relative)) << "window " << i << ": error " << error[i] << ", volume " << volume[i];
     worst = std::max(worst, relative);
+    EXPECT_GE(overlap[i], -1e-9 * volume[i]) << "window " << i;
+    most_overlap = std::max(most_overlap, overlap[i] / volume[i]);
   }
-  EXPECT_LT(worst, 1e-3) << "largest |mass balance error| / fracture volume";
+  EXPECT_LT(worst, 1e-9) << "largest |mass balance error| / fluid volume";
+  EXPECT_LT(most_overlap, 1e-3) << "largest walls' overlap / fluid volume";
 }
 
 TEST(PaperScenes, WeakDiscontinuityCapturesTheCrackAndAStrongOneIsCrossed) {
