@@ -137,6 +137,11 @@ def kgd_reference_rung(config, fluid_label):
         log("KGD (%s), h = %.3g mm, %.1f s, K = %.3g" % (fluid_label, h_mm, KGD_END_S, c["K"]))
         history, attrs = run_rung(text, name, 1800)
         e = compare_kgd.compare_window(c, f, history, len(history["time_s"]) - 1)
+        # The LEFM-equivalent half-length (compare_kgd.py): the traction-free half-length through
+        # the exact cohesive crack of the same volume, at the last window.
+        last = {k: v[-1:] for k, v in history.items()}
+        equivalent = [{"volume_m2": float(last["fluid/fracture_volume_m2"][0])}]
+        compare_kgd.add_equivalent_length(equivalent, scene, c, f, last, 1)
         rows.append({
             "rung": "kgd_reference_" + fluid_label, "resolution_name": "element size h [mm]", "resolution": 1 / h_mm,
             "resolution_label": "%.3g" % h_mm,
@@ -147,6 +152,8 @@ def kgd_reference_rung(config, fluid_label):
                 "n_sc": substeps, "w(0) / w_ref - 1": e["w0_error"], "p(0) / p_ref - 1": e["p0_error"],
                 "half span / l_ref - 1": e["l_error"],
                 **({"traction-free / l_ref - 1": e["l_free_error"]} if "l_free_error" in e else {}),
+                **({"LEFM-equivalent l / l_ref - 1": equivalent[0]["l_equivalent_error"]}
+                   if "l_equivalent_error" in equivalent[0] else {}),
                 "l / l_K(V) - 1 (vertex)": e["l_error_vs_k_vertex"]}),
         })
     return rows

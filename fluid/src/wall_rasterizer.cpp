@@ -141,55 +141,84 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
     const int i1 = std::min(window.nx - 1, static_cast<int>(std::floor((hi_x - window.x0_m) / dx)));
     const int j0 = std::max(0, static_cast<int>(std::floor((lo_y - window.y0_m) / dx)));
     const int j1 = std::min(window.ny - 1, static_cast<int>(std::floor((hi_y - window.y0_m) / dx)));
-    // A strictly convex region (counter-clockwise) contains a cell whose four corners it
-    // contains: that cell's area is the whole cell's, without clipping (most covered cells of an
-    // open crack). Other shapes (a reflex corner) are always clipped.
+    // A strictly convex region (counter-clockwise): rasterised row by row, whole cells without
+    // clipping (most covered cells of an open crack).
     bool convex = e.area_m2 > 0;
     for (int k = 0; k < corners && convex; ++k) {
       const Point &a = region[k], &b = region[(k + 1) % corners], &c = region[(k + 2) % corners];
       convex = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) > 0;
     }
-    auto inside = [&](double x, double y) {
-      for (int k = 0; k < corners; ++k) {
-        const Point &a = region[k], &b = region[(k + 1) % corners];
-        if ((b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x) < 0) return false;
-      }
-      return true;
-    };
-    // A cell with all four corners beyond one edge of a convex region misses it: no clipping
-    // (an inclined element's bounding box is mostly such cells).
-    auto beyond_an_edge = [&](double x0, double y0, double x1, double y1) {
-      for (int k = 0; k < corners; ++k) {
-        const Point &a = region[k], &b = region[(k + 1) % corners];
-        auto out = [&](double x, double y) { return (b.x - a.x) * (y - a.y) - (b.y - a.y) * (x - a.x) < 0; };
-        if (out(x0, y0) && out(x1, y0) && out(x1, y1) && out(x0, y1)) return true;
-      }
-      return false;
-    };
-    for (int j = j0; j <= j1; ++j) {
-      for (int i = i0; i <= i1; ++i) {
-        const double x0 = window.x0_m + i * dx, y0 = window.y0_m + j * dx, x1 = x0 + dx, y1 = y0 + dx;
-        if (convex && beyond_an_edge(x0, y0, x1, y1)) continue;
-        const bool whole = convex && inside(x0, y0) && inside(x1, y0) && inside(x1, y1) && inside(x0, y1);
-        const double a = whole ? (x1 - x0) * (y1 - y0) : e.area_m2 > 0 ? clipped_area(region, x0, y0, x1, y1) : 0.0;
-        if (a <= 0) continue;
-        const int c = j * window.nx + i;
-        e.overlaps.push_back({c, a});
-        // Wall velocity of the nearest point on either face, linear along the segment.
-        const Point centre{x0 + 0.5 * dx, y0 + 0.5 * dx};
-        Cover cover{c, a, INFINITY, 0.0, 0.0};
-        for (int side = 0; side < 2; ++side) {
-          const protocol::WallNode &a_n = *n[2 * side], &b_n = *n[2 * side + 1];
-          const double ex = b_n.x - a_n.x, ey = b_n.y - a_n.y, len2 = ex * ex + ey * ey;
-          const double t = len2 > 0 ? std::clamp(((centre.x - a_n.x) * ex + (centre.y - a_n.y) * ey) / len2, 0.0, 1.0) : 0.0;
-          const double px = a_n.x + t * ex - centre.x, py = a_n.y + t * ey - centre.y, d2 = px * px + py * py;
-          if (d2 < cover.distance2) {
-            cover.distance2 = d2;
-            cover.ux_lb = units.velocity_to_lb((1 - t) * a_n.vx + t * b_n.vx);
-            cover.uy_lb = units.velocity_to_lb((1 - t) * a_n.vy + t * b_n.vy);
-          }
+    auto add = [&](int i, int j, double a) {
+      const double x0 = window.x0_m + i * dx, y0 = window.y0_m + j * dx;
+      const int c = j * window.nx + i;
+      e.overlaps.push_back({c, a});
+      // Wall velocity of the nearest point on either face, linear along the segment.
+      const Point centre{x0 + 0.5 * dx, y0 + 0.5 * dx};
+      Cover cover{c, a, INFINITY, 0.0, 0.0};
+      for (int side = 0; side < 2; ++side) {
+        const protocol::WallNode &a_n = *n[2 * side], &b_n = *n[2 * side + 1];
+        const double ex = b_n.x - a_n.x, ey = b_n.y - a_n.y, len2 = ex * ex + ey * ey;
+        const double t = len2 > 0 ? std::clamp(((centre.x - a_n.x) * ex + (centre.y - a_n.y) * ey) / len2, 0.0, 1.0) : 0.0;
+        const double px = a_n.x + t * ex - centre.x, py = a_n.y + t * ey - centre.y, d2 = px * px + py * py;
+        if (d2 < cover.distance2) {
+          cover.distance2 = d2;
+          cover.ux_lb = units.velocity_to_lb((1 - t) * a_n.vx + t * b_n.vx);
+          cover.uy_lb = units.velocity_to_lb((1 - t) * a_n.vy + t * b_n.vy);
         }
-        covers.push_back(cover);
+      }
+      covers.push_back(cover);
+    };
+    if (!convex) {
+      // A reflex corner: every cell of the bounding box clipped against the whole region.
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) {
+          const double x0 = window.x0_m + i * dx, y0 = window.y0_m + j * dx;
+          const double a = e.area_m2 > 0 ? clipped_area(region, x0, y0, x0 + dx, y0 + dx) : 0.0;
+          if (a > 0) add(i, j, a);
+        }
+    } else {
+      // Row by row: the region clipped once to the row's strip bounds the cells it touches
+      // (an inclined element's bounding box is mostly cells it misses), and each of them is then
+      // clipped against its two sides only. A cell is whole where both the strip's bottom and
+      // top chords of the convex region span it: the left boundary of a convex region is
+      // furthest right, and the right one furthest left, at the strip's edges.
+      Point strip_lo[12], strip[12];
+      auto chord = [&](double y, double& lo, double& hi) {
+        lo = INFINITY, hi = -INFINITY;
+        for (int k = 0; k < corners; ++k) {
+          const Point &a = region[k], &b = region[(k + 1) % corners];
+          if ((a.y - y) * (b.y - y) > 0 || a.y == b.y) continue;
+          const double x = a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x);
+          lo = std::min(lo, x), hi = std::max(hi, x);
+        }
+      };
+      auto lerp = [](const Point& p, const Point& q, double t) { return Point{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}; };
+      for (int j = j0; j <= j1; ++j) {
+        const double y0 = window.y0_m + j * dx, y1 = y0 + dx;
+        int m = clip(region.data(), corners, strip_lo, [&](const Point& p) { return p.y - y0; }, lerp);
+        m = clip(strip_lo, m, strip, [&](const Point& p) { return y1 - p.y; }, lerp);
+        if (m < 3) continue;
+        double sx0 = INFINITY, sx1 = -INFINITY;
+        for (int k = 0; k < m; ++k) sx0 = std::min(sx0, strip[k].x), sx1 = std::max(sx1, strip[k].x);
+        const int ia = std::max(i0, static_cast<int>(std::floor((sx0 - window.x0_m) / dx)));
+        const int ib = std::min(i1, static_cast<int>(std::floor((sx1 - window.x0_m) / dx)));
+        double lo0, hi0, lo1, hi1;
+        chord(y0, lo0, hi0);
+        chord(y1, lo1, hi1);
+        const double whole_from = std::max(lo0, lo1), whole_to = std::min(hi0, hi1);
+        for (int i = ia; i <= ib; ++i) {
+          const double x0 = window.x0_m + i * dx, x1 = x0 + dx;
+          double a;
+          if (x0 >= whole_from && x1 <= whole_to) {
+            a = (x1 - x0) * (y1 - y0);
+          } else {
+            Point left[13], cell[14];
+            const int ml = clip(strip, m, left, [&](const Point& p) { return p.x - x0; }, lerp);
+            const int mc = clip(left, ml, cell, [&](const Point& p) { return x1 - p.x; }, lerp);
+            a = mc < 3 ? 0.0 : std::abs(shoelace(cell, mc));
+          }
+          if (a > 0) add(i, j, a);
+        }
       }
     }
     r.fluid_area_m2 += e.area_m2;
