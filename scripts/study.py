@@ -244,7 +244,9 @@ NOTES = {
                         "reference at the scene's K = 4.12 and the crack's own volume (scripts/kgd_reference.py). The "
                         "error is the mean pressure's. The half span holds the process zone and the traction-free "
                         "half-length none of it: the reference's LEFM length lies between them (docs/results.md, "
-                        "\"Where the KGD's pressure excess came from\"); p(0) carries the LB's source near field.",
+                        "\"Where the KGD's pressure excess came from\"), and the LEFM-equivalent half-length maps the "
+                        "traction-free one through the exact cohesive crack of the same volume (scripts/compare_kgd.py); "
+                        "p(0) is read in the fluid cells around the source (fluid/wellbore_pressure.hpp).",
     "kgd_reference_lubrication": "The same with configs/kgd_verification_lubrication.toml: the fluid swapped for "
                                  "hydrofrac-lubrication, on the LB scene's earlier solid (nodal insertion, a 10x pseudo-density, "
                                  "a 1 m square; docs/lubrication.md). Below 1 mm its "

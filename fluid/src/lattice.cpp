@@ -811,8 +811,8 @@ void Lattice::velocity(int cell, double& ux, double& uy) const {
   uy = jy / p0 - 0.5 * ay_;
 }
 
-// States (checkpoints, restart files) hold the whole window, direction-major with the padded
-// window stride (walls zero), whatever the storage inside.
+// States (checkpoints, restart files) hold the fluid cells' populations in slot order (the
+// active list, ascending, comes with them) and the window's geometry arrays.
 void Lattice::save(State& s) const {
   s.active = active_;
   const std::size_t n = active_.size();
