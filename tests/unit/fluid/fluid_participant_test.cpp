@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <random>
 #include <sstream>
 
 #include "hydrofrac/messages/scene_table.hpp"
@@ -281,6 +283,56 @@ TEST(FluidParticipant, InclinedSlotRasterisesAsCellByCellClipping) {
     whole += g.solid_fraction == 0;
   }
   EXPECT_GT(whole, 200);  // the fast path was taken
+}
+
+TEST(FluidParticipant, RandomConvexElementsRasteriseToEachCellsClippedArea) {
+  // Row-by-row rasterisation against the plain definition: for 300 random convex elements —
+  // long and thin at any angle, or small inside one cell, or spanning many rows — every cell's
+  // fluid area equals the element clipped against that cell (clipped_area, cell by cell over
+  // the bounding box), no cell is missed, and the areas add up to the element's (1e-9 of a cell,
+  // the sliver rule's scale).
+  LatticeUnits u;
+  u.dx_m = 1e-5;
+  const Window window{-5e-4, -5e-4, 100, 100};
+  std::mt19937 rng(12345);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int trial = 0; trial < 300; ++trial) {
+    const double length = 1e-6 + 4e-4 * unit(rng), opening = 1e-7 + 6e-5 * unit(rng), angle = 2 * M_PI * unit(rng);
+    const double cx = -2e-4 + 4e-4 * unit(rng), cy = -2e-4 + 4e-4 * unit(rng);
+    const double tx = std::cos(angle), ty = std::sin(angle), nx = -ty, ny = tx;
+    // A trapezoid (ends of different openings), fluid on the left of both faces.
+    const double w0 = opening, w1 = opening * (0.3 + unit(rng));
+    auto at = [&](double s, double h) { return protocol::Point{cx + s * tx + h * nx, cy + s * ty + h * ny}; };
+    const protocol::Point a0 = at(-0.5 * length, -0.5 * w0), a1 = at(0.5 * length, -0.5 * w1);
+    const protocol::Point b0 = at(-0.5 * length, 0.5 * w0), b1 = at(0.5 * length, 0.5 * w1);
+    protocol::WallMesh m;
+    m.topology_version = 1;
+    // Face 0 runs b1 -> b0 (top, leftwards), face 1 a0 -> a1: s0.n1, s0.n2, s1.n1, s1.n2 run round it.
+    m.nodes = {{0, b1.x, b1.y, 0, 0}, {1, b0.x, b0.y, 0, 0}, {2, a0.x, a0.y, 0, 0}, {3, a1.x, a1.y, 0, 0}};
+    m.segments = {{0, 1, 0, 0}, {2, 3, 0, 1}};
+    const Rasterized r = rasterize(m, window, u);
+    const std::vector<protocol::Point> quad = {b1, b0, a0, a1};
+    const double cell = u.dx_m * u.dx_m;
+    std::map<int, double> expected;
+    double total = 0;
+    for (int j = 0; j < window.ny; ++j)
+      for (int i = 0; i < window.nx; ++i) {
+        const double x0 = window.x0_m + i * u.dx_m, y0 = window.y0_m + j * u.dx_m;
+        const double a = clipped_area(quad, x0, y0, x0 + u.dx_m, y0 + u.dx_m);
+        if (a > 1e-9 * cell) expected[j * window.nx + i] = a;
+        total += a;
+      }
+    ASSERT_EQ(r.elements.size(), 1u);
+    EXPECT_NEAR(r.elements[0].area_m2, total, 1e-9 * cell) << "trial " << trial;
+    std::size_t found = 0;
+    for (const CellGeometry& g : r.cells) {
+      const auto it = expected.find(g.cell);
+      ASSERT_NE(it, expected.end()) << "trial " << trial << ": fluid in cell " << g.cell << " outside the element";
+      EXPECT_NEAR((1 - g.solid_fraction) * cell, it->second, 1e-9 * cell) << "trial " << trial << ", cell " << g.cell;
+      ++found;
+    }
+    EXPECT_EQ(found, expected.size()) << "trial " << trial << ": cells missed";
+  }
 }
 
 TEST(FluidParticipant, PressureControlledInjectionFollowsAPressureRamp) {
