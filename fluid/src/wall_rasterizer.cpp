@@ -121,7 +121,10 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
                                     " has more than one segment on side " + std::to_string(seg.side));
     e.segment[seg.side] = s;
   }
-  for (auto& [id, e] : by_element) {
+  for (auto& entry : by_element) {
+    // Named, not a structured binding: the lambdas below capture it (clang 14 refuses those).
+    const std::uint32_t id = entry.first;
+    ElementRegion& e = entry.second;
     if (e.segment[0] < 0 || e.segment[1] < 0)
       throw protocol::ProtocolError("wall mesh: interface element " + std::to_string(id) +
                                     " needs one segment on each side to bound the fluid");
