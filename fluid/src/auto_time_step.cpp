@@ -15,7 +15,7 @@ AutoStepChoice choose_time_step(const LatticeUnits& u, const AutoStepRequest& r)
   if (!(c.expected_pressure_pa > 0))
     throw protocol::SceneError(
         "scene: run.dt_s = \"auto\" needs the largest pressure the fluid will hold: give "
-        "fluid.auto_dt.expected_pressure_pa (or a positive fluid.initial_pressure_pa, of which 1.5x is taken)");
+        "fluid.auto_dt.expected_pressure_pa (or a positive fluid.initial_pressure_pa or injection_pressure_pa, of which 1.5x is taken)");
   const double dt_stiff = u.dx_m * std::sqrt(u.density_kg_per_m3 * r.target_compressibility / (3.0 * c.expected_pressure_pa));
 
   c.expected_velocity_m_per_s = r.expected_velocity_m_per_s;
