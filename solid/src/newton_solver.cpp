@@ -80,6 +80,22 @@ bool NewtonSolver::factorize_pivoted() {
   return lu_.info() == Eigen::Success;
 }
 
+bool NewtonSolver::solve_definite(const Eigen::VectorXd& rhs, Eigen::VectorXd& x) {
+  // SimplicialLDLT reads J's lower triangle only: exact for a symmetric J. The cohesive
+  // tangents are not quite symmetric (the unloading secants and the shear secant's dependence
+  // on the opening couple the modes one way), and on kgd_verification LDL^T then solved another
+  // system, |J x - r| / |r| up to 6e-2: Newton converged linearly (135 iterations over 16
+  // windows where the exact step takes 33). One product checks the solve; where it missed, the
+  // pivoting LU solves J itself.
+  x = ldlt_.solve(rhs);
+  const double scale = rhs.norm();
+  if (!((J_ * x - rhs).norm() > kLinearSolveTolerance * scale)) return true;
+  ++stats_.asymmetric_solves;
+  if (!factorize_pivoted()) return true;  // singular for LU: keep LDL^T's step, the line search judges it
+  x = lu_.solve(rhs);
+  return false;
+}
+
 RelaxationResult NewtonSolver::solve(double tolerance) {
   RelaxationResult result;
   const int nf = static_cast<int>(free_.size());
@@ -93,15 +109,18 @@ RelaxationResult NewtonSolver::solve(double tolerance) {
     if (forces_.relative_residual() <= tolerance) break;
     const std::uint64_t modified_before = stats_.modified_tangents;
     assemble(false);
+    const Eigen::VectorXd r = residual_free(forces_);
+    Eigen::VectorXd du;
     if (!factorize()) {
       // Softening: the tangent is indefinite. Modified tangent (header).
       ++stats_.modified_tangents;
       assemble(true);
       if (!factorize() && ldlt_.info() != Eigen::Success)
         throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
+      du = ldlt_.solve(r);  // the modified tangent is symmetric: LDL^T is exact on it
+    } else {
+      solve_definite(r, du);
     }
-    const Eigen::VectorXd r = residual_free(forces_);
-    const Eigen::VectorXd du = ldlt_.solve(r);
     if (!du.allFinite()) throw std::runtime_error("Newton solver: the linear solve gave a non-finite step");
     // Backtracking on |r|: take the largest step 2^-j that reduces it.
     const Eigen::VectorXd u0 = model_.u;
@@ -169,8 +188,18 @@ RelaxationResult NewtonSolver::solve_at_volume(double tolerance, const std::vect
       if (pivoted && !factorize_pivoted()) continue;
       if (modified && !definite && ldlt_.info() != Eigen::Success)
         throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
-      const Eigen::VectorXd a = pivoted ? Eigen::VectorXd(lu_.solve(r)) : Eigen::VectorXd(ldlt_.solve(r));
-      const Eigen::VectorXd b = pivoted ? Eigen::VectorXd(lu_.solve(fp)) : Eigen::VectorXd(ldlt_.solve(fp));
+      Eigen::VectorXd a, b;
+      if (pivoted) {
+        a = lu_.solve(r);
+        b = lu_.solve(fp);
+      } else if (modified) {
+        a = ldlt_.solve(r);  // symmetric by construction
+        b = ldlt_.solve(fp);
+      } else if (solve_definite(r, a)) {
+        b = ldlt_.solve(fp);
+      } else {
+        b = lu_.solve(fp);  // solve_definite fell back to the LU: J is not symmetric enough
+      }
       const double fb = fp.dot(b);
       if (!(std::abs(fb) > 0) || !std::isfinite(fb) || !a.allFinite() || !b.allFinite()) {
         if (modified)

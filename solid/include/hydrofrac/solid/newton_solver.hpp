@@ -7,7 +7,8 @@
 //                                             SolidModel::interface_tangent)
 //
 // with a sparse LDL^T of the free dofs (Eigen's SimplicialLDLT), its symbolic analysis kept
-// until the topology changes, and a backtracking line search on |r|.
+// until the topology changes, and a backtracking line search on |r|. LDL^T reads one triangle;
+// where J is not symmetric enough for it (checked on every solve) the pivoting LU solves J.
 //
 // Under volume control (solve_at_volume) an indefinite J is what a crack past its peak has,
 // and the bordered system is still well posed: J is then factorised by a pivoting sparse LU
@@ -36,7 +37,8 @@ struct NewtonSettings {
 
 struct NewtonStatistics {
   std::uint64_t iterations = 0, factorizations = 0, symbolic_analyses = 0, modified_tangents = 0;
-  std::uint64_t pivoted_factorizations = 0;  // indefinite tangents factorised by LU (volume control)
+  std::uint64_t pivoted_factorizations = 0;  // tangents factorised by LU (indefinite, or not symmetric)
+  std::uint64_t asymmetric_solves = 0;       // LDL^T missed J x = r (J not symmetric): solved by LU
 };
 
 class NewtonSolver {
@@ -68,6 +70,13 @@ class NewtonSolver {
   // pivoting LU: LDL^T without pivoting is not backward stable on an indefinite J, and it
   // reads one triangle only. Returns false where J is singular.
   bool factorize_pivoted();
+  // After factorize() found J positive definite: x = J^-1 rhs by LDL^T, checked, or by the
+  // pivoting LU where LDL^T (which reads one triangle) missed because J is not symmetric.
+  // Returns true where LDL^T's x stands (later solves with the same J may use ldlt_).
+  bool solve_definite(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
+  // |J x - r| / |r| an LDL^T step must meet; above it the asymmetry matters (the interface
+  // tangents' central differences leave ~1e-7 of it, which does not).
+  static constexpr double kLinearSolveTolerance = 1e-6;
 
   SolidModel& model_;
   NewtonSettings settings_;
