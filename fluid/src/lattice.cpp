@@ -838,8 +838,14 @@ void Lattice::load(const State& s) {
     throw std::invalid_argument("lattice state of another size: " + std::to_string(s.solid_fraction.size()) +
                                 " cells for a window of " + std::to_string(window));
   for (std::size_t k = 0; k < s.active.size(); ++k)
-    if (s.active[k] < 0 || static_cast<std::size_t>(s.active[k]) >= window || (k && s.active[k] <= s.active[k - 1]))
-      throw std::invalid_argument("lattice state: its fluid cells are not ascending cell indices of the window");
+    if (s.active[k] < 0 || static_cast<std::size_t>(s.active[k]) >= window || (k && s.active[k] <= s.active[k - 1]) ||
+        !(s.solid_fraction[s.active[k]] < 1.0))
+      throw std::invalid_argument("lattice state: its fluid cells are not ascending indices of non-wall cells");
+  // ... and every non-wall cell of the state among them (checked before anything changes).
+  const auto non_wall = std::count_if(s.solid_fraction.begin(), s.solid_fraction.end(), [](double e) { return e < 1.0; });
+  if (static_cast<std::size_t>(non_wall) != s.active.size())
+    throw std::invalid_argument("lattice state: " + std::to_string(non_wall) + " non-wall cells for " +
+                                std::to_string(s.active.size()) + " fluid cells");
   // Only a cell fluid now or in the state can change kind: the rest are walls in both.
   std::vector<int> changed;
   changed.reserve(active_.size() + s.active.size());
@@ -848,8 +854,6 @@ void Lattice::load(const State& s) {
   wall_ux_lb = s.wall_ux;
   wall_uy_lb = s.wall_uy;
   update_geometry(changed, false);  // the populations come with the state: no fill or hand-over
-  if (active_ != s.active)
-    throw std::invalid_argument("lattice state: its fluid cells are not those its solid fractions make");
   const std::size_t n = active_.size();
   for (int q = 0; q < Q; ++q)
     for (int i = 0; i < 2; ++i) std::copy_n(s.populations.begin() + q * n, n, base(i) + q * stride_);

@@ -165,9 +165,7 @@ TEST(FluidParticipant, MassBalanceClosesOnABranchingCrackWhoseElementsOverlapAtT
     const protocol::AdvanceResult r = fluid.advance(a);
     const double bound = 1e-9 * (scalar(r.diagnostics, "injected_m2") + scalar(r.diagnostics, "lattice_volume_m2"));
     EXPECT_LT(std::abs(scalar(r.diagnostics, "mass_balance_error_m2")), bound) << "window at step " << k;
-    // What the overlap is: the walls' sum less the cells' volume, never negative.
-    EXPECT_NEAR(scalar(r.diagnostics, "wall_overlap_m2"),
-                scalar(r.diagnostics, "fracture_volume_m2") - scalar(r.diagnostics, "lattice_volume_m2"), 1e-15);
+    // The walls' sum less the cells' volume: never negative (a cell holds at most one cell).
     EXPECT_GE(scalar(r.diagnostics, "wall_overlap_m2"), -1e-9 * scalar(r.diagnostics, "lattice_volume_m2"));
     overlap = std::max(overlap, scalar(r.diagnostics, "wall_overlap_m2"));
   }

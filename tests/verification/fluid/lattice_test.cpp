@@ -437,6 +437,32 @@ TEST(LatticeGeometry, ChangedCellsOutOfOrderAreRefused) {
   EXPECT_THROW(lat.refresh_geometry({64}), std::invalid_argument);
 }
 
+TEST(LatticeGeometry, AStateWhoseFluidCellsAreNotItsNonWallCellsIsRefusedBeforeAnythingChanges) {
+  // A state holds the fluid cells' populations only; a restart file whose cell list does not
+  // match its solid fractions (a non-wall cell left out, a wall listed) cannot be restored, and
+  // the lattice keeps what it had. A consistent one restores to the last bit.
+  Lattice lat({12, 8, 0.8, false, false, Collision::BGK, 0.25});
+  lat.solid_fraction.assign(lat.cells(), 1.0);
+  for (int y = 2; y < 6; ++y)
+    for (int x = 2; x < 10; ++x) lat.solid_fraction[lat.index(x, y)] = y == 5 ? 0.5 : 0.0;
+  lat.refresh_geometry();
+  lat.initialise(0.01, 1e-3, 0.0);
+  for (int k = 0; k < 5; ++k) lat.step_active();
+  const Lattice::State good = lat.save();
+  const std::vector<double> before = active_populations(lat);
+  Lattice::State left_out = good;
+  left_out.solid_fraction[lat.index(1, 1)] = 0.3;  // non-wall, not among the fluid cells
+  EXPECT_THROW(lat.load(left_out), std::invalid_argument);
+  Lattice::State wall_listed = good;
+  wall_listed.solid_fraction[wall_listed.active.front()] = 1.0;
+  EXPECT_THROW(lat.load(wall_listed), std::invalid_argument);
+  EXPECT_TRUE(same_bits(active_populations(lat), before));
+  EXPECT_EQ(lat.solid_fraction[lat.index(1, 1)], 1.0);
+  for (int k = 0; k < 3; ++k) lat.step_active();
+  lat.load(good);
+  EXPECT_TRUE(same_bits(active_populations(lat), before));
+}
+
 TEST(LatticeGuards, TauAtOneHalfIsRefusedWithWhatToChange) {
   try {
     Lattice lat({4, 4, 0.5, false, false});

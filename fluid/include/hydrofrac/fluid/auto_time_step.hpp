@@ -19,6 +19,7 @@
 
 #include <string>
 
+#include "hydrofrac/fluid/fluid_diagnostics.hpp"
 #include "hydrofrac/fluid/lattice.hpp"
 #include "hydrofrac/fluid/lattice_units.hpp"
 
@@ -50,7 +51,7 @@ struct AutoStepChoice {
 
 // Below it the choice takes TRT when the scene names no collision, and refuses BGK when it
 // does: FluidLimits::warn_tau_margin, the stability matrix's tau_near_one_half_with_flow.
-inline constexpr double kBgkTauMargin = 0.01;
+inline constexpr double kBgkTauMargin = FluidLimits{}.warn_tau_margin;
 
 // Throws protocol::SceneError naming the key to give where nothing sets p_max, or where the
 // scene's BGK would run at tau* - 1/2 below kBgkTauMargin. `units` supplies dx, rho and nu.

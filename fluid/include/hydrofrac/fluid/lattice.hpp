@@ -106,8 +106,9 @@ class Lattice {
   };
   void save(State& into) const;  // reuses into's storage
   State save() const;
-  // Only the cells fluid before or after are re-kinded. Throws std::invalid_argument for a state
-  // of another window, or whose fluid cells are not those its solid fractions make.
+  // Only the cells fluid before or after are re-kinded. Throws std::invalid_argument, before
+  // changing anything, for a state of another window or whose fluid cells are not exactly its
+  // non-wall cells.
   void load(const State& state);
 
  private:
