@@ -3,17 +3,20 @@
 # analytic reference solid used to test the coupler.
 
 add_library(hydrofrac_solid
+  src/direct_tangent_solve.cpp
   src/dynamic_relaxation.cpp
   src/elastic_material.cpp
   src/facet_properties.cpp
   src/fracture_properties.cpp
+  src/gmres.cpp
   src/gmsh_mesh.cpp
   src/image_materials.cpp
   src/insertion.cpp
   src/interface_element.cpp
+  src/krylov_tangent_solve.cpp
   src/linear_static_solve.cpp
-  src/newton_solver.cpp
   src/mesh.cpp
+  src/newton_solver.cpp
   src/ppr_law.cpp
   src/solid_model.cpp
   src/t3_element.cpp

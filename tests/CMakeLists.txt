@@ -37,6 +37,7 @@ add_executable(hydrofrac_unit_tests
   unit/solid/topology_test.cpp
   unit/solid/insertion_test.cpp
   unit/solid/heterogeneity_test.cpp
+  unit/solid/gmres_test.cpp
   unit/solid/gmsh_mesh_test.cpp
   unit/solid/solid_participant_test.cpp
   unit/fluid/fluid_participant_test.cpp

@@ -236,7 +236,7 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
     make_solver(dt_s_, substeps_);
   }
   apply_pressures(request);
-  const std::uint64_t modified_before = newton_ ? newton_->statistics().modified_tangents : 0;
+  const NewtonStatistics newton_before = newton_ ? newton_->statistics() : NewtonStatistics{};
   int inserted = request.repeatable ? insert_at_strength(request.step) : 0;
   const Eigen::VectorXd u_start = m.u;
   RelaxationResult r = equilibrate(request);
@@ -263,7 +263,13 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
                      static_cast<unsigned long long>(request.step), pass + 1, more);
     }
   }
-  window_modified_tangents_ = newton_ ? newton_->statistics().modified_tangents - modified_before : 0;
+  if (newton_) {
+    const NewtonStatistics& now = newton_->statistics();
+    window_modified_tangents_ = now.modified_tangents - newton_before.modified_tangents;
+    window_factorizations_ = now.factorizations + now.pivoted_factorizations - newton_before.factorizations -
+                             newton_before.pivoted_factorizations;
+    window_krylov_products_ = now.krylov_iterations - newton_before.krylov_iterations;
+  }
   double pressure = 0;
   int loaded = 0;
   for (const InterfaceElement& ie : m.interfaces())
@@ -358,6 +364,8 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
                {"inserted", static_cast<double>(inserted)},
                {"dr_step_s", dr_ ? dr_->time_step() : 0.0},
                {"newton_modified_tangents", static_cast<double>(window_modified_tangents_)},
+               {"newton_factorizations", static_cast<double>(window_factorizations_)},
+               {"newton_krylov_products", static_cast<double>(window_krylov_products_)},
                {"kinetic_energy_j_per_m", kinetic_j}};
   if (scene_.volume_rate_m2_per_s > 0) d.scalars.push_back({"crack_volume_m2", crack_volume()});
   // Where the crack runs: its length on each fracture law (matrix, contacts, discontinuities,

@@ -195,6 +195,13 @@ SolidScene read_solid_scene(const SceneTable& s) {
         static_cast<std::uint32_t>(nw->integer_or("max_iterations", scene.newton_settings.max_iterations, {1, 1e6}));
     scene.newton_tolerance = nw->number_or("tolerance", scene.newton_tolerance, Bounds::positive());
     scene.newton_settings.trace = nw->boolean_or("trace", false);
+    const std::string linear = nw->string_or("linear_solve", "direct");
+    if (linear != "direct" && linear != "krylov")
+      throw SceneError("scene '" + s.source() + "': key '" + nw->full_key("linear_solve") + "' = \"" + linear +
+                       "\" must be \"direct\" (every tangent factorised) or \"krylov\" (GMRES on a kept "
+                       "factorisation)");
+    scene.newton_settings.linear_solve = linear == "krylov" ? NewtonSettings::LinearSolve::krylov
+                                                            : NewtonSettings::LinearSolve::direct;
   }
   if (auto ins = s.optional_section("insertion")) {
     scene.insertion_enabled = ins->boolean_or("enabled", true);

@@ -257,6 +257,21 @@ TEST(SolidParticipant, VolumeControlWithoutTheNewtonSolverIsRefused) {
   }
 }
 
+TEST(SolidParticipant, AnUnknownNewtonLinearSolveIsRefusedByName) {
+  protocol::Configure conf = configure_request(1e-3, 500);
+  conf.scene = "solver = \"newton\"\n" + conf.scene + "\n[newton]\nlinear_solve = \"cholesky\"\n";
+  SolidParticipant solid;
+  try {
+    solid.configure(conf);
+    FAIL() << "linear_solve = \"cholesky\" was accepted";
+  } catch (const std::exception& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("linear_solve"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("\"cholesky\""), std::string::npos) << msg;
+    EXPECT_NE(msg.find("\"krylov\""), std::string::npos) << msg;
+  }
+}
+
 TEST(SolidParticipant, WallMeshIsClosedAndCounterClockwiseAroundTheCrack) {
   SolidParticipant solid;
   solid.configure(configure_request(1e-3, 500));
@@ -454,6 +469,59 @@ TEST(SolidParticipant, NewtonSolverGivesDrsEquilibriaAndGrowsThroughSoftening) {
   // equilibrium (the notch's lowest mode carries the error): 1e-6, ten times the residual
   // (measured 1.3e-7).
   EXPECT_LT(max_pre_breakdown_difference, 1e-6);
+}
+
+TEST(SolidParticipant, NewtonWithTheKrylovSolveGrowsTheCrackTheDirectSolveGrows) {
+  // notch_growth as above with solid.newton.linear_solve = "krylov" (GMRES on a kept
+  // factorisation) against "direct" (each tangent factorised): before and through breakdown,
+  // and through the bursts of growth, the same windows converge to the same states within
+  // their tolerance, with far fewer factorisations.
+  protocol::Configure direct_conf = configure_request(1e-3, 500), krylov_conf = configure_request(1e-3, 500);
+  direct_conf.scene = "solver = \"newton\"\n" + direct_conf.scene;
+  krylov_conf.scene = "solver = \"newton\"\n" + krylov_conf.scene + "\n[newton]\nlinear_solve = \"krylov\"\n";
+  SolidParticipant direct, krylov;
+  direct.configure(direct_conf);
+  krylov.configure(krylov_conf);
+  // The largest relative difference of the wellbore opening in the windows before either solve
+  // met an indefinite tangent, and from then on; factorisations in the former.
+  double definite = 0, softening = 0, direct_factorizations = 0, krylov_factorizations = 0, products = 0;
+  double inserted = 0;
+  int softening_windows = 0;
+  for (std::uint64_t k = 0; k < 60; ++k) {
+    const protocol::Advance a = step(k, 1e-3, 500);
+    const auto rd = direct.advance(a);
+    const auto rk = krylov.advance(a);
+    EXPECT_LE(rk.diagnostics.residual, 1e-8) << "window " << k;
+    ASSERT_EQ(scalar(rk.diagnostics, "inserted"), scalar(rd.diagnostics, "inserted")) << "window " << k;
+    inserted += scalar(rk.diagnostics, "inserted");
+    products += scalar(rk.diagnostics, "newton_krylov_products");
+    const double w = scalar(rd.diagnostics, "wellbore_opening_m");
+    const double difference = w > 0 ? std::abs(scalar(rk.diagnostics, "wellbore_opening_m") - w) / w : 0.0;
+    if (scalar(rd.diagnostics, "newton_modified_tangents") + scalar(rk.diagnostics, "newton_modified_tangents") > 0)
+      ++softening_windows;
+    if (softening_windows > 0) {  // this window and those after it, which start from its state
+      softening = std::max(softening, difference);
+    } else {
+      definite = std::max(definite, difference);
+      direct_factorizations += scalar(rd.diagnostics, "newton_factorizations");
+      krylov_factorizations += scalar(rk.diagnostics, "newton_factorizations");
+    }
+  }
+  EXPECT_GT(inserted, 100.0) << "the crack did not run within 60 windows";
+  EXPECT_GT(softening_windows, 0) << "the run never met softening: the fallback is not tested";
+  EXPECT_GT(products, 0.0);
+  // Both stop at a relative residual of 1e-8: 1e-6 of the opening, as DR's comparison above
+  // (measured 4e-12).
+  EXPECT_LT(definite, 1e-6);
+  // Where softening made J indefinite (the crack running under pressure control, windows
+  // 55-58: 10-30 facets a window), a window's equations have several equilibria close
+  // together, and the two solves step differently at first (exact then modified, against
+  // modified at once): each converges, to one of them, and the next windows start from it.
+  // 1e-3 of the opening: ten times the spread measured (1.0e-4), far below the window's own
+  // change (the opening grows 2-9 % a window there).
+  EXPECT_LT(softening, 1e-3);
+  // Measured 38 against 368 (most of the 38 at insertions, which change the topology).
+  EXPECT_LT(krylov_factorizations, 0.2 * direct_factorizations);
 }
 
 TEST(SolidParticipant, UnstableDrStepIsRefusedWithBothNumbers) {

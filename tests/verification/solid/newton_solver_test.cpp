@@ -97,5 +97,83 @@ TEST(NewtonSolver, ANonSymmetricCohesiveTangentStillGetsTheExactNewtonStep) {
   EXPECT_LE(r.iterations, 3u);
 }
 
+NewtonSettings krylov() {
+  NewtonSettings s;
+  s.linear_solve = NewtonSettings::LinearSolve::krylov;
+  return s;
+}
+
+TEST(NewtonSolver, KrylovGivesTheDirectSolveOnSneddon) {
+  // The "krylov" linear solve: GMRES on J preconditioned by a kept factorisation, on the open
+  // crack of the test above: the direct solve's answer.
+  testing::SneddonCrack crack = testing::pressurised_crack(20);
+  const Eigen::VectorXd direct = solve_linear_static(*crack.model);
+  NewtonSolver newton(*crack.model, krylov());
+  ASSERT_TRUE(newton.solve(1e-10).converged);
+  // GMRES stops at 1e-6 of |r| per step; the second Newton step takes the rest: 1e-9 as above.
+  EXPECT_LT((crack.model->u - direct).norm(), 1e-9 * direct.norm());
+  // At rest the faces touch, so the first preconditioner holds their contact penalty; once they
+  // have opened it is far from J (GMRES takes more than refresh_after products) and is
+  // refactorised once: two factorisations, against one per iteration for "direct".
+  EXPECT_LE(newton.statistics().factorizations, 2u);
+}
+
+// The asymmetric cohesive plate of the test above, loaded step by step: `steps` solves with
+// the load growing 2 % each, from the same opened state.
+struct SteppedPlate {
+  std::unique_ptr<SolidModel> model;
+  std::vector<Eigen::VectorXd> states;
+  NewtonStatistics stats;
+  std::uint64_t iterations = 0;
+};
+
+SteppedPlate stepped_cohesive_plate(const NewtonSettings& settings, int steps) {
+  SteppedPlate out;
+  out.model = testing::make_model(structured_rectangle(0, 0, 1, 1, 8, 8));
+  SolidModel& m = *out.model;
+  for (int f = 0; f < m.topology().facet_count(); ++f) {
+    const auto& nodes = m.topology().facets()[f].origin_nodes;
+    if (std::abs(m.mesh().nodes[nodes[0]].y() - 0.5) < 1e-12 && std::abs(m.mesh().nodes[nodes[1]].y() - 0.5) < 1e-12)
+      m.insert_interface(f);
+  }
+  for (InterfaceElement& ie : m.interfaces())
+    for (CohesiveHistory& h : ie.history) h.max_normal_m = h.max_tangential_m = 2e-5;
+  for (int i = 0; i < m.mesh().node_count(); ++i) {
+    const Vec2& p = m.mesh().nodes[i];
+    if (p.y() < 1e-12) m.fix(i, 0), m.fix(i, 1);
+    if (p.y() > 1 - 1e-12) m.f_ext[2 * i] = 1e4 / 9, m.f_ext[2 * i + 1] = 2e4 / 9;
+  }
+  NewtonSolver newton(m, settings);
+  for (int k = 0; k < steps; ++k) {
+    const RelaxationResult r = newton.solve(1e-10);
+    EXPECT_TRUE(r.converged) << "step " << k << ": " << r.residual;
+    out.iterations += r.iterations;
+    m.commit();
+    out.states.push_back(m.u);
+    m.f_ext *= 1.02;
+  }
+  out.stats = newton.statistics();
+  return out;
+}
+
+TEST(NewtonSolver, KrylovKeepsOneFactorisationAcrossLoadStepsAndGivesTheDirectStates) {
+  // J is not symmetric and changes with the state (secants); "direct" factorises it at every
+  // iteration, "krylov" once — GMRES takes J's change — with the same equilibria.
+  NewtonSettings direct_settings;
+  const SteppedPlate direct = stepped_cohesive_plate(direct_settings, 8);
+  const SteppedPlate kept = stepped_cohesive_plate(krylov(), 8);
+  ASSERT_EQ(direct.states.size(), kept.states.size());
+  for (std::size_t k = 0; k < direct.states.size(); ++k)
+    // Both converge to a relative residual of 1e-10; on this nearly linear plate u follows to
+    // about the same: 1e-8 leaves the stiffness ratio room.
+    EXPECT_LT((direct.states[k] - kept.states[k]).norm(), 1e-8 * direct.states[k].norm()) << "step " << k;
+  EXPECT_GE(direct.stats.factorizations + direct.stats.pivoted_factorizations, direct.iterations);
+  EXPECT_EQ(kept.stats.factorizations, 1u);
+  EXPECT_EQ(kept.stats.pivoted_factorizations, 0u);
+  // The steps are Newton's (J solved to 1e-6): at most one iteration more per load step.
+  EXPECT_LE(kept.iterations, direct.iterations + 8);
+  EXPECT_GT(kept.stats.krylov_iterations, kept.stats.krylov_solves) << "P was J: the test does not test GMRES";
+}
+
 }  // namespace
 }  // namespace hydrofrac::solid

@@ -6,26 +6,27 @@
 //   J du = r,   J = K_bulk - d f_coh / du    (the PPR tangent and the contact penalty,
 //                                             SolidModel::interface_tangent)
 //
-// with a sparse LDL^T of the free dofs (Eigen's SimplicialLDLT), its symbolic analysis kept
-// until the topology changes, and a backtracking line search on |r|. LDL^T reads one triangle;
-// where J is not symmetric enough for it (checked on every solve) the pivoting LU solves J.
+// with the linear solve behind a seam (tangent_solve.hpp): every tangent factorised ("direct"),
+// or GMRES preconditioned by a factorisation kept across iterations and windows ("krylov"), and
+// a backtracking line search on |r|.
 //
 // Under volume control (solve_at_volume) an indefinite J is what a crack past its peak has,
-// and the bordered system is still well posed: J is then factorised by a pivoting sparse LU
-// and the exact Newton step taken. Fallback where that step does not reduce the residual,
-// and in solve() wherever softening makes J indefinite (a non-positive pivot): each interface
-// element's tangent is replaced by its symmetric part with the negative eigenvalues set to
-// zero — a positive semi-definite modified tangent, so the step stays a descent direction and
-// the iteration converges (linearly) through softening; the count is reported.
+// and the bordered system is still well posed: the exact Newton step is taken. Fallback where
+// the exact step does not reduce the residual, and in solve() wherever softening makes J
+// indefinite (a non-positive pivot, "direct"): each interface element's tangent is replaced by
+// its symmetric part with the negative eigenvalues set to zero — a positive semi-definite
+// modified tangent, so the step stays a descent direction and the iteration converges
+// (linearly) through softening; the count is reported.
 #include <Eigen/Core>
-#include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
-#include <Eigen/SparseLU>
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "hydrofrac/solid/dynamic_relaxation.hpp"
+#include "hydrofrac/solid/krylov_tangent_solve.hpp"
 #include "hydrofrac/solid/solid_model.hpp"
+#include "hydrofrac/solid/tangent_solve.hpp"
 
 namespace hydrofrac::solid {
 
@@ -33,12 +34,8 @@ struct NewtonSettings {
   std::uint32_t max_iterations = 50;
   std::uint32_t max_halvings = 8;  // line search: step 1, 1/2, ... 1/256
   bool trace = false;              // one line per iteration on stderr ([solid.newton] trace)
-};
-
-struct NewtonStatistics {
-  std::uint64_t iterations = 0, factorizations = 0, symbolic_analyses = 0, modified_tangents = 0;
-  std::uint64_t pivoted_factorizations = 0;  // tangents factorised by LU (indefinite, or not symmetric)
-  std::uint64_t asymmetric_solves = 0;       // LDL^T missed J x = r (J not symmetric): solved by LU
+  enum class LinearSolve { direct, krylov } linear_solve = LinearSolve::direct;  // tangent_solve.hpp
+  KrylovSettings krylov;
 };
 
 class NewtonSolver {
@@ -52,7 +49,7 @@ class NewtonSolver {
   // Volume control: equilibrium and crack volume f_p . u = `volume_m2` together, with the
   // uniform pressure p on `interfaces` as a second unknown (a bordered Newton system,
   //   J du - f_p dp = r,   f_p . du = V - f_p . u,
-  // solved with the one factorisation of J: J a = r, J b = f_p, dp = (e - f_p . a) / (f_p . b),
+  // solved with two solves of one tangent: J a = r, J b = f_p, dp = (e - f_p . a) / (f_p . b),
   // du = a + dp b). A crack past its peak under prescribed pressure has no equilibrium nearby;
   // under a prescribed volume it has. `pressure_pa` is the start value and the result; the
   // interfaces carry it on return. Converged when the relative residual is at most
@@ -64,31 +61,22 @@ class NewtonSolver {
   const NewtonStatistics& statistics() const { return stats_; }
 
  private:
-  void assemble(bool modified);
-  bool factorize();
-  // J itself, indefinite and not quite symmetric (the unloading secants' mode coupling), by a
-  // pivoting LU: LDL^T without pivoting is not backward stable on an indefinite J, and it
-  // reads one triangle only. Returns false where J is singular.
-  bool factorize_pivoted();
-  // After factorize() found J positive definite: x = J^-1 rhs by LDL^T, checked, or by the
-  // pivoting LU where LDL^T (which reads one triangle) missed because J is not symmetric.
-  // Returns true where LDL^T's x stands (later solves with the same J may use ldlt_).
-  bool solve_definite(const Eigen::VectorXd& rhs, Eigen::VectorXd& x);
-  // |J x - r| / |r| an LDL^T step must meet; above it the asymmetry matters (the interface
-  // tangents' central differences leave ~1e-7 of it, which does not).
-  static constexpr double kLinearSolveTolerance = 1e-6;
+  // C, the interface elements' part of J over the free dofs (exact, or modified: header), with
+  // every entry of each element's block, zeros included, so that its pattern depends on the
+  // topology only.
+  Eigen::SparseMatrix<double> interface_part(bool modified) const;
+  Eigen::VectorXd residual_free(const Forces& f) const;
+  // u = u0 + alpha du on the free dofs for the largest alpha = 2^-j that reduces |r| below
+  // (1 - 1e-4 alpha) r0; returns alpha, and whether that decrease was found.
+  std::pair<double, bool> line_search(const Eigen::VectorXd& u0, const Eigen::VectorXd& du, double r0);
 
   SolidModel& model_;
   NewtonSettings settings_;
   std::vector<int> free_;          // free dof -> model dof
   std::vector<int> map_;           // model dof -> free dof or -1
-  std::vector<Eigen::Triplet<double>> bulk_;  // K_bulk over the free dofs
-  Eigen::SparseMatrix<double> J_;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
-  Eigen::SparseLU<Eigen::SparseMatrix<double>, Eigen::COLAMDOrdering<int>> lu_;
-  bool analysed_ = false, lu_analysed_ = false;
   Forces forces_;
   NewtonStatistics stats_;
+  std::unique_ptr<TangentSolve> tangent_;
 };
 
 }  // namespace hydrofrac::solid

@@ -68,9 +68,9 @@ class SolidParticipant final : public protocol::Solver {
   BuiltModel built_;
   std::unique_ptr<DynamicRelaxation> dr_;   // solid.solver = "dynamic-relaxation"
   std::unique_ptr<NewtonSolver> newton_;    // solid.solver = "newton"
-  // Newton iterations on the modified tangent in the last window (its iterations are the
-  // window's sub-steps).
-  std::uint64_t window_modified_tangents_ = 0;
+  // The last window's Newton work (its iterations are the window's sub-steps): iterations on the
+  // modified tangent, factorisations (LDL^T and LU), GMRES products ("krylov").
+  std::uint64_t window_modified_tangents_ = 0, window_factorizations_ = 0, window_krylov_products_ = 0;
   // The equilibrium solver's model changed (insertion); DR re-checks its stable step.
   void solver_model_changed();
   // Equilibrium for this window: the DR sub-steps of the schedule, or a Newton solve.
