@@ -56,7 +56,7 @@ TangentSolve::Status DirectTangentSolve::set_modified(const SparseMatrix& C_modi
   return Status::ready;
 }
 
-bool DirectTangentSolve::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+bool DirectTangentSolve::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double) {
   if (use_ == Use::lu) {
     x = lu_.solve(b);
     return true;

@@ -1,5 +1,7 @@
 #include "hydrofrac/solid/krylov_tangent_solve.hpp"
 
+#include <algorithm>
+
 namespace hydrofrac::solid {
 
 void KrylovTangentSolve::set_bulk(const SparseMatrix& K) {
@@ -49,7 +51,7 @@ TangentSolve::Status KrylovTangentSolve::set_modified(const SparseMatrix& C_modi
   return refactorize(C_modified) ? Status::ready : Status::singular;
 }
 
-GmresResult KrylovTangentSolve::run_gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
+GmresResult KrylovTangentSolve::run_gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance) {
   Eigen::VectorXd scratch(b.size());
   const LinearOperator apply_j = [&](const Eigen::VectorXd& in, Eigen::VectorXd& out) {
     out.noalias() = K_ * in;
@@ -60,7 +62,7 @@ GmresResult KrylovTangentSolve::run_gmres(const Eigen::VectorXd& b, Eigen::Vecto
     out = preconditioner_.solve(in);
   };
   GmresSettings gs;
-  gs.tolerance = kLinearSolveTolerance;
+  gs.tolerance = tolerance;
   gs.max_iterations = settings_.max_iterations;
   gs.restart = settings_.max_iterations;
   x = Eigen::VectorXd::Zero(b.size());
@@ -70,11 +72,12 @@ GmresResult KrylovTangentSolve::run_gmres(const Eigen::VectorXd& b, Eigen::Vecto
   return r;
 }
 
-bool KrylovTangentSolve::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) {
-  GmresResult r = run_gmres(b, x);
+bool KrylovTangentSolve::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double enough) {
+  const double tolerance = std::max(kLinearSolveTolerance, enough);
+  GmresResult r = run_gmres(b, x, tolerance);
   if (!r.converged && !fresh_) {
     // The kept P is too far from J: refresh it at this state and solve again.
-    if (refactorize(modified_())) r = run_gmres(b, x);
+    if (refactorize(modified_())) r = run_gmres(b, x, tolerance);
   } else if (r.iterations > settings_.refresh_after) {
     stale_ = true;  // good enough for this step, too slow for the next
   }

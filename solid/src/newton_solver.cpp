@@ -97,6 +97,11 @@ RelaxationResult NewtonSolver::solve(double tolerance) {
     const Eigen::VectorXd r = residual_free(forces_);
     const Eigen::VectorXd u0 = model_.u;
     const double r0 = r.norm();
+    // While Newton converges with full steps, an inexact step that would reach the tolerance if
+    // the problem were linear, with a factor 10 to spare, and never looser than 1e-3 (Eisenstat
+    // & Walker's forcing terms serve the same end); once the line search has been needed, each
+    // step to the linear solve's own tolerance.
+    const double enough = ask_definite ? 0.0 : std::min(1e-3, 0.1 * tolerance / forces_.relative_residual());
     // The exact tangent; where it is indefinite (softening), or where its step does not reduce
     // the residual, the modified tangent (header). Whether J is definite is asked once a step
     // of this solve has needed the line search ("krylov" would have to factorise J to know:
@@ -109,8 +114,10 @@ RelaxationResult NewtonSolver::solve(double tolerance) {
       if (modified && tangent_->set_modified(interface_part(true)) != TangentSolve::Status::ready)
         throw std::runtime_error("Newton solver: the modified tangent cannot be factorised (not enough supports?)");
       Eigen::VectorXd du;
-      tangent_->solve(r, du);
+      const bool solved = tangent_->solve(r, du, enough);
       if (!du.allFinite()) throw std::runtime_error("Newton solver: the linear solve gave a non-finite step");
+      if (!solved && settings_.trace)
+        std::fprintf(stderr, "[solid] newton iteration %u: the linear solve missed its tolerance\n", it);
       step = line_search(u0, du, r0);
       if (step.first < 1.0) ask_definite = true;
       if (step.second || modified) break;

@@ -125,6 +125,7 @@ struct SteppedPlate {
   std::vector<Eigen::VectorXd> states;
   NewtonStatistics stats;
   std::uint64_t iterations = 0;
+  std::vector<std::uint64_t> factorizations;  // all kinds, after each step
 };
 
 SteppedPlate stepped_cohesive_plate(const NewtonSettings& settings, int steps) {
@@ -150,15 +151,19 @@ SteppedPlate stepped_cohesive_plate(const NewtonSettings& settings, int steps) {
     out.iterations += r.iterations;
     m.commit();
     out.states.push_back(m.u);
+    out.factorizations.push_back(newton.statistics().factorizations + newton.statistics().pivoted_factorizations);
     m.f_ext *= 1.02;
   }
   out.stats = newton.statistics();
   return out;
 }
 
-TEST(NewtonSolver, KrylovKeepsOneFactorisationAcrossLoadStepsAndGivesTheDirectStates) {
+TEST(NewtonSolver, KrylovKeepsItsFactorisationAcrossLoadStepsAndGivesTheDirectStates) {
   // J is not symmetric and changes with the state (secants); "direct" factorises it at every
-  // iteration, "krylov" once — GMRES takes J's change — with the same equilibria.
+  // iteration, "krylov" only while it must find out whether J is definite — in the first solve,
+  // on a new topology and from rest at the contact kink, where steps need the line search
+  // (measured: 4) — and from then on keeps its factorisation (GMRES takes J's change), with the
+  // same equilibria.
   NewtonSettings direct_settings;
   const SteppedPlate direct = stepped_cohesive_plate(direct_settings, 8);
   const SteppedPlate kept = stepped_cohesive_plate(krylov(), 8);
@@ -168,8 +173,9 @@ TEST(NewtonSolver, KrylovKeepsOneFactorisationAcrossLoadStepsAndGivesTheDirectSt
     // about the same: 1e-8 leaves the stiffness ratio room.
     EXPECT_LT((direct.states[k] - kept.states[k]).norm(), 1e-8 * direct.states[k].norm()) << "step " << k;
   EXPECT_GE(direct.stats.factorizations + direct.stats.pivoted_factorizations, direct.iterations);
-  EXPECT_EQ(kept.stats.factorizations, 1u);
-  EXPECT_EQ(kept.stats.pivoted_factorizations, 0u);
+  const std::size_t steps = kept.factorizations.size();
+  EXPECT_EQ(kept.factorizations[steps - 1], kept.factorizations[0]) << "factorised after the first step";
+  EXPECT_GE(direct.factorizations[steps - 1] - direct.factorizations[0], steps - 1) << "direct: one per step at least";
   // The steps are Newton's (J solved to 1e-6): at most one iteration more per load step.
   EXPECT_LE(kept.iterations, direct.iterations + 8);
   EXPECT_GT(kept.stats.krylov_iterations, kept.stats.krylov_solves) << "P was J: the test does not test GMRES";

@@ -18,7 +18,7 @@ class DirectTangentSolve final : public TangentSolve {
   void set_bulk(const SparseMatrix& K) override;
   Status set_exact(const SparseMatrix& C, Indefinite indefinite, const ModifiedPart& modified) override;
   Status set_modified(const SparseMatrix& C_modified) override;
-  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double enough = 0) override;
 
   // |J x - b| / |b| an LDL^T solve must meet; above it the asymmetry matters (the interface
   // tangents' central differences leave ~1e-7 of it, which does not).

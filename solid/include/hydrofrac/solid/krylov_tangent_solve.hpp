@@ -31,14 +31,14 @@ class KrylovTangentSolve final : public TangentSolve {
   void set_bulk(const SparseMatrix& K) override;
   Status set_exact(const SparseMatrix& C, Indefinite indefinite, const ModifiedPart& modified) override;
   Status set_modified(const SparseMatrix& C_modified) override;
-  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) override;
+  bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double enough = 0) override;
 
   // |J x - b| / |b|: as the direct solve's check (direct_tangent_solve.hpp).
   static constexpr double kLinearSolveTolerance = 1e-6;
 
  private:
   bool refactorize(const SparseMatrix& C_part);  // P = K + C_part
-  GmresResult run_gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x);
+  GmresResult run_gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance);
   NewtonStatistics& stats_;
   KrylovSettings settings_;
   SparseMatrix K_, C_;  // J = K_ + C_, applied as two products (J is never formed)

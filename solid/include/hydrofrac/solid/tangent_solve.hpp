@@ -52,8 +52,11 @@ class TangentSolve {
   // The modified tangent K + C_modified (symmetric positive semi-definite C_modified).
   virtual Status set_modified(const SparseMatrix& C_modified) = 0;
   // x = J^-1 b for the tangent last set; false where the solve missed its tolerance (x is then
-  // the best it found: the caller's line search judges the step).
-  virtual bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) = 0;
+  // the best it found: the caller's line search judges the step). `enough`: a relative
+  // residual |J x - b| / |b| that suffices for the caller (an inexact Newton step, Eisenstat &
+  // Walker, SIAM J. Sci. Comput. 17, 1996): an iterative solve stops at the larger of it and
+  // its own tolerance; a direct solve is exact anyway.
+  virtual bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double enough = 0) = 0;
 };
 
 }  // namespace hydrofrac::solid
