@@ -2,7 +2,9 @@
 // meshes of about 1e4 and 1e5 triangles; and the cost of one insertion check pass (facet
 // tractions and criterion over every facet). Prints a Markdown table (docs/performance.md).
 //
-// Then the same static solve by Newton against adaptive DR ("newton vs DR: <ratio>x").
+// Then the same static solve by Newton against adaptive DR ("newton vs DR: <ratio>x"), and
+// Newton's two linear solves over load steps of a plate cut through by cohesive elements
+// ("krylov vs direct: <ratio>x").
 //
 // Usage: hydrofrac-bench-solid [max_triangles] [newton]   (default 1e5; "newton": only
 // adaptive DR and Newton, without the fixed-damping rows, which take 15 min at 1e5)
@@ -38,6 +40,67 @@ std::unique_ptr<SolidModel> plate(int triangles) {
     if (p.x() > 2 - 1e-12) model->f_ext[2 * n] = 1e5 / (ny + 1), model->f_ext[2 * n + 1] = -3e4 / (ny + 1);
   }
   return model;
+}
+
+// The plate cut through at y = 0.5 by cohesive elements, bottom clamped, top pulled and
+// sheared: its points carry a history (largest separation 2e-5 m, past the peak) so that they
+// unload along their secants, which depend on both modes: J is not symmetric and changes with
+// the state, as on a crack behind its process zone.
+std::unique_ptr<SolidModel> cut_plate(int triangles) {
+  const int ny = 2 * static_cast<int>(std::round(std::sqrt(triangles / 16.0)));  // even: a grid line at y = 0.5
+  const int nx = 2 * ny;
+  Mesh mesh = structured_rectangle(0, 0, 2, 1, nx, ny);
+  Topology probe(mesh);
+  auto model = std::make_unique<SolidModel>(std::move(mesh), std::vector<ElasticMaterial>{{5e9, 0.2, 2500}},
+                                            std::vector<FractureProperties>{{}}, std::vector<int>(probe.facet_count(), 0));
+  SolidModel& m = *model;
+  for (int f = 0; f < m.topology().facet_count(); ++f) {
+    const auto& nodes = m.topology().facets()[f].origin_nodes;
+    if (std::abs(m.mesh().nodes[nodes[0]].y() - 0.5) < 1e-12 && std::abs(m.mesh().nodes[nodes[1]].y() - 0.5) < 1e-12)
+      m.insert_interface(f);
+  }
+  for (InterfaceElement& ie : m.interfaces())
+    for (CohesiveHistory& h : ie.history) h.max_normal_m = h.max_tangential_m = 2e-5;
+  for (int n = 0; n < m.mesh().node_count(); ++n) {
+    const Vec2& p = m.mesh().nodes[n];
+    if (p.y() < 1e-12) m.fix(n, 0), m.fix(n, 1);
+    // 20 kPa pull and 10 kPa shear over the 2 m top edge (the unit test's plate): openings far
+    // below the history's.
+    if (p.y() > 1 - 1e-12) m.f_ext[2 * n] = 2e4 / (nx + 1), m.f_ext[2 * n + 1] = 4e4 / (nx + 1);
+  }
+  return model;
+}
+
+struct SteppedSolve {
+  double seconds = 0;
+  std::uint64_t iterations = 0, factorizations = 0, products = 0;
+  std::vector<Eigen::VectorXd> states;
+};
+
+// 20 load steps of +1 %, each to a relative residual of 1e-8, from the first solve's state.
+SteppedSolve stepped(int triangles, NewtonSettings::LinearSolve linear) {
+  auto model = cut_plate(triangles);
+  NewtonSettings settings;
+  settings.linear_solve = linear;
+  NewtonSolver newton(*model, settings);
+  newton.solve(1e-8);  // from rest (the contact kink): not timed
+  model->commit();
+  SteppedSolve out;
+  const NewtonStatistics before = newton.statistics();
+  const auto start = Clock::now();
+  for (int k = 0; k < 20; ++k) {
+    model->f_ext *= 1.01;
+    const RelaxationResult r = newton.solve(1e-8);
+    if (!r.converged) std::fprintf(stderr, "bench: step %d did not converge (%.3g)\n", k, r.residual);
+    model->commit();
+    out.states.push_back(model->u);
+  }
+  out.seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const NewtonStatistics& s = newton.statistics();
+  out.iterations = s.iterations - before.iterations;
+  out.factorizations = s.factorizations + s.pivoted_factorizations - before.factorizations - before.pivoted_factorizations;
+  out.products = s.krylov_iterations - before.krylov_iterations;
+  return out;
 }
 
 struct Run {
@@ -109,6 +172,31 @@ int main(int argc, char** argv) {
     ratios.emplace_back(model->mesh().triangle_count(), dr_s / seconds);
   }
   for (auto [triangles, ratio] : ratios) std::printf("newton vs DR: %.1fx at %d triangles\n", ratio, triangles);
+  std::fflush(stdout);
+
+  // Newton's linear solves (solid.newton.linear_solve) over 20 load steps of the cut plate.
+  std::printf("\n| triangles | linear solve | iterations | factorisations | GMRES products | time [s] | max |u - u_direct| / |u| |\n"
+              "|---:|---|---:|---:|---:|---:|---:|\n");
+  std::vector<std::pair<int, double>> krylov_ratios;
+  for (int triangles : {10000, 100000}) {
+    if (triangles > max_triangles) break;
+    const int actual = cut_plate(triangles)->mesh().triangle_count();
+    const SteppedSolve direct = stepped(triangles, NewtonSettings::LinearSolve::direct);
+    const SteppedSolve krylov = stepped(triangles, NewtonSettings::LinearSolve::krylov);
+    double difference = 0;
+    for (std::size_t k = 0; k < direct.states.size(); ++k)
+      difference = std::max(difference, (krylov.states[k] - direct.states[k]).norm() / direct.states[k].norm());
+    for (auto [name, r] : {std::pair{"direct", &direct}, std::pair{"krylov", &krylov}}) {
+      char diff[32] = "";
+      if (r == &krylov) std::snprintf(diff, sizeof diff, "%.1e", difference);
+      std::printf("| %d | %s | %llu | %llu | %llu | %.3f | %s |\n", actual, name,
+                  static_cast<unsigned long long>(r->iterations), static_cast<unsigned long long>(r->factorizations),
+                  static_cast<unsigned long long>(r->products), r->seconds, diff);
+    }
+    krylov_ratios.emplace_back(actual, direct.seconds / krylov.seconds);
+    std::fflush(stdout);
+  }
+  for (auto [triangles, ratio] : krylov_ratios) std::printf("krylov vs direct: %.1fx at %d triangles\n", ratio, triangles);
   std::fflush(stdout);
 
   std::printf("\n| triangles | facets | insertion check pass [ms] | facets / s |\n|---:|---:|---:|---:|\n");
