@@ -236,6 +236,9 @@ protocol::AdvanceResult SolidParticipant::advance(const protocol::Advance& reque
     make_solver(dt_s_, substeps_);
   }
   apply_pressures(request);
+  // A window the coupler may repeat must answer the same after a Restore (docs/protocol.md):
+  // the Newton solver's kept factorisation would carry the earlier iterations into it.
+  if (newton_ && request.repeatable) newton_->forget_kept_factorization();
   const NewtonStatistics newton_before = newton_ ? newton_->statistics() : NewtonStatistics{};
   int inserted = request.repeatable ? insert_at_strength(request.step) : 0;
   const Eigen::VectorXd u_start = m.u;
@@ -433,6 +436,9 @@ void SolidParticipant::restore(std::uint32_t id) {
 // The restart file holds what a checkpoint holds, entry by entry (docs/reliability.md).
 void SolidParticipant::write_restart(const std::string& path) {
   snapshot_.accepted();
+  // The file does not hold the Newton solver's kept factorisation ("krylov"): dropped here too,
+  // so that this run and one restarted from the file continue alike, bit for bit.
+  if (newton_) newton_->forget_kept_factorization();
   const Saved s = save();
   protocol::StateWriter w;
   w.put_text("solid/scene", scene_text_);

@@ -382,6 +382,43 @@ TEST(SolidParticipant, AdvanceRestoreAdvanceIsBitForBitIdenticalThroughInsertion
   (void)ack;
 }
 
+TEST(SolidParticipant, KrylovNewtonAdvanceRestoreAdvanceIsBitForBitInRepeatableWindows) {
+  // The same with the Newton solver's "krylov" linear solve, whose factorisation is kept across
+  // windows: in a window an implicit scheme may repeat it is refreshed at the window's start,
+  // so that the answer is a function of the start state and the input, not of what the solver
+  // factorised before (the windows before the checkpoint are explicit, and keep theirs).
+  protocol::Configure conf = configure_request(1e-3, 500);
+  conf.scene = "solver = \"newton\"\n" + conf.scene + "\n[newton]\nlinear_solve = \"krylov\"\n";
+  SolidParticipant solid;
+  const double dt = 1e-3;
+  solid.configure(conf);
+  protocol::AdvanceResult last;
+  for (std::uint64_t k = 0; k < 30; ++k) last = solid.advance(step(k, dt, 500));
+  solid.checkpoint(kWindowId);
+  auto windows = [&] {
+    std::vector<protocol::AdvanceResult> out;
+    protocol::WallMesh walls = *last.output.wall_mesh;
+    for (std::uint64_t k = 30; k < 36; ++k) {
+      protocol::Advance a = step(k, dt, 500);
+      a.repeatable = true;
+      a.input.wall_loads = protocol::uniform_pressure_loads(walls, 0.5e6 + 1e4 * static_cast<double>(k));
+      out.push_back(solid.advance(a));
+      walls = *out.back().output.wall_mesh;
+    }
+    return out;
+  };
+  const auto first = windows();
+  solid.restore(kWindowId);
+  const auto again = windows();
+  ASSERT_EQ(first.size(), again.size());
+  double products = 0;
+  for (std::size_t i = 0; i < first.size(); ++i) {
+    EXPECT_TRUE(testing::bitwise_equal(first[i], again[i])) << "window " << i;
+    products += scalar(first[i].diagnostics, "newton_krylov_products");
+  }
+  EXPECT_GT(products, 0.0) << "GMRES never ran: the test does not test the kept factorisation";
+}
+
 // A restart: the state written to a file and read by a new participant (a new process in a
 // real run), configured with the same section, continues with the same windows bit for bit —
 // through insertions, with DR and with the Newton solver. A file from another section is refused.
@@ -432,6 +469,11 @@ TEST(SolidParticipant, ARestartFileContinuesTheRunBitForBitThroughInsertions) {
   protocol::Configure newton = configure_request(1e-3, 500);
   newton.scene = "solver = \"newton\"\n" + newton.scene;
   expect_restart_continues_bit_for_bit(newton, "newton", 12, 3);
+  // "krylov" keeps a factorisation across windows that a restart file does not hold: writing
+  // the file drops it in the running solver too, so that both continue alike.
+  protocol::Configure krylov = newton;
+  krylov.scene += "\n[newton]\nlinear_solve = \"krylov\"\n";
+  expect_restart_continues_bit_for_bit(krylov, "krylov", 12, 3);
 }
 
 TEST(SolidParticipant, NewtonSolverGivesDrsEquilibriaAndGrowsThroughSoftening) {

@@ -16,6 +16,7 @@ class DirectTangentSolve final : public TangentSolve {
  public:
   explicit DirectTangentSolve(NewtonStatistics& stats) : stats_(stats) {}
   void set_bulk(const SparseMatrix& K) override;
+  void forget() override {}  // each tangent is factorised anew: nothing kept changes an answer
   Status set_exact(const SparseMatrix& C, Indefinite indefinite, const ModifiedPart& modified) override;
   Status set_modified(const SparseMatrix& C_modified) override;
   bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double enough = 0) override;

@@ -29,6 +29,7 @@ class KrylovTangentSolve final : public TangentSolve {
  public:
   KrylovTangentSolve(NewtonStatistics& stats, KrylovSettings settings = {}) : stats_(stats), settings_(settings) {}
   void set_bulk(const SparseMatrix& K) override;
+  void forget() override { stale_ = true; }  // the next exact tangent refactorises P
   Status set_exact(const SparseMatrix& C, Indefinite indefinite, const ModifiedPart& modified) override;
   Status set_modified(const SparseMatrix& C_modified) override;
   bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double enough = 0) override;

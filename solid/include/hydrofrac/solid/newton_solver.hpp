@@ -58,6 +58,9 @@ class NewtonSolver {
                                    double& pressure_pa);
   // The topology changed (insertion): the dof map and the symbolic analysis are redone.
   void model_changed();
+  // The next solves depend on the state and the loads only, not on factorisations kept from
+  // earlier solves ("krylov"): for a window that an implicit scheme may repeat.
+  void forget_kept_factorization() { tangent_->forget(); }
   const NewtonStatistics& statistics() const { return stats_; }
 
  private:

@@ -40,6 +40,9 @@ class TangentSolve {
   virtual ~TangentSolve() = default;
   // The topology changed (or the first call): K over the free dofs, symmetric, both triangles.
   virtual void set_bulk(const SparseMatrix& K) = 0;
+  // Drops what is kept from earlier solves that would change the next answers (a kept
+  // factorisation), so that they depend on the state and the loads only.
+  virtual void forget() = 0;
   // What set_exact does with an indefinite J.
   enum class Indefinite {
     solve,   // solve it (volume control, where the bordered system is well posed past a peak)
