@@ -51,6 +51,27 @@ TEST(NewtonSolver, SneddonOpeningMatchesTheAnalyticSolution) {
   EXPECT_LT(testing::sneddon_opening_error(crack, 0.5 * testing::kSneddonHalfLength), 0.03);
 }
 
+// A 1 x 1 plate (8 x 8 squares) cut through at y = 0.5 by cohesive elements whose points carry
+// a largest separation of 2e-5 m (past the peak), bottom clamped, top pulled (2e4 N) and sheared
+// (1e4 N): the points unload along their secants.
+std::unique_ptr<SolidModel> cut_cohesive_plate() {
+  auto model = testing::make_model(structured_rectangle(0, 0, 1, 1, 8, 8));
+  SolidModel& m = *model;
+  for (int f = 0; f < m.topology().facet_count(); ++f) {
+    const auto& nodes = m.topology().facets()[f].origin_nodes;
+    if (std::abs(m.mesh().nodes[nodes[0]].y() - 0.5) < 1e-12 && std::abs(m.mesh().nodes[nodes[1]].y() - 0.5) < 1e-12)
+      m.insert_interface(f);
+  }
+  for (InterfaceElement& ie : m.interfaces())
+    for (CohesiveHistory& h : ie.history) h.max_normal_m = h.max_tangential_m = 2e-5;
+  for (int i = 0; i < m.mesh().node_count(); ++i) {
+    const Vec2& p = m.mesh().nodes[i];
+    if (p.y() < 1e-12) m.fix(i, 0), m.fix(i, 1);
+    if (p.y() > 1 - 1e-12) m.f_ext[2 * i] = 1e4 / 9, m.f_ext[2 * i + 1] = 2e4 / 9;
+  }
+  return model;
+}
+
 TEST(NewtonSolver, ANonSymmetricCohesiveTangentStillGetsTheExactNewtonStep) {
   // A plate cut across its middle by cohesive elements, pulled apart and sheared, with larger
   // separations in their history: every point unloads along its secants, whose normal part
@@ -59,24 +80,9 @@ TEST(NewtonSolver, ANonSymmetricCohesiveTangentStillGetsTheExactNewtonStep) {
   // reads one triangle and solved another system there (kgd_verification: |J du - r| / |r| up
   // to 6e-2, linear convergence); the solver checks each LDL^T solve and takes the pivoting LU
   // where it missed.
-  Mesh mesh = structured_rectangle(0, 0, 1, 1, 8, 8);
-  auto model = testing::make_model(std::move(mesh));
+  auto model = cut_cohesive_plate();
   SolidModel& m = *model;
-  std::vector<int> facets;
-  for (int f = 0; f < m.topology().facet_count(); ++f) {
-    const auto& nodes = m.topology().facets()[f].origin_nodes;
-    if (std::abs(m.mesh().nodes[nodes[0]].y() - 0.5) < 1e-12 && std::abs(m.mesh().nodes[nodes[1]].y() - 0.5) < 1e-12)
-      facets.push_back(f);
-  }
-  ASSERT_EQ(facets.size(), 8u);
-  for (int f : facets) m.insert_interface(f);
-  for (InterfaceElement& ie : m.interfaces())
-    for (CohesiveHistory& h : ie.history) h.max_normal_m = h.max_tangential_m = 2e-5;
-  for (int i = 0; i < m.mesh().node_count(); ++i) {
-    const Vec2& p = m.mesh().nodes[i];
-    if (p.y() < 1e-12) m.fix(i, 0), m.fix(i, 1);
-    if (p.y() > 1 - 1e-12) m.f_ext[2 * i] = 1e4 / 9, m.f_ext[2 * i + 1] = 2e4 / 9;
-  }
+  ASSERT_EQ(m.interfaces().size(), 8u);
   // From rest the points start at the contact kink (Dn = 0): solve once, then change the load
   // and solve from that open state, on the secants alone.
   NewtonSolver newton(m);
@@ -130,20 +136,8 @@ struct SteppedPlate {
 
 SteppedPlate stepped_cohesive_plate(const NewtonSettings& settings, int steps) {
   SteppedPlate out;
-  out.model = testing::make_model(structured_rectangle(0, 0, 1, 1, 8, 8));
+  out.model = cut_cohesive_plate();
   SolidModel& m = *out.model;
-  for (int f = 0; f < m.topology().facet_count(); ++f) {
-    const auto& nodes = m.topology().facets()[f].origin_nodes;
-    if (std::abs(m.mesh().nodes[nodes[0]].y() - 0.5) < 1e-12 && std::abs(m.mesh().nodes[nodes[1]].y() - 0.5) < 1e-12)
-      m.insert_interface(f);
-  }
-  for (InterfaceElement& ie : m.interfaces())
-    for (CohesiveHistory& h : ie.history) h.max_normal_m = h.max_tangential_m = 2e-5;
-  for (int i = 0; i < m.mesh().node_count(); ++i) {
-    const Vec2& p = m.mesh().nodes[i];
-    if (p.y() < 1e-12) m.fix(i, 0), m.fix(i, 1);
-    if (p.y() > 1 - 1e-12) m.f_ext[2 * i] = 1e4 / 9, m.f_ext[2 * i + 1] = 2e4 / 9;
-  }
   NewtonSolver newton(m, settings);
   for (int k = 0; k < steps; ++k) {
     const RelaxationResult r = newton.solve(1e-10);
@@ -169,8 +163,9 @@ TEST(NewtonSolver, KrylovKeepsItsFactorisationAcrossLoadStepsAndGivesTheDirectSt
   const SteppedPlate kept = stepped_cohesive_plate(krylov(), 8);
   ASSERT_EQ(direct.states.size(), kept.states.size());
   for (std::size_t k = 0; k < direct.states.size(); ++k)
-    // Both converge to a relative residual of 1e-10; on this nearly linear plate u follows to
-    // about the same: 1e-8 leaves the stiffness ratio room.
+    // Both converge to a relative residual of 1e-10; u follows within the condition number
+    // (the cohesive secants against the bulk, ~1e2 here): 1e-8. Measured 1.2e-13 .. 5.7e-13
+    // (each solve ends well below its tolerance).
     EXPECT_LT((direct.states[k] - kept.states[k]).norm(), 1e-8 * direct.states[k].norm()) << "step " << k;
   EXPECT_GE(direct.stats.factorizations + direct.stats.pivoted_factorizations, direct.iterations);
   const std::size_t steps = kept.factorizations.size();

@@ -21,10 +21,6 @@ class DirectTangentSolve final : public TangentSolve {
   Status set_modified(const SparseMatrix& C_modified) override;
   bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double enough = 0) override;
 
-  // |J x - b| / |b| an LDL^T solve must meet; above it the asymmetry matters (the interface
-  // tangents' central differences leave ~1e-7 of it, which does not).
-  static constexpr double kLinearSolveTolerance = 1e-6;
-
  private:
   bool factorize();  // LDL^T; true where J is positive definite
   bool factorize_pivoted();

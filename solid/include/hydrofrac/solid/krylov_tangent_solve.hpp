@@ -34,9 +34,6 @@ class KrylovTangentSolve final : public TangentSolve {
   Status set_modified(const SparseMatrix& C_modified) override;
   bool solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double enough = 0) override;
 
-  // |J x - b| / |b|: as the direct solve's check (direct_tangent_solve.hpp).
-  static constexpr double kLinearSolveTolerance = 1e-6;
-
  private:
   bool refactorize(const SparseMatrix& C_part);  // P = K + C_part
   GmresResult run_gmres(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance);

@@ -36,6 +36,9 @@ class TangentSolve {
   // The modified part of C at the current state, built on demand (a strategy that keeps a
   // factorisation asks for it when it refreshes one).
   using ModifiedPart = std::function<SparseMatrix()>;
+  // |J x - b| / |b| a solve must meet: a checked LDL^T solve ("direct"), GMRES ("krylov"). Above
+  // it J's asymmetry matters; the interface tangents' central differences leave ~1e-7 of it.
+  static constexpr double kLinearSolveTolerance = 1e-6;
 
   virtual ~TangentSolve() = default;
   // The topology changed (or the first call): K over the free dofs, symmetric, both triangles.
