@@ -20,6 +20,7 @@ add_library(hydrofrac_solid
   src/ppr_law.cpp
   src/solid_model.cpp
   src/t3_element.cpp
+  src/thinned_grid.cpp
   src/tip_force_traction.cpp
   src/topology.cpp)
 target_include_directories(hydrofrac_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

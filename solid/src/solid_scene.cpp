@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hydrofrac/solid/image_materials.hpp"
+#include "hydrofrac/solid/thinned_grid.hpp"
 
 namespace hydrofrac::solid {
 
@@ -50,9 +51,22 @@ Mesh read_mesh(const SceneTable& solid, std::vector<Segment> lines, const std::v
     return structured_grid(graded_coordinates(lower_left.x(), lower_left.x() + width, box[0], box[2], h, growth),
                            graded_coordinates(lower_left.y(), lower_left.y() + height, box[1], box[3], h, growth));
   }
+  if (generator == "thinned") {
+    // The structured generator's graded grid with its columns thinned away from the fine rows
+    // (thinned_grid.hpp): the same fine box, a fraction of the far-field nodes.
+    const auto box = m.numbers("fine_box", 4);
+    const double h = m.number("fine_size_m", Bounds::positive()), growth = m.number_or("growth", 1.15, {1.0, 2.0});
+    const auto xs = graded_coordinates(lower_left.x(), lower_left.x() + width, box[0], box[2], h, growth);
+    const auto ys = graded_coordinates(lower_left.y(), lower_left.y() + height, box[1], box[3], h, growth);
+    auto line = [](const std::vector<double>& c, double at) {  // the grid line nearest `at`
+      const auto it = std::min_element(c.begin(), c.end(), [at](double a, double b) { return std::abs(a - at) < std::abs(b - at); });
+      return static_cast<int>(it - c.begin());
+    };
+    return thinned_grid(xs, ys, line(ys, box[1]), line(ys, box[3]), line(xs, 0.5 * (box[0] + box[2])));
+  }
   if (generator != "gmsh")
     throw SceneError("scene '" + m.source() + "': key '" + m.full_key("generator") + "' = \"" + generator +
-                     "\" must be \"structured\" or \"gmsh\" (or give mesh.file)");
+                     "\" must be \"structured\", \"thinned\" or \"gmsh\" (or give mesh.file)");
   GeometrySpec g;
   g.lower_left = lower_left;
   g.width_m = width;

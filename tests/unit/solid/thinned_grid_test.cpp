@@ -1,0 +1,137 @@
+// The thinned graded grid (thinned_grid.hpp): conforming, covering the rectangle, the fine rows
+// the structured grid's own, its cells near square where it thins, and far fewer nodes.
+#include "hydrofrac/solid/thinned_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <utility>
+
+namespace hydrofrac::solid {
+namespace {
+
+struct Grid {
+  std::vector<double> xs, ys;
+  int fine_begin = 0, fine_end = 0, centre = 0;
+};
+
+// kgd_verification's grid, smaller: a 2 m square, 1 mm rows in |y| < 4 mm over |x| < 60 mm.
+Grid kgd_like_grid() {
+  Grid g;
+  g.xs = graded_coordinates(-1, 1, -0.06, 0.06, 0.001, 1.2);
+  g.ys = graded_coordinates(-1, 1, -0.004, 0.004, 0.001, 1.2);
+  auto line = [](const std::vector<double>& c, double at) {
+    return static_cast<int>(std::min_element(c.begin(), c.end(), [at](double a, double b) { return std::abs(a - at) < std::abs(b - at); }) -
+                            c.begin());
+  };
+  g.fine_begin = line(g.ys, -0.004), g.fine_end = line(g.ys, 0.004), g.centre = line(g.xs, 0.0);
+  return g;
+}
+
+TEST(ThinnedGrid, ConformsAndCoversTheRectangleWithCounterClockwiseTriangles) {
+  const Grid g = kgd_like_grid();
+  const Mesh m = thinned_grid(g.xs, g.ys, g.fine_begin, g.fine_end, g.centre);
+  m.validate();  // no inverted or degenerate triangle
+  double area = 0;
+  std::map<std::pair<int, int>, int> edges;
+  for (int t = 0; t < m.triangle_count(); ++t) {
+    area += m.signed_area(t);
+    for (int k = 0; k < 3; ++k) {
+      const int a = m.triangles[t][k], b = m.triangles[t][(k + 1) % 3];
+      ++edges[{std::min(a, b), std::max(a, b)}];
+    }
+  }
+  EXPECT_NEAR(area, 4.0, 1e-12);
+  // Conforming: an edge with one triangle lies on the rectangle's boundary (a hanging node
+  // would leave two such edges inside), none has more than two.
+  int boundary = 0;
+  for (const auto& [e, n] : edges) {
+    ASSERT_LE(n, 2);
+    if (n == 2) continue;
+    ++boundary;
+    const Vec2 &a = m.nodes[e.first], &b = m.nodes[e.second];
+    const bool on_edge = (a.x() == b.x() && std::abs(std::abs(a.x()) - 1) < 1e-12) ||
+                         (a.y() == b.y() && std::abs(std::abs(a.y()) - 1) < 1e-12);
+    EXPECT_TRUE(on_edge) << "inner edge with one triangle: (" << a.transpose() << ") - (" << b.transpose() << ")";
+  }
+  // Euler's formula for a disc: V - E + F = 1.
+  EXPECT_EQ(m.node_count() - static_cast<int>(edges.size()) + m.triangle_count(), 1);
+  EXPECT_GT(boundary, 0);
+}
+
+TEST(ThinnedGrid, KeepsTheStructuredGridsFineRowsAndNeedsAFractionOfItsNodes) {
+  const Grid g = kgd_like_grid();
+  const Mesh thin = thinned_grid(g.xs, g.ys, g.fine_begin, g.fine_end, g.centre), full = structured_grid(g.xs, g.ys);
+  auto in_band = [&](const Mesh& m, int t) {
+    const double y = (m.nodes[m.triangles[t][0]].y() + m.nodes[m.triangles[t][1]].y() + m.nodes[m.triangles[t][2]].y()) / 3;
+    return y > g.ys[g.fine_begin] && y < g.ys[g.fine_end];
+  };
+  std::vector<std::array<double, 6>> a, b;
+  for (const auto* m : {&thin, &full})
+    for (int t = 0; t < m->triangle_count(); ++t)
+      if (in_band(*m, t)) {
+        std::array<double, 6> c;
+        for (int k = 0; k < 3; ++k) c[2 * k] = m->nodes[m->triangles[t][k]].x(), c[2 * k + 1] = m->nodes[m->triangles[t][k]].y();
+        (m == &thin ? a : b).push_back(c);
+      }
+  EXPECT_EQ(a, b);  // the same triangles, in the same order and node order
+  EXPECT_LT(thin.node_count(), full.node_count() / 2) << thin.node_count() << " of " << full.node_count();
+}
+
+TEST(ThinnedGrid, ThinnedCellsAboveAndBelowTheFineBoxStayNearSquare) {
+  const Grid g = kgd_like_grid();
+  const Mesh m = thinned_grid(g.xs, g.ys, g.fine_begin, g.fine_end, g.centre);
+  // Over the fine box's columns the structured grid's cells reach 1 mm x 300 mm; here a cell is
+  // at most as wide as tall after thinning and at least half as wide as the row below it, so a
+  // triangle's longest edge over its smallest altitude stays below ~4 (a 2:1 transition's worst).
+  double worst = 0;
+  for (int t = 0; t < m.triangle_count(); ++t) {
+    double longest = 0;
+    Vec2 c(0, 0);
+    for (int k = 0; k < 3; ++k) {
+      longest = std::max(longest, (m.nodes[m.triangles[t][(k + 1) % 3]] - m.nodes[m.triangles[t][k]]).norm());
+      c += m.nodes[m.triangles[t][k]] / 3;
+    }
+    if (std::abs(c.x()) < 0.06) worst = std::max(worst, longest / m.min_altitude(t));
+  }
+  EXPECT_LT(worst, 4.5);
+}
+
+TEST(ThinnedGrid, AGridSymmetricAboutItsCentreLineGivesAMirrorSymmetricMesh) {
+  // A KGD's two tips must see the same mesh: thinned from one side, they broke their facets in
+  // different windows and the Newton solid stalled where one tip was critical and the other not.
+  const Grid g = kgd_like_grid();
+  ASSERT_NEAR(g.xs[g.centre], 0.0, 1e-15);
+  const Mesh m = thinned_grid(g.xs, g.ys, g.fine_begin, g.fine_end, g.centre);
+  std::vector<std::array<double, 6>> tris, mirrored;
+  // graded_coordinates mirrors its coordinates to round-off: compare them on a 1e-9 m grid.
+  auto sorted = [](std::array<std::pair<double, double>, 3> p) {
+    for (auto& [x, y] : p) x = std::round(x * 1e9), y = std::round(y * 1e9);
+    std::sort(p.begin(), p.end());
+    return std::array<double, 6>{p[0].first, p[0].second, p[1].first, p[1].second, p[2].first, p[2].second};
+  };
+  for (int t = 0; t < m.triangle_count(); ++t) {
+    std::array<std::pair<double, double>, 3> p, q;
+    for (int k = 0; k < 3; ++k) {
+      const Vec2& n = m.nodes[m.triangles[t][k]];
+      p[k] = {n.x(), n.y()}, q[k] = {-n.x(), n.y()};
+    }
+    tris.push_back(sorted(p)), mirrored.push_back(sorted(q));
+  }
+  std::sort(tris.begin(), tris.end()), std::sort(mirrored.begin(), mirrored.end());
+  EXPECT_EQ(tris, mirrored);
+}
+
+TEST(ThinnedGrid, RefusesFineRowsOrACentreOutsideTheGridAndDecreasingCoordinates) {
+  const Grid g = kgd_like_grid();
+  EXPECT_THROW(thinned_grid(g.xs, g.ys, 5, 5, g.centre), std::invalid_argument);
+  EXPECT_THROW(thinned_grid(g.xs, g.ys, 0, static_cast<int>(g.ys.size()), g.centre), std::invalid_argument);
+  EXPECT_THROW(thinned_grid(g.xs, g.ys, g.fine_begin, g.fine_end, static_cast<int>(g.xs.size())), std::invalid_argument);
+  EXPECT_THROW(thinned_grid({0, 1, 0.5}, {0, 1}, 0, 1, 0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace hydrofrac::solid
