@@ -62,7 +62,8 @@ Mesh read_mesh(const SceneTable& solid, std::vector<Segment> lines, const std::v
       const auto it = std::min_element(c.begin(), c.end(), [at](double a, double b) { return std::abs(a - at) < std::abs(b - at); });
       return static_cast<int>(it - c.begin());
     };
-    return thinned_grid(xs, ys, line(ys, box[1]), line(ys, box[3]), line(xs, 0.5 * (box[0] + box[2])));
+    const double thinning = m.number_or("thinning", 0.5, Bounds::positive());  // widest merged cell / its row's height
+    return thinned_grid(xs, ys, line(ys, box[1]), line(ys, box[3]), line(xs, 0.5 * (box[0] + box[2])), thinning);
   }
   if (generator != "gmsh")
     throw SceneError("scene '" + m.source() + "': key '" + m.full_key("generator") + "' = \"" + generator +

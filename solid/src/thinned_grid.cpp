@@ -8,17 +8,17 @@
 namespace hydrofrac::solid {
 namespace {
 
-// The x-lines a grid line keeps, given the (finer) line next to it and the height of the row
-// between them. Walking outwards from the centre line (always kept, so that a mesh symmetric
-// about it stays so): an x-line goes where the cell it would leave — its two neighbours' span —
-// is no wider than the row is tall, never two in a row, never the outermost.
-std::vector<int> thin(const std::vector<int>& fine, const std::vector<double>& xs, double row_height, int centre) {
+// The x-lines a grid line keeps, given the (finer) line next to it and the widest cell the row
+// between them may have. Walking outwards from the centre line (always kept, so that a mesh
+// symmetric about it stays so): an x-line goes where the cell it would leave — its two
+// neighbours' span — is no wider than that, never two in a row, never the outermost.
+std::vector<int> thin(const std::vector<int>& fine, const std::vector<double>& xs, double max_width, int centre) {
   const std::size_t c = std::lower_bound(fine.begin(), fine.end(), centre) - fine.begin();
   auto walk = [&](auto begin, auto end) {  // from the centre outwards, the centre included
     std::vector<int> side{*begin};
     for (auto it = begin + 1; it != end; ++it) {
       const bool droppable = it + 1 != end && side.back() == *(it - 1);
-      if (droppable && std::abs(xs[*(it + 1)] - xs[*(it - 1)]) <= row_height) continue;
+      if (droppable && std::abs(xs[*(it + 1)] - xs[*(it - 1)]) <= max_width) continue;
       side.push_back(*it);
     }
     return side;
@@ -33,7 +33,7 @@ std::vector<int> thin(const std::vector<int>& fine, const std::vector<double>& x
 }  // namespace
 
 Mesh thinned_grid(const std::vector<double>& xs, const std::vector<double>& ys, int fine_row_begin, int fine_row_end,
-                  int centre_line) {
+                  int centre_line, double width_over_height) {
   const int nx = static_cast<int>(xs.size()) - 1, ny = static_cast<int>(ys.size()) - 1;
   if (nx < 1 || ny < 1) throw std::invalid_argument("thinned grid needs at least two coordinates per direction");
   for (int i = 0; i < nx; ++i)
@@ -43,6 +43,9 @@ Mesh thinned_grid(const std::vector<double>& xs, const std::vector<double>& ys, 
   if (!(0 <= fine_row_begin && fine_row_begin < fine_row_end && fine_row_end <= ny))
     throw std::invalid_argument("thinned grid: the fine rows " + std::to_string(fine_row_begin) + " .. " +
                                 std::to_string(fine_row_end) + " must lie within the " + std::to_string(ny) + " rows");
+  if (!(width_over_height > 0))
+    throw std::invalid_argument("thinned grid: the widest merged cell over its row's height must be positive, got " +
+                                std::to_string(width_over_height));
   if (centre_line < 0 || centre_line > nx)
     throw std::invalid_argument("thinned grid: the centre x-line " + std::to_string(centre_line) + " is not one of the " +
                                 std::to_string(nx + 1));
@@ -52,8 +55,8 @@ Mesh thinned_grid(const std::vector<double>& xs, const std::vector<double>& ys, 
   std::vector<std::vector<int>> kept(ny + 1);
   for (int j = fine_row_begin; j <= fine_row_end; ++j)
     for (int i = 0; i <= nx; ++i) kept[j].push_back(i);
-  for (int j = fine_row_end + 1; j <= ny; ++j) kept[j] = thin(kept[j - 1], xs, ys[j] - ys[j - 1], centre_line);
-  for (int j = fine_row_begin - 1; j >= 0; --j) kept[j] = thin(kept[j + 1], xs, ys[j + 1] - ys[j], centre_line);
+  for (int j = fine_row_end + 1; j <= ny; ++j) kept[j] = thin(kept[j - 1], xs, width_over_height * (ys[j] - ys[j - 1]), centre_line);
+  for (int j = fine_row_begin - 1; j >= 0; --j) kept[j] = thin(kept[j + 1], xs, width_over_height * (ys[j + 1] - ys[j]), centre_line);
 
   Mesh m;
   std::vector<std::vector<int>> id(ny + 1, std::vector<int>(nx + 1, -1));

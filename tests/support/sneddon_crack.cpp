@@ -3,26 +3,36 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
+#include "hydrofrac/solid/thinned_grid.hpp"
 #include "support/solid_fixtures.hpp"
 
 namespace hydrofrac::solid::testing {
 
-SneddonCrack pressurised_crack(int cells_per_half_length) {
+SneddonCrack pressurised_crack(int cells_per_half_length, SneddonMesh mesh_kind) {
   constexpr double a = kSneddonHalfLength, L = kSneddonDomain * kSneddonHalfLength;
   const double h = a / cells_per_half_length;
   const auto xs = graded_coordinates(-L, L, -2 * a, 2 * a, h, 1.15);
   const auto ys = graded_coordinates(-L, L, -a, a, h, 1.15);
+  auto line = [](const std::vector<double>& c, double at) {
+    return static_cast<int>(std::min_element(c.begin(), c.end(), [at](double u, double v) { return std::abs(u - at) < std::abs(v - at); }) -
+                            c.begin());
+  };
+  if (std::abs(ys[line(ys, 0.0)]) > 1e-12) throw std::logic_error("the graded grid has no line at y = 0");
   SneddonCrack c;
-  c.model = make_model(structured_grid(xs, ys));
+  c.model = make_model(mesh_kind == SneddonMesh::Structured
+                           ? structured_grid(xs, ys)
+                           : thinned_grid(xs, ys, line(ys, -a), line(ys, a), line(xs, 0.0)));
   SolidModel& m = *c.model;
   const Mesh& mesh = m.mesh();
-  const std::size_t nx = xs.size();
-  const auto j0 = std::find_if(ys.begin(), ys.end(), [](double y) { return std::abs(y) < 1e-12; }) - ys.begin();
-  if (j0 == static_cast<long>(ys.size())) throw std::logic_error("the graded grid has no line at y = 0");
-  for (std::size_t i = 0; i + 1 < nx; ++i) {
-    if (xs[i] < -a - 1e-12 || xs[i + 1] > a + 1e-12) continue;
-    const int f = m.topology().find_facet(static_cast<int>(j0 * nx + i), static_cast<int>(j0 * nx + i + 1));
+  // The crack line's nodes, by x (every x-line crosses y = 0 inside the fine rows).
+  std::vector<std::pair<double, int>> on_line;
+  for (int n = 0; n < mesh.node_count(); ++n)
+    if (std::abs(mesh.nodes[n].y()) < 1e-12 && std::abs(mesh.nodes[n].x()) <= a + 1e-12) on_line.emplace_back(mesh.nodes[n].x(), n);
+  std::sort(on_line.begin(), on_line.end());
+  for (std::size_t i = 0; i + 1 < on_line.size(); ++i) {
+    const int f = m.topology().find_facet(on_line[i].second, on_line[i + 1].second);
     if (f < 0) throw std::logic_error("no facet on the crack line");
     c.interfaces.push_back(m.insert_open_crack(f));
   }

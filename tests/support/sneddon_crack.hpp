@@ -18,9 +18,12 @@ struct SneddonCrack {
   std::vector<int> interfaces;
 };
 
+enum class SneddonMesh { Structured, Thinned };
+
 // Square of half-width 20 a, clamped outside, graded (x1.15 per cell) from h = a / cells at the
-// crack to coarse cells.
-SneddonCrack pressurised_crack(int cells_per_half_length);
+// crack (fine box |x| <= 2a, |y| <= a) to coarse cells; the structured grid, or the same grid
+// with its columns thinned away from the fine rows (thinned_grid.hpp, its default ratio).
+SneddonCrack pressurised_crack(int cells_per_half_length, SneddonMesh mesh = SneddonMesh::Structured);
 
 // Largest |w - w_exact| over the crack nodes with |x| <= x_max, relative to the exact centre
 // opening 4 p a / E'.

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "hydrofrac/messages/wall_geometry.hpp"
 #include "support/bitwise_equal.hpp"
@@ -82,6 +83,30 @@ TEST(SolidParticipant, NotchGrowsAlongItsLineSymmetricallyUnderRisingPressure) {
     right = std::max({right, p.x(), q.x()});
   }
   EXPECT_NEAR(left, -right, 1e-9);
+}
+
+TEST(SolidParticipant, OnTheThinnedGridTheNotchGrowsAsOnTheStructuredGrid) {
+  // generator = "thinned" (thinned_grid.hpp): the same fine rows, the far field's columns
+  // merged. The crack must grow as on the structured grid, symmetrically along y = 0.
+  auto run = [](bool thinned) {
+    SolidParticipant solid;
+    protocol::Configure c = configure_request(1e-3, 500);
+    if (thinned) c.scene = testing::replace_all(c.scene, "'structured'", "'thinned'");
+    solid.configure(c);
+    std::vector<double> lengths, pressures;
+    for (std::uint64_t k = 0; k < 60; ++k) {
+      const protocol::AdvanceResult r = solid.advance(step(k, 1e-3, 500));
+      lengths.push_back(scalar(r.diagnostics, "crack_span_m"));
+      pressures.push_back(scalar(r.diagnostics, "crack_pressure_pa"));
+    }
+    return std::make_tuple(lengths, pressures, solid.model().mesh().node_count());
+  };
+  const auto [ls, ps, ns] = run(false);
+  const auto [lt, pt, nt] = run(true);
+  std::printf("[ measured ] nodes: structured %d, thinned %d; span at the end %.4f / %.4f m\n", ns, nt, ls.back(), lt.back());
+  EXPECT_LT(nt, ns);
+  ASSERT_GT(lt.back(), 0.25) << "the notch (0.2 m) did not grow on the thinned grid";
+  for (std::size_t k = 0; k < ls.size(); ++k) EXPECT_NEAR(lt[k], ls[k], 2 * 0.01 + 1e-9) << "window " << k;
 }
 
 TEST(SolidParticipant, CohesivePathsCarryLoadUntilStrengthThenJoinTheCrack) {
@@ -570,6 +595,18 @@ TEST(SolidParticipant, UnstableDrStepIsRefusedWithBothNumbers) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("0.0002 s is above the stable step"), std::string::npos) << msg;
     EXPECT_NE(msg.find("raise coupling.substeps to at least"), std::string::npos) << msg;
+  }
+}
+
+TEST(SolidParticipant, AThinnedGridWithANonPositiveRatioIsRefusedByKey) {
+  SolidParticipant solid;
+  protocol::Configure c = configure_request(1e-3, 500);
+  c.scene = testing::replace_all(c.scene, "generator = 'structured'", "generator = 'thinned'\nthinning = 0");
+  try {
+    solid.configure(c);
+    FAIL();
+  } catch (const protocol::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("solid.mesh.thinning"), std::string::npos) << e.what();
   }
 }
 

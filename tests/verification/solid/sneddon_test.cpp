@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "hydrofrac/solid/dynamic_relaxation.hpp"
 #include "hydrofrac/solid/linear_static_solve.hpp"
@@ -40,6 +41,28 @@ TEST(Sneddon, OpeningProfileConvergesUnderRefinement) {
   }
   EXPECT_LT(centre.back(), 0.03) << centre[0] << " " << centre[1] << " " << centre[2];
   EXPECT_LT(inner.back(), 0.03) << inner[0] << " " << inner[1] << " " << inner[2];
+}
+
+TEST(Sneddon, AThinnedGridOpensAsTheStructuredGridWithFarFewerNodes) {
+  // The thinned grid keeps the fine rows where the tip singularity is and merges the columns
+  // above and below them into cells 1/4 to 1/2 as wide as tall. A coarser conforming mesh is
+  // never more compliant, so its error can only grow; the claim is that it grows by little.
+  // Measured (largest opening error over |x| <= a/2, / w(0)):
+  //   h = a/10: structured 4.78 % (5 848 nodes), thinned 4.79 % (4 864 nodes, 83 %)
+  //   h = a/20: structured 2.43 % (13 328 nodes), thinned 2.44 % (10 604 nodes, 80 %)
+  // (this fixture's fine rows span |y| <= a, so less is thinned than on a KGD's thin box: 51 %
+  // of kgd_verification's nodes). Asserted: within 0.3 points of the structured grid's error
+  // at both sizes (a tenth of the error the mesh has anyway), with at most 90 % of its nodes.
+  for (int cells : {10, 20}) {
+    SneddonCrack s = pressurised_crack(cells), t = pressurised_crack(cells, testing::SneddonMesh::Thinned);
+    s.model->u = solve_linear_static(*s.model);
+    t.model->u = solve_linear_static(*t.model);
+    const double es = sneddon_opening_error(s, 0.5 * kSneddonHalfLength), et = sneddon_opening_error(t, 0.5 * kSneddonHalfLength);
+    const int ns = s.model->mesh().node_count(), nt = t.model->mesh().node_count();
+    std::printf("[ measured ] a/%d: structured %.4f (%d nodes), thinned %.4f (%d nodes)\n", cells, es, ns, et, nt);
+    EXPECT_LT(std::abs(et - es), 0.003) << "h = a/" << cells;
+    EXPECT_LT(nt, 0.9 * ns);
+  }
 }
 
 TEST(Sneddon, DynamicRelaxationReachesTheSameOpening) {
