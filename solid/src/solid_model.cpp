@@ -9,8 +9,8 @@ namespace hydrofrac::solid {
 
 namespace {
 // Below this size the bulk loop runs serially in triangle order (keeps each node's writes
-// close); above it over colours on all cores (kParallelDofs: solid_model.hpp).
-constexpr int kParallelTriangles = 20000;
+// close); above it over colours on all cores (kParallelDofs: solid_model.hpp, why 5e4).
+constexpr int kParallelTriangles = 50000;
 }  // namespace
 
 double Forces::relative_residual() const {

@@ -125,7 +125,7 @@ TEST(DynamicRelaxation, FixedStepsFollowTheDampedCentralDifferenceRecurrence) {
 }
 
 TEST(DynamicRelaxation, IsTheSameBitForBitOnOneAndTwoThreads) {
-  // Large enough (8e4 triangles, above the 2e4 where threading starts) that every parallel
+  // Large enough (8e4 triangles and dofs, above the 5e4 where threading starts) that every parallel
   // loop runs threaded: the colour-ordered bulk loop and the chunked norms add in an order
   // that does not depend on the thread count.
   auto run = [](int threads) {

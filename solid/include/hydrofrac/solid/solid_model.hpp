@@ -23,10 +23,15 @@
 namespace hydrofrac::solid {
 
 // Models with more dofs than this run their per-dof loops (DR update, norms, Rayleigh
-// quotient) on all cores, in fixed chunks; smaller ones serially in their natural order (a
-// parallel region costs microseconds even on one thread). The choice depends on the model's
-// size, never on the thread count.
-inline constexpr int kParallelDofs = 20000;
+// quotient) on all cores, in fixed chunks; smaller ones serially in their natural order. The
+// choice depends on the model's size, never on the thread count. A parallel region costs
+// microseconds on one thread and ~20 us where the threads sleep between regions: in a coupled
+// run the solid idles while the fluid steps, and with both processes on this machine's two
+// cores OpenMP's workers block rather than spin. Measured in the coupled kgd_verification
+// (2026-12-22, 4.4e4 triangles, 64 DR sub-steps a window): the threaded paths 1.42x slower
+// than serial (32.6 s against 22.9 s for 0.1 s), so the threshold (2e4 until then) sits above
+// it; the static bench at 1e5 triangles, threads kept busy, gains 1.82x on two threads.
+inline constexpr int kParallelDofs = 50000;
 
 struct SolidSettings {
   PlaneModel plane = PlaneModel::Strain;
