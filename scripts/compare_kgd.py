@@ -91,11 +91,19 @@ def add_equivalent_length(rows, scene, c, f, history, every):
     b(V), where b(V) is the traction-free half-length of the exact cohesive crack of the same
     volume, law and notch under a uniform pressure (cohesive_crack_reference.py; b / a_K is
     smooth in V, so it is solved at 24 volumes and interpolated), against the reference's l.
+    The traction-free half-length is solid/critical_opening_span_m where the run has it (where
+    the opening falls through delta_n, interpolated between facet ends — as the exact crack's b
+    is measured), else solid/traction_free_span_m (the facets failed at every Gauss point: steps
+    of one facet); with both, the facet one is kept as l_equivalent_facet_error.
     Rows before the crack has failed past the notch get none. The viscous reference and the
     cohesive one are combined to first order: the cross term, the viscous share (1 %) times the
     zone's (5 %), is 0.05 %."""
-    if not rows or "solid/traction_free_span_m" not in history:
+    measures = [(k, name) for k, name in (("solid/critical_opening_span_m", "l_equivalent"),
+                                          ("solid/traction_free_span_m", "l_equivalent_facet")) if k in history]
+    if not rows or not measures:
         return
+    if len(measures) == 1:
+        measures = [(measures[0][0], "l_equivalent")]
     solid = scene["solid"]
     if not solid.get("notch") or not solid.get("fracture"):
         return
@@ -107,20 +115,21 @@ def add_equivalent_length(rows, scene, c, f, history, every):
     refs = cohesive_crack_reference.solve_volumes(c["e_prime"], law, [float(v) for v in samples], notch_half_length_m=a0)
     ratio = np.array([r["traction_free_half_length_m"] / r["lefm_half_length_m"] for r in refs])
     for k, r in enumerate(rows):
-        free = 0.5 * float(history["solid/traction_free_span_m"][k * every])
         V = r["volume_m2"]
         l_k = (c["e_prime"] * V / (2.0 * math.sqrt(math.pi) * c["k_ic"])) ** (2.0 / 3.0)
         b = float(np.interp(V, samples, ratio))
-        if free <= a0 or b * l_k <= a0:
-            continue  # the FEM's or the exact crack's zone still ends on the notch
-        l_eq = free / b
-        r["l_equivalent_error"] = l_eq / reference_at_volume(c, f, V)["l"] - 1.0
-        r["l_equivalent_error_vs_k_vertex"] = l_eq / l_k - 1.0
+        for column, name in measures:
+            free = 0.5 * float(history[column][k * every])
+            if free <= a0 or b * l_k <= a0:
+                continue  # the FEM's or the exact crack's zone still ends on the notch
+            l_eq = free / b
+            r[name + "_error"] = l_eq / reference_at_volume(c, f, V)["l"] - 1.0
+            r[name + "_error_vs_k_vertex"] = l_eq / l_k - 1.0
 
 
 COLUMNS = ("time_s", "fluid/fracture_volume_m2", "fluid/injection_pressure_pa", "fluid/mean_pressure_pa",
            "solid/crack_span_m", "solid/wellbore_opening_m")
-OPTIONAL_COLUMNS = ("solid/traction_free_span_m",)
+OPTIONAL_COLUMNS = ("solid/traction_free_span_m", "solid/critical_opening_span_m")
 
 
 # The FEM crack against the exact cohesive crack under the same load and volume (--cohesive),
@@ -168,7 +177,8 @@ def cohesive_comparison(result, scene, element_size_m, every):
     h = result["history"]
     t = h["time_s"][:]
     columns = {k: h[k][:] for k in ("fluid/fracture_volume_m2", "fluid/mean_pressure_pa", "solid/crack_span_m",
-                                      "solid/traction_free_span_m", "solid/wellbore_opening_m")}
+                                      "solid/traction_free_span_m", "solid/wellbore_opening_m",
+                                      "solid/critical_opening_span_m") if k in h}
     picked, volumes, shapes = [], [], []
     for name in sorted(result["fields/walls"].keys())[::max(every, 1)]:
         snap = result["fields/walls"][name]
@@ -187,6 +197,8 @@ def cohesive_comparison(result, scene, element_size_m, every):
                      "reference_free_half_length_m": free_ref, "reference_half_span_m": r["half_span_m"],
                      "grown": bool(free > a0 + 0.5 * element_size_m),
                      "l_free_error": free / free_ref - 1.0,
+                     **({"l_critical_error": 0.5 * columns["solid/critical_opening_span_m"][i] / free_ref - 1.0}
+                        if "solid/critical_opening_span_m" in columns else {}),
                      "span_error": 0.5 * columns["solid/crack_span_m"][i] / r["half_span_m"] - 1.0,
                      "w0_error": columns["solid/wellbore_opening_m"][i] / r["opening_at_x0_m"] - 1.0,
                      "p_error": columns["fluid/mean_pressure_pa"][i] / r["pressure_pa"] - 1.0,
@@ -242,12 +254,14 @@ def main():
             print(json.dumps({"rows": rows, "verdict": verdict}, indent=1))
         else:
             print(f"the solid against the exact cohesive crack under the run's own load (h = {h:g} m); * = compared")
-            print("   t (s) | l free err | bounds          | span err |  w0 err | bounds          |   p err | bounds")
+            print("   t (s) | l free err | bounds          | span err |  w0 err | bounds          |   p err | bounds"
+                  "          | l crit err (interpolated)")
             for r in rows:
                 b = r["bounds"]
                 fmt = lambda k: f"[{100 * b[k][0]:+.2f}, {100 * b[k][1]:+.2f}]"
                 print(f"{r['t_s']:8.3f}{'*' if r['grown'] else ' '}| {100 * r['l_free_error']:+9.2f}% | {fmt('l_free'):15s} |"
-                      f" {100 * r['span_error']:+7.2f}% | {100 * r['w0_error']:+6.2f}% | {fmt('w0'):15s} | {100 * r['p_error']:+6.2f}% | {fmt('p')}")
+                      f" {100 * r['span_error']:+7.2f}% | {100 * r['w0_error']:+6.2f}% | {fmt('w0'):15s} | {100 * r['p_error']:+6.2f}% | {fmt('p'):15s}"
+                      + (f" | {100 * r['l_critical_error']:+7.2f}%" if "l_critical_error" in r else ""))
             print("within the bounds" if verdict is None else f"OUTSIDE: {verdict}")
         if args.check and verdict is not None:
             sys.exit(1)

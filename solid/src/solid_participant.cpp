@@ -9,6 +9,7 @@
 
 #include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
+#include "hydrofrac/solid/crack_measures.hpp"
 #include "hydrofrac/solid/linear_static_solve.hpp"
 
 namespace hydrofrac::solid {
@@ -350,6 +351,13 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
     const double dist = (mid - scene_.injection_point).norm();
     if (dist < nearest) nearest = dist, wellbore = opening;
   }
+  // The traction-free span without the facet's step: where the opening falls through the law's
+  // final opening delta_n, interpolated between facet ends (crack_measures.hpp); the law of the
+  // crack's first element (a KGD's crack has one).
+  const std::vector<int>& crack = connected_interfaces();
+  const double delta_n =
+      crack.empty() ? 0.0 : m.fracture_properties(m.facet_properties(m.interfaces()[crack.front()].facet)).normal_final_width_m();
+  const double critical_span = crack.empty() ? 0.0 : opening_level_span(m, crack, scene_.injection_point, axis, delta_n);
   // Kinetic energy of the DR pseudo-dynamics (per unit thickness): the stability matrix checks
   // it stays bounded (docs/stability.md).
   const double kinetic_j = 0.5 * m.v.dot(m.mass().cwiseProduct(m.v));
@@ -359,6 +367,7 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
   d.scalars = {{"crack_length_m", length},
                {"crack_span_m", hi > lo ? hi - lo : 0.0},
                {"traction_free_span_m", free_hi > free_lo ? free_hi - free_lo : 0.0},
+               {"critical_opening_span_m", critical_span},
                {"max_opening_m", max_opening},
                {"wellbore_opening_m", wellbore},
                {"crack_pressure_pa", pressure},
