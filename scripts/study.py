@@ -138,7 +138,8 @@ def kgd_reference_rung(config, fluid_label):
         history, attrs = run_rung(text, name, 1800)
         e = compare_kgd.compare_window(c, f, history, len(history["time_s"]) - 1)
         # The LEFM-equivalent half-length (compare_kgd.py): the traction-free half-length through
-        # the exact cohesive crack of the same volume, at the last window.
+        # the exact cohesive crack of the same volume, at the last window — from the opening's
+        # crossing of delta_n, and (beside it) from the whole facets failed.
         last = {k: v[-1:] for k, v in history.items()}
         equivalent = [{"volume_m2": float(last["fluid/fracture_volume_m2"][0])}]
         compare_kgd.add_equivalent_length(equivalent, scene, c, f, last, 1)
@@ -154,6 +155,8 @@ def kgd_reference_rung(config, fluid_label):
                 **({"traction-free / l_ref - 1": e["l_free_error"]} if "l_free_error" in e else {}),
                 **({"LEFM-equivalent l / l_ref - 1": equivalent[0]["l_equivalent_error"]}
                    if "l_equivalent_error" in equivalent[0] else {}),
+                **({"(from whole facets) / l_ref - 1": equivalent[0]["l_equivalent_facet_error"]}
+                   if "l_equivalent_facet_error" in equivalent[0] else {}),
                 "l / l_K(V) - 1 (vertex)": e["l_error_vs_k_vertex"]}),
         })
     return rows
