@@ -135,8 +135,9 @@ OPTIONAL_COLUMNS = ("solid/traction_free_span_m", "solid/critical_opening_span_m
 # The FEM crack against the exact cohesive crack under the same load and volume (--cohesive),
 # from the shares measured apart (docs/solid.md, docs/results.md):
 #   m: the T3 mesh's stiffness. A conforming displacement FEM is never more compliant than the
-#     exact solid, so m >= 0; at 1 mm the notch alone opens 1.3 % less than Sneddon's crack, and
-#     that bounds m at h <= 1 mm (taken to grow as h above). At a fixed volume it raises the
+#     exact solid, so m >= 0; at 1 mm the notch alone opens 1.36 % less than Sneddon's crack on
+#     the shipped (thinned) mesh (1.29 % on the structured grid it replaced; measured 2026-12-22,
+#     Newton, linear), and that bounds m at h <= 1 mm (taken to grow as h above). At a fixed volume it raises the
 #     pressure by m/3, lowers the opening by 2m/3 and lengthens the crack by 2m/3 (p ~ E'^(1/3),
 #     w ~ E'^(-2/3), l ~ E'^(2/3) at a fixed K_Ic and V);
 #   c = 1.3 %: the tip-force criterion's apparent toughness at 1 mm (K_V within 1.3 % of K_Ic in
@@ -145,7 +146,7 @@ OPTIONAL_COLUMNS = ("solid/traction_free_span_m", "solid/critical_opening_span_m
 #     lies between the last failed facet's outer Gauss point (0.211 h inside its end) and the next
 #     facet's (0.789 h beyond it);
 #   the LB averages its cells, weighting by the opening: up to +0.38 % on the mean pressure.
-MESH_STIFFNESS_AT_1MM, CRITERION_K, CELL_WEIGHTING = 0.013, 0.013, 0.0038
+MESH_STIFFNESS_AT_1MM, CRITERION_K, CELL_WEIGHTING = 0.0136, 0.013, 0.0038
 
 
 def cohesive_bounds(element_size_m, half_length_m):

@@ -35,9 +35,10 @@ TEST(KgdVerification, ReducedSceneHasTheReferenceMeanPressureAndItsLengthInsideT
   // under this run's own wall pressure, snapshot by snapshot once the crack has failed past the
   // notch: traction-free half-length within [-0.9 % - 0.8 h/l, +1.7 % + 0.2 h/l], wellbore
   // opening within [-1.7 %, +0.9 %], the pressure the crack needs within [-1.7 %, +2.6 %] (the
-  // mesh's stiffness, between 0 and its 1.3 % at 1 mm, the criterion's 1.3 % in K, a facet's
-  // Gauss points, the LB's cell weighting: scripts/compare_kgd.py). Measured: +0.2..+2.1 % (the
-  // insertion sawtooth), -0.2..-0.3 %, +0.2..+0.7 %.
+  // mesh's stiffness, between 0 and its 1.36 % at 1 mm, the criterion's 1.3 % in K, a facet's
+  // Gauss points, the LB's cell weighting: scripts/compare_kgd.py). Measured on the thinned mesh
+  // (2026-12-22): +0.3..+2.16 % (the insertion sawtooth) against an upper bound of +2.15..+2.19 %
+  // at those windows, -0.2..-0.4 %, +0.2..+0.7 %.
   EXPECT_EQ(cohesive_crack_violation(result), "");
 }
 

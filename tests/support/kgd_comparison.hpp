@@ -40,12 +40,12 @@ struct KgdComparison {
   //   allowed about it, the tip-force criterion's apparent toughness at 1 mm (K_V within 1.3 %
   //   of K_Ic in the solid alone: LefmPrenotch, docs/solid.md), which at a fixed volume moves p
   //   by 4/3 of that either way (p ~ K^(4/3) V^(-1/3)), and the T3 mesh's stiffness (its notch
-  //   opens 1.3 % less than Sneddon's crack, docs/results.md), which raises p at a fixed
-  //   volume by 1/3 of it;
+  //   opens 1.36 % less than Sneddon's crack on the thinned mesh the scene ships on, 1.29 % on
+  //   the structured grid before it; docs/solid.md), which raises p at a fixed volume by 1/3 of it;
   // * length: the LEFM crack of the same volume, l_K(V), ends inside the process zone —
   //   between the traction-free half-length and the half span, each known to one element;
   // * wellbore opening against the vertex w0_K: expected kViscousOpening above it; allowed
-  //   about it, the mesh's stiffness (1.3 %) and the criterion's K error, which at a fixed
+  //   about it, the mesh's stiffness (1.36 %) and the criterion's K error, which at a fixed
   //   volume moves w0 ~ p l ~ K^(2/3) by 2/3 of it. (The scene's earlier bound, l_cz / l + 2.4 %
   //   ~ 9 %, argued a volume shift towards the mouth by the cohesive tractions that the
   //   measurement does not show: +0.0..+0.4 % at 1 mm, +0.6 % at 0.5 mm.)
@@ -63,7 +63,7 @@ struct KgdComparison {
   //   (fluid/wellbore_pressure.hpp; +4.4..+6.2 % here), fails it.
   static constexpr double kViscousMeanPressure = 0.0159, kViscousOpening = 0.0133, kCellWeighting = 0.0038;
   static constexpr double kViscousWellboreOverMean = 0.0164;
-  static constexpr double kCriterionK = 0.013, kMeshStiffness = 0.013;
+  static constexpr double kCriterionK = 0.013, kMeshStiffness = 0.0136;
   double mean_pressure_low() const { return kViscousMeanPressure - 4.0 / 3.0 * kCriterionK; }
   double mean_pressure_high() const {
     return kViscousMeanPressure + kCellWeighting + 4.0 / 3.0 * kCriterionK + kMeshStiffness / 3.0;
@@ -102,7 +102,10 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
 // first 63 windows stalled at 30 iterations (tip-force or nodal insertion alike; measured
 // 2026-12-18, the cause not traced — the larger square's slower elastic modes under the real
 // density are the suspect), in the 1 m square none (3.95 per window). Columns of the last 2 windows reused: with 10 a quasi-Newton step diverged at t = 0.38 s
-// (docs/coupling.md, "With the real solvers and the LB").
+// (docs/coupling.md, "With the real solvers and the LB"). On the structured grid the variant
+// was characterised on: the shipped scene's thinned grid (since 2026-12-22) in the 1 m square
+// stalled window 11 at 30 iterations (measured; the other windows of the first 0.01 s took
+// 3-8), not traced.
 std::string implicit_kgd_verification_scene(double end_time_s);
 
 // Runs `scene_text` through hydrofrac-coupler in scratch_dir(name) and returns the result
