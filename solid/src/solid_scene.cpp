@@ -58,12 +58,9 @@ Mesh read_mesh(const SceneTable& solid, std::vector<Segment> lines, const std::v
     const double h = m.number("fine_size_m", Bounds::positive()), growth = m.number_or("growth", 1.15, {1.0, 2.0});
     const auto xs = graded_coordinates(lower_left.x(), lower_left.x() + width, box[0], box[2], h, growth);
     const auto ys = graded_coordinates(lower_left.y(), lower_left.y() + height, box[1], box[3], h, growth);
-    auto line = [](const std::vector<double>& c, double at) {  // the grid line nearest `at`
-      const auto it = std::min_element(c.begin(), c.end(), [at](double a, double b) { return std::abs(a - at) < std::abs(b - at); });
-      return static_cast<int>(it - c.begin());
-    };
     const double thinning = m.number_or("thinning", 0.5, Bounds::positive());  // widest merged cell / its row's height
-    return thinned_grid(xs, ys, line(ys, box[1]), line(ys, box[3]), line(xs, 0.5 * (box[0] + box[2])), thinning);
+    return thinned_grid(xs, ys, nearest_line(ys, box[1]), nearest_line(ys, box[3]), nearest_line(xs, 0.5 * (box[0] + box[2])),
+                        thinning);
   }
   if (generator != "gmsh")
     throw SceneError("scene '" + m.source() + "': key '" + m.full_key("generator") + "' = \"" + generator +

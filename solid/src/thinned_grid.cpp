@@ -32,6 +32,12 @@ std::vector<int> thin(const std::vector<int>& fine, const std::vector<double>& x
 
 }  // namespace
 
+int nearest_line(const std::vector<double>& coordinates, double at) {
+  const auto it = std::min_element(coordinates.begin(), coordinates.end(),
+                                   [at](double a, double b) { return std::abs(a - at) < std::abs(b - at); });
+  return static_cast<int>(it - coordinates.begin());
+}
+
 Mesh thinned_grid(const std::vector<double>& xs, const std::vector<double>& ys, int fine_row_begin, int fine_row_end,
                   int centre_line, double width_over_height) {
   const int nx = static_cast<int>(xs.size()) - 1, ny = static_cast<int>(ys.size()) - 1;

@@ -15,15 +15,11 @@ SneddonCrack pressurised_crack(int cells_per_half_length, SneddonMesh mesh_kind)
   const double h = a / cells_per_half_length;
   const auto xs = graded_coordinates(-L, L, -2 * a, 2 * a, h, 1.15);
   const auto ys = graded_coordinates(-L, L, -a, a, h, 1.15);
-  auto line = [](const std::vector<double>& c, double at) {
-    return static_cast<int>(std::min_element(c.begin(), c.end(), [at](double u, double v) { return std::abs(u - at) < std::abs(v - at); }) -
-                            c.begin());
-  };
-  if (std::abs(ys[line(ys, 0.0)]) > 1e-12) throw std::logic_error("the graded grid has no line at y = 0");
+  if (std::abs(ys[nearest_line(ys, 0.0)]) > 1e-12) throw std::logic_error("the graded grid has no line at y = 0");
   SneddonCrack c;
   c.model = make_model(mesh_kind == SneddonMesh::Structured
                            ? structured_grid(xs, ys)
-                           : thinned_grid(xs, ys, line(ys, -a), line(ys, a), line(xs, 0.0)));
+                           : thinned_grid(xs, ys, nearest_line(ys, -a), nearest_line(ys, a), nearest_line(xs, 0.0)));
   SolidModel& m = *c.model;
   const Mesh& mesh = m.mesh();
   // The crack line's nodes, by x (every x-line crosses y = 0 inside the fine rows).

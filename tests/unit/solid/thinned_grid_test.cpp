@@ -24,11 +24,7 @@ Grid kgd_like_grid() {
   Grid g;
   g.xs = graded_coordinates(-1, 1, -0.06, 0.06, 0.001, 1.2);
   g.ys = graded_coordinates(-1, 1, -0.004, 0.004, 0.001, 1.2);
-  auto line = [](const std::vector<double>& c, double at) {
-    return static_cast<int>(std::min_element(c.begin(), c.end(), [at](double a, double b) { return std::abs(a - at) < std::abs(b - at); }) -
-                            c.begin());
-  };
-  g.fine_begin = line(g.ys, -0.004), g.fine_end = line(g.ys, 0.004), g.centre = line(g.xs, 0.0);
+  g.fine_begin = nearest_line(g.ys, -0.004), g.fine_end = nearest_line(g.ys, 0.004), g.centre = nearest_line(g.xs, 0.0);
   return g;
 }
 

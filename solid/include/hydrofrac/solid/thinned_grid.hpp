@@ -35,4 +35,8 @@ namespace hydrofrac::solid {
 Mesh thinned_grid(const std::vector<double>& xs, const std::vector<double>& ys, int fine_row_begin, int fine_row_end,
                   int centre_line, double width_over_height = 0.5);
 
+// The index of the coordinate nearest `at` (a fine box's edge or centre on graded_coordinates'
+// lines, which hold them to round-off). coordinates must not be empty.
+int nearest_line(const std::vector<double>& coordinates, double at);
+
 }  // namespace hydrofrac::solid
