@@ -68,10 +68,18 @@ def reference_at_volume(c, f, volume_m2):
             "pm_volume": f["pi_mean_volume"] * P}
 
 
+# The volume a run is compared at: the fluid's (the area its walls enclose, deformed) or, with
+# --volume solid, the solid's own small-strain crack volume (solid/crack_volume_m2, the
+# integral of the opening) — the volume of the linear theory the reference solves. They differ
+# by the crack faces' stretch, O(p / E'): 1.5-1.6 % in kgd_verification's gel (docs/solid.md).
+VOLUME_COLUMN = {"fluid": "fluid/fracture_volume_m2", "solid": "solid/crack_volume_m2"}
+volume_column = VOLUME_COLUMN["fluid"]
+
+
 def compare_window(c, f, history, i):
     """Errors of window i of a run's history (flat column names) against the reference and,
     for the length and the wellbore pressure, the toughness vertex at the same volume."""
-    V = float(history["fluid/fracture_volume_m2"][i])
+    V = float(history[volume_column][i])
     ref = reference_at_volume(c, f, V)
     l_k = (c["e_prime"] * V / (2.0 * math.sqrt(math.pi) * c["k_ic"])) ** (2.0 / 3.0)
     p_k = c["k_ic"] / math.sqrt(math.pi * l_k)
@@ -129,7 +137,7 @@ def add_equivalent_length(rows, scene, c, f, history, every):
 
 COLUMNS = ("time_s", "fluid/fracture_volume_m2", "fluid/injection_pressure_pa", "fluid/mean_pressure_pa",
            "solid/crack_span_m", "solid/wellbore_opening_m")
-OPTIONAL_COLUMNS = ("solid/traction_free_span_m", "solid/critical_opening_span_m")
+OPTIONAL_COLUMNS = ("solid/traction_free_span_m", "solid/critical_opening_span_m", "solid/crack_volume_m2")
 
 
 # The FEM crack against the exact cohesive crack under the same load and volume (--cohesive),
@@ -230,10 +238,17 @@ def main():
     ap.add_argument("--check", action="store_true", help="with --cohesive: exit status 1 outside the bounds")
     ap.add_argument("--element-size", type=float, help="the mesh's element size along the crack (default: solid.mesh.fine_size_m)")
     ap.add_argument("--snapshots-every", type=int, default=2)
+    ap.add_argument("--volume", choices=sorted(VOLUME_COLUMN), default="fluid",
+                    help="compare at the fluid's volume (default) or the solid's small-strain crack volume")
     args = ap.parse_args()
+    global volume_column
+    volume_column = VOLUME_COLUMN[args.volume]
     with h5py.File(args.result, "r") as f:
         text = open(args.scene).read() if args.scene else f["scene"][()].decode()
         history = {k: f["history"][k][:] for k in COLUMNS + OPTIONAL_COLUMNS if k in f["history"]}
+        if volume_column not in history:
+            sys.exit(f"compare_kgd.py: {args.result} has no {volume_column} (--volume {args.volume}); "
+                     "the solid reports it since 2026-12-22")
         missing = [k for k in COLUMNS if k not in history]
         if missing:
             sys.exit(f"compare_kgd.py: {args.result} has no history column {', '.join(missing)} (not a KGD run?)")

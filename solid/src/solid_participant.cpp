@@ -379,7 +379,11 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
                {"newton_factorizations", static_cast<double>(window_factorizations_)},
                {"newton_krylov_products", static_cast<double>(window_krylov_products_)},
                {"kinetic_energy_j_per_m", kinetic_j}};
-  if (scene_.volume_rate_m2_per_s > 0) d.scalars.push_back({"crack_volume_m2", crack_volume()});
+  // The crack's volume in the solid's own (small-strain) kinematics, the integral of the
+  // opening over the connected crack; a fluid that fills the deformed faces measures their
+  // enclosed area instead, which differs by the faces' stretch — 1.5 % in the soft gel of
+  // kgd_verification (p / E' ~ 2 %), where the linear reference's volume is this one.
+  d.scalars.push_back({"crack_volume_m2", connected_.empty() ? 0.0 : crack_volume()});
   // Where the crack runs: its length on each fracture law (matrix, contacts, discontinuities,
   // minerals) next to that law's share of all interior facets.
   for (std::size_t k = 0; k < length_by_law.size(); ++k) {
