@@ -143,6 +143,19 @@ def kgd_reference_rung(config, fluid_label):
         last = {k: v[-1:] for k, v in history.items()}
         equivalent = [{"volume_m2": float(last["fluid/fracture_volume_m2"][0])}]
         compare_kgd.add_equivalent_length(equivalent, scene, c, f, last, 1)
+        # The same at the solid's own small-strain crack volume (compare_kgd.py --volume solid:
+        # 1.5-1.7 % above the deformed area the fluid fills in this gel, docs/solid.md).
+        at_solid = {}
+        if "solid/crack_volume_m2" in history:
+            compare_kgd.volume_column = compare_kgd.VOLUME_COLUMN["solid"]
+            try:
+                es = compare_kgd.compare_window(c, f, history, len(history["time_s"]) - 1)
+                eq_s = [{"volume_m2": float(last["solid/crack_volume_m2"][0])}]
+                compare_kgd.add_equivalent_length(eq_s, scene, c, f, last, 1)
+            finally:
+                compare_kgd.volume_column = compare_kgd.VOLUME_COLUMN["fluid"]
+            at_solid = {"at the solid's volume: l_eq": eq_s[0].get("l_equivalent_error", float("nan")),
+                        "w(0)": es["w0_error"], "p(0)": es["p0_error"], "mean p": es["pm_error"]}
         rows.append({
             "rung": "kgd_reference_" + fluid_label, "resolution_name": "element size h [mm]", "resolution": 1 / h_mm,
             "resolution_label": "%.3g" % h_mm,
@@ -157,7 +170,7 @@ def kgd_reference_rung(config, fluid_label):
                    if "l_equivalent_error" in equivalent[0] else {}),
                 **({"(from whole facets) / l_ref - 1": equivalent[0]["l_equivalent_facet_error"]}
                    if "l_equivalent_facet_error" in equivalent[0] else {}),
-                "l / l_K(V) - 1 (vertex)": e["l_error_vs_k_vertex"]}),
+                "l / l_K(V) - 1 (vertex)": e["l_error_vs_k_vertex"], **at_solid}),
         })
     return rows
 
