@@ -73,13 +73,13 @@ def reference_at_volume(c, f, volume_m2):
 # integral of the opening) — the volume of the linear theory the reference solves. They differ
 # by the crack faces' stretch, O(p / E'): 1.5-1.6 % in kgd_verification's gel (docs/solid.md).
 VOLUME_COLUMN = {"fluid": "fluid/fracture_volume_m2", "solid": "solid/crack_volume_m2"}
-volume_column = VOLUME_COLUMN["fluid"]
 
 
-def compare_window(c, f, history, i):
+def compare_window(c, f, history, i, volume="fluid"):
     """Errors of window i of a run's history (flat column names) against the reference and,
-    for the length and the wellbore pressure, the toughness vertex at the same volume."""
-    V = float(history[volume_column][i])
+    for the length and the wellbore pressure, the toughness vertex at the same volume (the
+    fluid's or the solid's: VOLUME_COLUMN)."""
+    V = float(history[VOLUME_COLUMN[volume]][i])
     ref = reference_at_volume(c, f, V)
     l_k = (c["e_prime"] * V / (2.0 * math.sqrt(math.pi) * c["k_ic"])) ** (2.0 / 3.0)
     p_k = c["k_ic"] / math.sqrt(math.pi * l_k)
@@ -241,7 +241,6 @@ def main():
     ap.add_argument("--volume", choices=sorted(VOLUME_COLUMN), default="fluid",
                     help="compare at the fluid's volume (default) or the solid's small-strain crack volume")
     args = ap.parse_args()
-    global volume_column
     volume_column = VOLUME_COLUMN[args.volume]
     with h5py.File(args.result, "r") as f:
         text = open(args.scene).read() if args.scene else f["scene"][()].decode()
@@ -284,7 +283,7 @@ def main():
         return
     c = constants(tomllib.loads(text))
     f = kgd_reference.extrapolated([c["K"]])[0]
-    rows = [compare_window(c, f, history, i) for i in range(0, len(history["time_s"]), max(args.every, 1))]
+    rows = [compare_window(c, f, history, i, args.volume) for i in range(0, len(history["time_s"]), max(args.every, 1))]
     try:
         add_equivalent_length(rows, tomllib.loads(text), c, f, history, max(args.every, 1))
     except RuntimeError as e:

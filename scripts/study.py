@@ -147,13 +147,9 @@ def kgd_reference_rung(config, fluid_label):
         # 1.5-1.7 % above the deformed area the fluid fills in this gel, docs/solid.md).
         at_solid = {}
         if "solid/crack_volume_m2" in history:
-            compare_kgd.volume_column = compare_kgd.VOLUME_COLUMN["solid"]
-            try:
-                es = compare_kgd.compare_window(c, f, history, len(history["time_s"]) - 1)
-                eq_s = [{"volume_m2": float(last["solid/crack_volume_m2"][0])}]
-                compare_kgd.add_equivalent_length(eq_s, scene, c, f, last, 1)
-            finally:
-                compare_kgd.volume_column = compare_kgd.VOLUME_COLUMN["fluid"]
+            es = compare_kgd.compare_window(c, f, history, len(history["time_s"]) - 1, "solid")
+            eq_s = [{"volume_m2": es["volume_m2"]}]
+            compare_kgd.add_equivalent_length(eq_s, scene, c, f, last, 1)
             at_solid = {"at the solid's volume: l_eq": eq_s[0].get("l_equivalent_error", float("nan")),
                         "w(0)": es["w0_error"], "p(0)": es["p0_error"], "mean p": es["pm_error"]}
         rows.append({

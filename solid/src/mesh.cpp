@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 namespace hydrofrac::solid {
 
@@ -56,13 +57,17 @@ Mesh structured_rectangle(double x0, double y0, double width, double height, int
   return structured_grid(xs, ys);
 }
 
+void check_grid_coordinates(const std::vector<double>& xs, const std::vector<double>& ys, const std::string& grid) {
+  if (xs.size() < 2 || ys.size() < 2) throw std::invalid_argument(grid + " needs at least two coordinates per direction");
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i)
+    if (!(xs[i + 1] > xs[i])) throw std::invalid_argument(grid + " x coordinates must increase");
+  for (std::size_t j = 0; j + 1 < ys.size(); ++j)
+    if (!(ys[j + 1] > ys[j])) throw std::invalid_argument(grid + " y coordinates must increase");
+}
+
 Mesh structured_grid(const std::vector<double>& xs, const std::vector<double>& ys) {
+  check_grid_coordinates(xs, ys, "structured grid");
   const int nx = static_cast<int>(xs.size()) - 1, ny = static_cast<int>(ys.size()) - 1;
-  if (nx < 1 || ny < 1) throw std::invalid_argument("structured grid needs at least two coordinates per direction");
-  for (int i = 0; i < nx; ++i)
-    if (!(xs[i + 1] > xs[i])) throw std::invalid_argument("structured grid x coordinates must increase");
-  for (int j = 0; j < ny; ++j)
-    if (!(ys[j + 1] > ys[j])) throw std::invalid_argument("structured grid y coordinates must increase");
   Mesh m;
   m.nodes.reserve(static_cast<std::size_t>(nx + 1) * (ny + 1));
   for (int j = 0; j <= ny; ++j)

@@ -40,12 +40,8 @@ int nearest_line(const std::vector<double>& coordinates, double at) {
 
 Mesh thinned_grid(const std::vector<double>& xs, const std::vector<double>& ys, int fine_row_begin, int fine_row_end,
                   int centre_line, double width_over_height) {
+  check_grid_coordinates(xs, ys, "thinned grid");
   const int nx = static_cast<int>(xs.size()) - 1, ny = static_cast<int>(ys.size()) - 1;
-  if (nx < 1 || ny < 1) throw std::invalid_argument("thinned grid needs at least two coordinates per direction");
-  for (int i = 0; i < nx; ++i)
-    if (!(xs[i + 1] > xs[i])) throw std::invalid_argument("thinned grid x coordinates must increase");
-  for (int j = 0; j < ny; ++j)
-    if (!(ys[j + 1] > ys[j])) throw std::invalid_argument("thinned grid y coordinates must increase");
   if (!(0 <= fine_row_begin && fine_row_begin < fine_row_end && fine_row_end <= ny))
     throw std::invalid_argument("thinned grid: the fine rows " + std::to_string(fine_row_begin) + " .. " +
                                 std::to_string(fine_row_end) + " must lie within the " + std::to_string(ny) + " rows");

@@ -6,10 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
-#include <tuple>
 
 #include "hydrofrac/messages/wall_geometry.hpp"
 #include "support/bitwise_equal.hpp"
@@ -88,25 +88,39 @@ TEST(SolidParticipant, NotchGrowsAlongItsLineSymmetricallyUnderRisingPressure) {
 TEST(SolidParticipant, OnTheThinnedGridTheNotchGrowsAsOnTheStructuredGrid) {
   // generator = "thinned" (thinned_grid.hpp): the same fine rows, the far field's columns
   // merged. The crack must grow as on the structured grid, symmetrically along y = 0.
+  struct Run {
+    std::vector<double> spans;
+    int nodes = 0;
+    double left = 0, right = 0;  // the connected crack's ends along x
+  };
   auto run = [](bool thinned) {
     SolidParticipant solid;
     protocol::Configure c = configure_request(1e-3, 500);
     if (thinned) c.scene = testing::replace_all(c.scene, "'structured'", "'thinned'");
     solid.configure(c);
-    std::vector<double> lengths, pressures;
-    for (std::uint64_t k = 0; k < 60; ++k) {
-      const protocol::AdvanceResult r = solid.advance(step(k, 1e-3, 500));
-      lengths.push_back(scalar(r.diagnostics, "crack_span_m"));
-      pressures.push_back(scalar(r.diagnostics, "crack_pressure_pa"));
-    }
-    return std::make_tuple(lengths, pressures, solid.model().mesh().node_count());
+    Run out;
+    for (std::uint64_t k = 0; k < 60; ++k)
+      out.spans.push_back(scalar(solid.advance(step(k, 1e-3, 500)).diagnostics, "crack_span_m"));
+    const SolidModel& m = solid.model();
+    out.nodes = m.mesh().node_count();
+    for (int i : solid.connected_interfaces())
+      for (int n : m.topology().facets()[m.interfaces()[i].facet].origin_nodes) {
+        EXPECT_NEAR(m.mesh().nodes[n].y(), 0.0, 1e-12) << "off the notch's line";
+        out.left = std::min(out.left, m.mesh().nodes[n].x()), out.right = std::max(out.right, m.mesh().nodes[n].x());
+      }
+    return out;
   };
-  const auto [ls, ps, ns] = run(false);
-  const auto [lt, pt, nt] = run(true);
-  std::printf("[ measured ] nodes: structured %d, thinned %d; span at the end %.4f / %.4f m\n", ns, nt, ls.back(), lt.back());
-  EXPECT_LT(nt, ns);
-  ASSERT_GT(lt.back(), 0.25) << "the notch (0.2 m) did not grow on the thinned grid";
-  for (std::size_t k = 0; k < ls.size(); ++k) EXPECT_NEAR(lt[k], ls[k], 2 * 0.01 + 1e-9) << "window " << k;
+  const Run s = run(false), t = run(true);
+  double worst = 0;
+  for (std::size_t k = 0; k < s.spans.size(); ++k) worst = std::max(worst, std::abs(t.spans[k] - s.spans[k]));
+  std::printf("[ measured ] nodes: structured %d, thinned %d; span at the end %.4f / %.4f m; largest span difference %.4f m\n",
+              s.nodes, t.nodes, s.spans.back(), t.spans.back(), worst);
+  EXPECT_LT(t.nodes, s.nodes);
+  ASSERT_GT(t.spans.back(), 0.25) << "the notch (0.2 m) did not grow on the thinned grid";
+  EXPECT_NEAR(t.left, -t.right, 1e-9) << "asymmetric growth on the thinned grid";
+  // Measured: the same span in every window (largest difference 0: the same facets inserted
+  // in the same windows; a span is a difference of grid coordinates, so equal to round-off).
+  for (std::size_t k = 0; k < s.spans.size(); ++k) EXPECT_NEAR(t.spans[k], s.spans[k], 1e-12) << "window " << k;
 }
 
 TEST(SolidParticipant, CohesivePathsCarryLoadUntilStrengthThenJoinTheCrack) {

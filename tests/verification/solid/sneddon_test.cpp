@@ -51,8 +51,9 @@ TEST(Sneddon, AThinnedGridOpensAsTheStructuredGridWithFarFewerNodes) {
   //   h = a/10: structured 4.78 % (5 848 nodes), thinned 4.79 % (4 864 nodes, 83 %)
   //   h = a/20: structured 2.43 % (13 328 nodes), thinned 2.44 % (10 604 nodes, 80 %)
   // (this fixture's fine rows span |y| <= a, so less is thinned than on a KGD's thin box: 51 %
-  // of kgd_verification's nodes). Asserted: within 0.3 points of the structured grid's error
-  // at both sizes (a tenth of the error the mesh has anyway), with at most 90 % of its nodes.
+  // of kgd_verification's nodes). Asserted: within 0.1 point of the structured grid's error
+  // at both sizes (measured 0.01 point; a twentieth of the error the mesh has anyway at a/20),
+  // with at most 90 % of its nodes.
   for (int cells : {10, 20}) {
     SneddonCrack s = pressurised_crack(cells), t = pressurised_crack(cells, testing::SneddonMesh::Thinned);
     s.model->u = solve_linear_static(*s.model);
@@ -60,7 +61,7 @@ TEST(Sneddon, AThinnedGridOpensAsTheStructuredGridWithFarFewerNodes) {
     const double es = sneddon_opening_error(s, 0.5 * kSneddonHalfLength), et = sneddon_opening_error(t, 0.5 * kSneddonHalfLength);
     const int ns = s.model->mesh().node_count(), nt = t.model->mesh().node_count();
     std::printf("[ measured ] a/%d: structured %.4f (%d nodes), thinned %.4f (%d nodes)\n", cells, es, ns, et, nt);
-    EXPECT_LT(std::abs(et - es), 0.003) << "h = a/" << cells;
+    EXPECT_LT(std::abs(et - es), 0.001) << "h = a/" << cells;
     EXPECT_LT(nt, 0.9 * ns);
   }
 }

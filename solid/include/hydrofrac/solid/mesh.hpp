@@ -4,6 +4,7 @@
 // its id. Node duplication (topology.hpp) appends nodes; triangles keep their ids for good.
 #include <Eigen/Core>
 #include <array>
+#include <string>
 #include <vector>
 
 namespace hydrofrac::solid {
@@ -36,6 +37,10 @@ Mesh structured_rectangle(double x0, double y0, double width, double height, int
 
 // The same pattern on a tensor grid with the given (increasing) coordinates.
 Mesh structured_grid(const std::vector<double>& xs, const std::vector<double>& ys);
+
+// Throws std::invalid_argument, naming `grid`, unless xs and ys each hold at least two strictly
+// increasing coordinates (the tensor grids' common precondition).
+void check_grid_coordinates(const std::vector<double>& xs, const std::vector<double>& ys, const std::string& grid);
 
 // Coordinates from lo to hi with spacing h inside [fine_lo, fine_hi], growing by `growth` per
 // cell outside it (a graded grid: fine where the crack is, coarse far away). Includes 0 when
