@@ -24,7 +24,11 @@ half-length, half span, wellbore opening and the pressure level the crack needs 
 --check makes the exit status 1 when a snapshot after the first failure ahead of the notch
 leaves the bounds argued in COHESIVE_BOUNDS below.
 
-Usage: compare_kgd.py RESULT.h5 [--scene SCENE.toml] [--every N] [--json] [--cohesive [--check] [--element-size H]]
+Both comparisons are at the solid's small-strain crack volume by default (--volume: VOLUME_COLUMN
+below says why); --csv writes the rows as a table to open or plot.
+
+Usage: compare_kgd.py RESULT.h5 [--scene SCENE.toml] [--every N] [--volume {solid,fluid}] [--json] [--csv OUT.csv]
+                      [--cohesive [--check] [--element-size H]]
 """
 
 import argparse
@@ -68,14 +72,17 @@ def reference_at_volume(c, f, volume_m2):
             "pm_volume": f["pi_mean_volume"] * P}
 
 
-# The volume a run is compared at: the fluid's (the area its walls enclose, deformed) or, with
-# --volume solid, the solid's own small-strain crack volume (solid/crack_volume_m2, the
-# integral of the opening) — the volume of the linear theory the reference solves. They differ
-# by the crack faces' stretch, O(p / E'): 1.5-1.6 % in kgd_verification's gel (docs/solid.md).
+# The volume a run is compared at: by default the solid's own small-strain crack volume
+# (solid/crack_volume_m2, the integral of the opening over the crack) — the volume of the linear
+# theory both references solve; with --volume fluid, the fluid's (the area its walls enclose,
+# deformed). They differ by the crack faces' stretch, O(p / E'): the fluid's is 1.5-1.7 % smaller
+# in kgd_verification's gel (docs/solid.md), which at a fixed error in the crack moves the
+# length by 2/3 of it, the opening by 1/3 and the pressure by -1/3 (l ~ V^(2/3), w ~ V^(1/3),
+# p ~ V^(-1/3) at a fixed toughness).
 VOLUME_COLUMN = {"fluid": "fluid/fracture_volume_m2", "solid": "solid/crack_volume_m2"}
 
 
-def compare_window(c, f, history, i, volume="fluid"):
+def compare_window(c, f, history, i, volume="solid"):
     """Errors of window i of a run's history (flat column names) against the reference and,
     for the length and the wellbore pressure, the toughness vertex at the same volume (the
     fluid's or the solid's: VOLUME_COLUMN)."""
@@ -85,7 +92,7 @@ def compare_window(c, f, history, i, volume="fluid"):
     p_k = c["k_ic"] / math.sqrt(math.pi * l_k)
     run = {"l": 0.5 * history["solid/crack_span_m"][i], "w0": history["solid/wellbore_opening_m"][i],
            "p0": history["fluid/injection_pressure_pa"][i], "pm": history["fluid/mean_pressure_pa"][i]}
-    row = {"t_s": float(history["time_s"][i]), "volume_m2": V,
+    row = {"t_s": float(history["time_s"][i]), "volume_m2": V, "l_k_vertex_m": l_k,
            **{f"{k}_error": float(run[k] / ref[k] - 1.0) for k in run},
            "pm_volume_error": float(run["pm"] / ref["pm_volume"] - 1.0),
            "l_error_vs_k_vertex": float(run["l"] / l_k - 1.0), "p0_error_vs_k_vertex": float(run["p0"] / p_k - 1.0)}
@@ -175,9 +182,9 @@ def measured_shape(snapshot, mean_pressure_pa, bin_m):
     return keys * bin_m, np.array([p[bins == k].mean() for k in keys]) / mean_pressure_pa
 
 
-def cohesive_comparison(result, scene, element_size_m, every):
+def cohesive_comparison(result, scene, element_size_m, every, volume="solid"):
     """Per wall snapshot (every `every`-th): the run against the cohesive crack under its own
-    measured load shape at its volume."""
+    measured load shape at its volume (the solid's or the fluid's: VOLUME_COLUMN)."""
     solid = scene["solid"]
     mat, frac, notch = solid["material"][0], solid["fracture"][0], solid["notch"][0]
     e_prime = mat["youngs_modulus_pa"] / (1.0 - mat["poisson_ratio"] ** 2)
@@ -185,7 +192,7 @@ def cohesive_comparison(result, scene, element_size_m, every):
     law = cohesive_crack_reference.CohesiveLaw(frac["sigma_max_pa"], frac["phi_n_j_per_m2"], frac.get("alpha", 2.0))
     h = result["history"]
     t = h["time_s"][:]
-    columns = {k: h[k][:] for k in ("fluid/fracture_volume_m2", "fluid/mean_pressure_pa", "solid/crack_span_m",
+    columns = {k: h[k][:] for k in (VOLUME_COLUMN[volume], "fluid/mean_pressure_pa", "solid/crack_span_m",
                                       "solid/traction_free_span_m", "solid/wellbore_opening_m",
                                       "solid/critical_opening_span_m") if k in h}
     picked, volumes, shapes = [], [], []
@@ -195,14 +202,14 @@ def cohesive_comparison(result, scene, element_size_m, every):
         if not columns["fluid/mean_pressure_pa"][i] > 0 or not np.any(snap["pressure_pa"][:] > 0):
             continue  # before the fluid has loaded the walls
         picked.append(i)
-        volumes.append(float(columns["fluid/fracture_volume_m2"][i]))
+        volumes.append(float(columns[VOLUME_COLUMN[volume]][i]))
         shapes.append(measured_shape(snap, columns["fluid/mean_pressure_pa"][i], 0.5 * element_size_m))
     refs = cohesive_crack_reference.solve_volumes(e_prime, law, volumes, notch_half_length_m=a0, pressure_shapes=shapes)
     rows = []
     for i, r in zip(picked, refs):
         free_ref = max(a0, r["traction_free_half_length_m"])  # the notch carries no cohesion
         free = 0.5 * columns["solid/traction_free_span_m"][i]
-        rows.append({"t_s": float(t[i]), "volume_m2": float(columns["fluid/fracture_volume_m2"][i]),
+        rows.append({"t_s": float(t[i]), "volume_m2": float(columns[VOLUME_COLUMN[volume]][i]),
                      "reference_free_half_length_m": free_ref, "reference_half_span_m": r["half_span_m"],
                      "grown": bool(free > a0 + 0.5 * element_size_m),
                      "l_free_error": free / free_ref - 1.0,
@@ -228,6 +235,18 @@ def check_cohesive(rows):
     return None
 
 
+def write_csv(path, rows):
+    """The rows' scalar entries as columns (in the order they first appear; nan where a row has
+    none, e.g. the LEFM-equivalent length before the crack has failed past the notch)."""
+    keys = []
+    for r in rows:
+        keys += [k for k, v in r.items() if isinstance(v, (int, float)) and k not in keys]
+    with open(path, "w") as out:
+        out.write(",".join(keys) + "\n")
+        for r in rows:
+            out.write(",".join(repr(float(r[k])) if k in r else "nan" for k in keys) + "\n")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("result")
@@ -238,16 +257,17 @@ def main():
     ap.add_argument("--check", action="store_true", help="with --cohesive: exit status 1 outside the bounds")
     ap.add_argument("--element-size", type=float, help="the mesh's element size along the crack (default: solid.mesh.fine_size_m)")
     ap.add_argument("--snapshots-every", type=int, default=2)
-    ap.add_argument("--volume", choices=sorted(VOLUME_COLUMN), default="fluid",
-                    help="compare at the fluid's volume (default) or the solid's small-strain crack volume")
+    ap.add_argument("--volume", choices=sorted(VOLUME_COLUMN), default="solid",
+                    help="compare at the solid's small-strain crack volume (default) or the fluid's")
+    ap.add_argument("--csv", help="also write the rows to this file (a header line, then one line per row)")
     args = ap.parse_args()
     volume_column = VOLUME_COLUMN[args.volume]
     with h5py.File(args.result, "r") as f:
         text = open(args.scene).read() if args.scene else f["scene"][()].decode()
         history = {k: f["history"][k][:] for k in COLUMNS + OPTIONAL_COLUMNS if k in f["history"]}
         if volume_column not in history:
-            sys.exit(f"compare_kgd.py: {args.result} has no {volume_column} (--volume {args.volume}); "
-                     "the solid reports it since 2026-12-22")
+            sys.exit(f"compare_kgd.py: {args.result} has no {volume_column} (--volume {args.volume}; "
+                     "the solid reports it since 2026-12-22): compare at the fluid's with --volume fluid")
         missing = [k for k in COLUMNS if k not in history]
         if missing:
             sys.exit(f"compare_kgd.py: {args.result} has no history column {', '.join(missing)} (not a KGD run?)")
@@ -260,11 +280,13 @@ def main():
                 sys.exit(f"compare_kgd.py: {args.result} has no wall snapshots or no solid/traction_free_span_m: "
                          "--cohesive needs both")
             try:
-                rows = cohesive_comparison(f, scene, h, args.snapshots_every)
+                rows = cohesive_comparison(f, scene, h, args.snapshots_every, args.volume)
             except RuntimeError as e:  # the exact crack's Newton: its message names the volume
                 sys.exit(f"compare_kgd.py: --cohesive: {e}")
     if args.cohesive:
         verdict = check_cohesive(rows)
+        if args.csv:
+            write_csv(args.csv, rows)
         if args.json:
             print(json.dumps({"rows": rows, "verdict": verdict}, indent=1))
         else:
@@ -288,6 +310,8 @@ def main():
         add_equivalent_length(rows, tomllib.loads(text), c, f, history, max(args.every, 1))
     except RuntimeError as e:
         sys.exit(f"compare_kgd.py: the LEFM-equivalent length: {e}")
+    if args.csv:
+        write_csv(args.csv, rows)
     if args.json:
         print(json.dumps({"K": c["K"], "reference": f, "rows": rows}, indent=1))
         return

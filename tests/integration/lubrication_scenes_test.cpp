@@ -42,9 +42,9 @@ TEST(LubricationScenes, TheKgdMatchesTheToughnessSolutionAndConservesMass) {
 
   // The crack against the toughness solution at its own volume, once past the cohesive
   // transient: the tolerances of the LB's test, argued there — half-length (l_cz + h) / l,
-  // opening l_cz / l + the T3 opening error (8.5 % and 9.2 % here). Measured: half-length
-  // -2.1..+1.1 %, opening +4.7..+6.6 % (the LB on the same solid and schedule, the same day:
-  // -1.9..+1.4 %, +3.7..+6.4 %).
+  // opening l_cz / l + the T3 opening error (8.5 % and 9.2 % here), at the solid's volume
+  // (support/kgd_comparison.hpp). Measured (2026-12-22): half-length -3.5..-0.3 %, opening
+  // +4.3..+6.3 % (at the fluid's volume -2.3..+0.9 %, +4.9..+7.0 %).
   const KgdComparison c = compare_with_toughness_solution(result, scene);
   ASSERT_GE(c.time_s.size(), 20u) << "compared windows";
   ASSERT_GT(c.last_compared_m, c.first_compared_m + 0.005) << "growth after the transient";

@@ -4,7 +4,10 @@
 #include <stdexcept>
 #include <toml++/toml.h>
 
+#include <algorithm>
 #include <fstream>
+#include <sstream>
+#include <utility>
 
 #include "support/h5_reader.hpp"
 #include "support/subprocess.hpp"
@@ -39,7 +42,7 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
 
   const H5Reader h5(result_file);
   const auto t = h5.column("history/time_s");
-  const auto volume = h5.column("history/fluid/fracture_volume_m2");
+  const auto volume = h5.column("history/solid/crack_volume_m2");  // the header says why not the fluid's
   const auto span = h5.column("history/solid/crack_span_m");
   const auto opening = h5.column("history/solid/wellbore_opening_m");
   const auto mean_pressure = h5.column("history/fluid/mean_pressure_pa");
@@ -96,6 +99,61 @@ std::string KgdComparison::first_bracket_violation(double element_size_m) const 
              ", " + std::to_string(opening_high()) + "]";
   }
   return "";
+}
+
+ReferenceComparison compare_with_reference(const std::string& result_file) {
+  const std::string csv = result_file + ".reference.csv";
+  Subprocess compare({"/usr/bin/python3", std::string(HYDROFRAC_SCRIPTS_DIR) + "/compare_kgd.py", result_file, "--every", "1",
+                      "--csv", csv},
+                     result_file + ".reference.log");
+  const auto code = compare.wait_for(600);
+  if (!code || *code != 0)
+    throw std::runtime_error("compare_kgd.py " + (code ? "exit status " + std::to_string(*code) : std::string("did not finish")) +
+                             ":\n" + compare.output());
+  std::ifstream in(csv);
+  std::string line;
+  if (!std::getline(in, line)) throw std::runtime_error(csv + ": empty");
+  std::vector<std::string> header;
+  for (std::stringstream names(line); std::getline(names, line, ',');) header.push_back(line);
+  const auto index = [&](const std::string& name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    if (it == header.end()) throw std::runtime_error(csv + ": no column " + name);
+    return static_cast<std::size_t>(it - header.begin());
+  };
+  const std::size_t t = index("t_s"), l_k = index("l_k_vertex_m"), l = index("l_equivalent_error"), w = index("w0_error"),
+                    p0 = index("p0_error"), pm = index("pm_error");
+  ReferenceComparison c;
+  for (std::string row; std::getline(in, row);) {
+    std::vector<double> v;
+    for (std::stringstream cells(row); std::getline(cells, line, ',');) v.push_back(std::stod(line));  // "nan" too
+    if (v.size() != header.size()) throw std::runtime_error(csv + ": a row of " + std::to_string(v.size()) + " cells");
+    c.time_s.push_back(v[t]), c.vertex_length_m.push_back(v[l_k]), c.length_error.push_back(v[l]);
+    c.opening_error.push_back(v[w]), c.wellbore_pressure_error.push_back(v[p0]), c.mean_pressure_error.push_back(v[pm]);
+  }
+  return c;
+}
+
+std::string ReferenceComparison::first_violation(double tolerance, double from_length_m) const {
+  for (std::size_t i = 0; i < time_s.size(); ++i) {
+    if (vertex_length_m[i] < from_length_m) continue;
+    const std::pair<const char*, double> errors[] = {{"LEFM-equivalent half-length", length_error[i]},
+                                                     {"wellbore opening", opening_error[i]},
+                                                     {"wellbore pressure", wellbore_pressure_error[i]},
+                                                     {"mean pressure", mean_pressure_error[i]}};
+    for (const auto& [name, e] : errors)
+      if (!(std::abs(e) <= tolerance))  // NaN fails: the length must be measured past the transient
+        return "t = " + std::to_string(time_s[i]) + " s: " + name + " error " + std::to_string(e) + " outside +-" +
+               std::to_string(tolerance);
+  }
+  return "";
+}
+
+double ReferenceComparison::mean_abs_length_error(double from_s, double to_s) const {
+  double sum = 0;
+  int n = 0;
+  for (std::size_t i = 0; i < time_s.size(); ++i)
+    if (time_s[i] >= from_s && time_s[i] <= to_s && !std::isnan(length_error[i])) sum += std::abs(length_error[i]), ++n;
+  return n > 0 ? sum / n : std::nan("");
 }
 
 std::string cohesive_crack_violation(const std::string& result_file) {

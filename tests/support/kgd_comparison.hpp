@@ -3,6 +3,13 @@
 // l = (E' V / (2 sqrt(pi) K_Ic))^(2/3), w0 = 4 l K_Ic / (E' sqrt(pi l)); shared by the reduced
 // test in the default suite and the full verification study. The tolerances are computed from
 // the scene's own lengths, as the test files argue.
+//
+// V is the solid's small-strain crack volume (solid/crack_volume_m2: the opening integrated
+// over the crack), the volume of the linear theory the references solve. The fluid's
+// (fluid/fracture_volume_m2, the area its deformed walls enclose) is smaller by the faces'
+// stretch, O(p / E'): 1.5-1.7 % in kgd_verification's gel (measured 2026-12-22, docs/solid.md),
+// which, compared at the fluid's volume, read as a crack 1.0-1.1 % too long, an opening 0.5 %
+// too wide and a pressure 0.5 % too low.
 #include <string>
 #include <vector>
 
@@ -91,10 +98,28 @@ struct FractureConstants {
 };
 FractureConstants fracture_constants(const std::string& scene_text);
 
-// Reads `result_file` (history: time, fluid/fracture_volume_m2, solid/crack_span_m,
-// solid/wellbore_opening_m) and takes E', phi, sigma and a0 from `scene_text` (first
-// material, fracture law and notch).
+// Reads `result_file` (history: time, solid/crack_volume_m2, solid/crack_span_m,
+// solid/wellbore_opening_m, fluid/mean_pressure_pa, fluid/injection_pressure_pa) and takes E',
+// phi, sigma and a0 from `scene_text` (first material, fracture law and notch).
 KgdComparison compare_with_toughness_solution(const std::string& result_file, const std::string& scene_text);
+
+// A KGD run against the reference at its own toughness K (scripts/kgd_reference.py, an
+// independent collocation solution) at the solid's volume, every window, through
+// `scripts/compare_kgd.py --every 1 --csv`: the LEFM-equivalent half-length (the traction-free
+// half-length read where the opening crosses delta_n, over the exact cohesive crack's ratio to
+// the LEFM crack of the same volume), the wellbore opening, the wellbore pressure and the mean
+// pressure over the length, each as run / reference - 1 (NaN for the length before the crack
+// has failed past the notch).
+struct ReferenceComparison {
+  std::vector<double> time_s, vertex_length_m;  // l_K(V): where a window stands in the growth
+  std::vector<double> length_error, opening_error, wellbore_pressure_error, mean_pressure_error;
+  // "" when every window with l_K(V) >= from_length_m has all four within +-tolerance; else
+  // the first that does not.
+  std::string first_violation(double tolerance, double from_length_m) const;
+  // Mean |length error| over the windows with t in [from_s, to_s].
+  double mean_abs_length_error(double from_s, double to_s) const;
+};
+ReferenceComparison compare_with_reference(const std::string& result_file);
 
 // configs/kgd_verification.toml (1 mm elements, the gel's real density, n_sc = 16) under
 // serial-implicit IQN-ILS coupling and no load relaxation, where the shipped scene relaxes its
