@@ -136,22 +136,21 @@ def kgd_reference_rung(config, fluid_label):
                            "solid.mesh.fine_size_m": h_mm * 1e-3, "coupling.substeps": substeps})
         log("KGD (%s), h = %.3g mm, %.1f s, K = %.3g" % (fluid_label, h_mm, KGD_END_S, c["K"]))
         history, attrs = run_rung(text, name, 1800)
+        # At the solid's small-strain crack volume (compare_kgd.py's default: the linear theory's
+        # volume; the fluid's deformed area is 1.5-1.7 % smaller in this gel, docs/solid.md).
         e = compare_kgd.compare_window(c, f, history, len(history["time_s"]) - 1)
         # The LEFM-equivalent half-length (compare_kgd.py): the traction-free half-length through
         # the exact cohesive crack of the same volume, at the last window — from the opening's
         # crossing of delta_n, and (beside it) from the whole facets failed.
         last = {k: v[-1:] for k, v in history.items()}
-        equivalent = [{"volume_m2": float(last["fluid/fracture_volume_m2"][0])}]
+        equivalent = [{"volume_m2": e["volume_m2"]}]
         compare_kgd.add_equivalent_length(equivalent, scene, c, f, last, 1)
-        # The same at the solid's own small-strain crack volume (compare_kgd.py --volume solid:
-        # 1.5-1.7 % above the deformed area the fluid fills in this gel, docs/solid.md).
-        at_solid = {}
-        if "solid/crack_volume_m2" in history:
-            es = compare_kgd.compare_window(c, f, history, len(history["time_s"]) - 1, "solid")
-            eq_s = [{"volume_m2": es["volume_m2"]}]
-            compare_kgd.add_equivalent_length(eq_s, scene, c, f, last, 1)
-            at_solid = {"at the solid's volume: l_eq": eq_s[0].get("l_equivalent_error", float("nan")),
-                        "w(0)": es["w0_error"], "p(0)": es["p0_error"], "mean p": es["pm_error"]}
+        # The same at the fluid's volume, as this rung compared before 2026-12-22.
+        ef = compare_kgd.compare_window(c, f, history, len(history["time_s"]) - 1, "fluid")
+        eq_f = [{"volume_m2": ef["volume_m2"]}]
+        compare_kgd.add_equivalent_length(eq_f, scene, c, f, last, 1)
+        at_fluid = {"at the fluid's volume: l_eq": eq_f[0].get("l_equivalent_error", float("nan")),
+                    "w(0)": ef["w0_error"], "p(0)": ef["p0_error"], "mean p": ef["pm_error"]}
         rows.append({
             "rung": "kgd_reference_" + fluid_label, "resolution_name": "element size h [mm]", "resolution": 1 / h_mm,
             "resolution_label": "%.3g" % h_mm,
@@ -166,7 +165,7 @@ def kgd_reference_rung(config, fluid_label):
                    if "l_equivalent_error" in equivalent[0] else {}),
                 **({"(from whole facets) / l_ref - 1": equivalent[0]["l_equivalent_facet_error"]}
                    if "l_equivalent_facet_error" in equivalent[0] else {}),
-                "l / l_K(V) - 1 (vertex)": e["l_error_vs_k_vertex"], **at_solid}),
+                "l / l_K(V) - 1 (vertex)": e["l_error_vs_k_vertex"], **at_fluid}),
         })
     return rows
 
@@ -253,7 +252,9 @@ NOTES = {
     "kgd_reference_lb": "Three processes, configs/kgd_verification.toml (tip-force insertion, the gel's real "
                         "density, a 4 m square) for 0.6 s at four element sizes along the path (LB dx 0.4 mm in all; "
                         "n_sc grows as 1 / h below 1 mm for a stable DR step), compared at the end with the KGD "
-                        "reference at the scene's K = 4.12 and the crack's own volume (scripts/kgd_reference.py). The "
+                        "reference at the scene's K = 4.12 and the crack's own volume — the solid's small-strain one, "
+                        "the linear theory's (the fluid's deformed area is 1.5-1.7 % smaller; its errors are beside "
+                        "them) (scripts/kgd_reference.py). The "
                         "error is the mean pressure's. The half span holds the process zone and the traction-free "
                         "half-length none of it: the reference's LEFM length lies between them (docs/results.md, "
                         "\"Where the KGD's pressure excess came from\"), and the LEFM-equivalent half-length maps the "
