@@ -28,6 +28,7 @@ add_executable(hydrofrac_unit_tests
   unit/coupler/implicit_schemes_test.cpp
   unit/coupler/acceleration_test.cpp
   unit/coupler/convergence_monitor_test.cpp
+  unit/coupler/explicit_stability_watch_test.cpp
   unit/coupler/run_file_test.cpp
   unit/coupler/wall_snapshots_test.cpp
   unit/coupler/load_relaxation_test.cpp
@@ -78,6 +79,11 @@ set_tests_properties(KgdReference.AgreesWithSneddonBothVerticesAndTheTipAsymptot
 add_test(NAME CohesiveCrackReference.AgreesWithDugdaleAndTendsToLefmAsTheZoneShrinks
   COMMAND ${HYDROFRAC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/cohesive_crack_reference.py --self-test)
 set_tests_properties(CohesiveCrackReference.AgreesWithDugdaleAndTendsToLefmAsTheZoneShrinks PROPERTIES LABELS verification TIMEOUT 120)
+# The KGD comparison's measured load shape (scripts/compare_kgd.py): binned by |x| over the wetted
+# segments, a dry branch left out.
+add_test(NAME CompareKgd.TheMeasuredLoadShapeLeavesOutDrySegments
+  COMMAND ${HYDROFRAC_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/compare_kgd.py --self-test)
+set_tests_properties(CompareKgd.TheMeasuredLoadShapeLeavesOutDrySegments PROPERTIES LABELS verification TIMEOUT 60)
 
 add_executable(hydrofrac_integration_tests
   integration/reference_run.cpp

@@ -1,5 +1,6 @@
 #include "hydrofrac/coupler/explicit_stability_watch.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <sstream>
@@ -17,14 +18,16 @@ void ExplicitStabilityWatch::check(const protocol::WallLoads& loads, std::uint64
   const double mean = sum / static_cast<double>(wetted);
   if (have_mean_) {
     const double change = mean - mean_pa_;
+    // Against the larger of the two means: the first window's swing is from zero.
+    const bool significant = std::abs(change) >= kSignificantChange * std::max(std::abs(mean), std::abs(mean_pa_));
     if (have_change_ && change * change_pa_ < 0 && std::abs(change) >= kGrowth * std::abs(change_pa_))
-      ++growing_, since_growth_ = 0;
+      ++growing_, since_growth_ = significant ? 0 : since_growth_ + 1;
     else
       growing_ = 0, ++since_growth_;
     change_pa_ = change;
     have_change_ = true;
     mean_pa_ = mean;
-    if (growing_ >= kWindows) throw ConvergenceError(explain(step, t_s));
+    if (growing_ >= kWindows && significant) throw ConvergenceError(explain(step, t_s));
   }
   mean_pa_ = mean;
   have_mean_ = true;

@@ -7,6 +7,12 @@
 // instead of running on to a blow-up; a strongly unstable run (r >> 1) breaks a solver within
 // a few windows (walls cross), and that failure is then reported with the instability as its
 // cause. Acoustic ringing of an LB fluid alternates too, but decays or stays bounded.
+//
+// A swing counts towards the verdict only once it is at least kSignificantChange of the mean
+// pressure: the window-to-window noise of a stable run (the LB's ringing, insertions; 1e-4 of
+// the mean in kgd_verification) forms four alternating swings each 1.5x the last by chance
+// (measured: a stable 0.54 s run stopped at a 0.67 Pa swing of 2154 Pa), while an unstable run's
+// swing grows by about r per window and passes the floor a few windows later.
 #include <cstdint>
 #include <string>
 
@@ -19,6 +25,7 @@ class ExplicitStabilityWatch {
  public:
   static constexpr int kWindows = 4;
   static constexpr double kGrowth = 1.5;
+  static constexpr double kSignificantChange = 0.01;  // of |mean pressure|
 
   explicit ExplicitStabilityWatch(std::string scheme) : scheme_(std::move(scheme)) {}
   // After each window, with the loads the fluid returned; throws ConvergenceError.
@@ -39,7 +46,7 @@ class ExplicitStabilityWatch {
   bool have_mean_ = true, have_change_ = false;
   double mean_pa_ = 0, change_pa_ = 0;
   int growing_ = 0;
-  int since_growth_ = 1000;  // windows since the last growing swing
+  int since_growth_ = 1000;  // windows since the last significant growing swing
 };
 
 }  // namespace hydrofrac::coupler
