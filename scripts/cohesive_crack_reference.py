@@ -199,8 +199,10 @@ class CohesiveCrack:
                     if nn < norm or alpha < 1e-8:
                         break
                 alpha *= 0.5
-            if nn >= norm and norm < floor:
-                return q, p, a
+            if nn >= norm:
+                if norm < floor:
+                    return q, p, a
+                break  # no step along Newton's direction lowers the residual: stalled
             q, p, a, r, J, norm = qn, pn, an, rn, Jn, nn
             # Converged to round-off: a full step that no longer changes the unknowns.
             if alpha == 1.0 and abs(step[-1]) <= 1e-12 * a and abs(step[-2]) <= 1e-12 * abs(p):
@@ -238,8 +240,21 @@ def solve_volumes(e_prime_pa, law, volumes, n=400, grading=3.0, level_m=None, no
         state = None
         for k in sorted(range(len(volumes)), key=lambda k: volumes[k]):
             V = volumes[k]
+            # Under one load shape the sorted volumes are a path, continued from the last
+            # solution. Measured shapes differ from one volume to the next: there each volume
+            # is its own problem, started from the LEFM guess, so that the answer does not
+            # depend on which snapshots came before (continued across shapes, Newton stalled
+            # even in 1/20 steps of the volume after a snapshot whose shape had a bad bin, and
+            # every later start then came from the stall; 2026-12-22). The other start is the
+            # fallback; a second failure is raised.
             crack.shape = pressure_shapes[k] if pressure_shapes is not None else None
-            state = crack.solve(V, state)
+            first, second = (None, state) if pressure_shapes is not None else (state, None)
+            try:
+                state = crack.solve(V, first)
+            except RuntimeError:
+                if first is None and second is None:
+                    raise
+                state = crack.solve(V, second)
             out.setdefault(k, []).append(crack.measures(*state, level_m))
     rows = []
     for k, V in enumerate(volumes):

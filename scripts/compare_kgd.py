@@ -27,6 +27,8 @@ leaves the bounds argued in COHESIVE_BOUNDS below.
 Both comparisons are at the solid's small-strain crack volume by default (--volume: VOLUME_COLUMN
 below says why); --csv writes the rows as a table to open or plot.
 
+`--self-test` checks the measured load shape on a hand-made snapshot (in the default suite).
+
 Usage: compare_kgd.py RESULT.h5 [--scene SCENE.toml] [--every N] [--volume {solid,fluid}] [--json] [--csv OUT.csv]
                       [--cohesive [--check] [--element-size H]]
 """
@@ -174,8 +176,12 @@ def cohesive_bounds(element_size_m, half_length_m):
 
 def measured_shape(snapshot, mean_pressure_pa, bin_m):
     """The wall pressure along the crack over the fluid's mean: both faces and both wings
-    averaged in bins of bin_m by |x| (the crack lies on y = 0)."""
-    xy, seg, p = snapshot["xy"][:], snapshot["segments"][:], snapshot["pressure_pa"][:]
+    averaged in bins of bin_m by |x| (the crack lies on y = 0), over the wetted segments only —
+    a dry branch (facets inserted off the path at the notch's end, which carry no load) would
+    otherwise put zeros into its bins (measured: a bin at 0.0 at x = 0.052 m moved the exact
+    crack's pressure by 1.3 %, 2026-12-22)."""
+    wetted = snapshot["wetted"][:].astype(bool) if "wetted" in snapshot else slice(None)
+    xy, seg, p = snapshot["xy"][:], snapshot["segments"][:][wetted], snapshot["pressure_pa"][:][wetted]
     x = np.abs(0.5 * (xy[seg[:, 0], 0] + xy[seg[:, 1], 0]))
     bins = np.round(x / bin_m).astype(int)
     keys = np.unique(bins)
@@ -247,7 +253,44 @@ def write_csv(path, rows):
             out.write(",".join(repr(float(r[k])) if k in r else "nan" for k in keys) + "\n")
 
 
+def self_test():
+    """measured_shape on a hand-made wall snapshot: both faces and wings binned by |x|, and a dry
+    branch off the path (zero pressure, not wetted) left out. Exit status 1 on a failure."""
+    # A crack on y = 0 from -2 to 2 in unit segments, each face with pressure 2 - |x_mid| / 2,
+    # and a dry pair of segments off the path at x = 1.5, y = 0.5.
+    xs = np.arange(-2.0, 2.01, 1.0)
+    xy, segments, pressure, wetted = [], [], [], []
+    for y in (1e-3, -1e-3):
+        base = len(xy)
+        xy += [[x, y] for x in xs]
+        for k in range(len(xs) - 1):
+            segments.append([base + k, base + k + 1])
+            pressure.append(2.0 - abs(0.5 * (xs[k] + xs[k + 1])) / 2.0)
+            wetted.append(1.0)
+    base = len(xy)
+    xy += [[1.0, 0.0], [1.5, 0.5], [2.0, 0.0]]
+    segments += [[base, base + 1], [base + 1, base + 2]]
+    pressure += [0.0, 0.0]
+    wetted += [0.0, 0.0]
+    snap = {"xy": np.array(xy), "segments": np.array(segments), "pressure_pa": np.array(pressure),
+            "wetted": np.array(wetted)}
+    x, g = measured_shape(snap, 2.0, 1.0)
+    # |x_mid| = 0.5 -> bin 0 (numpy rounds half to even), 1.5 -> bin 2; the dry segments'
+    # midpoints, 1.25 and 1.75, would add a bin 1 of zeros and lower bin 2.
+    checks = [("bins", list(np.round(x, 9)), [0.0, 2.0]),
+              ("shape at the wellbore bin", round(float(g[0]), 9), 0.875),
+              ("shape at the outer bin (the dry branch left out)", round(float(g[1]), 9), 0.625)]
+    failed = 0
+    for name, got, want in checks:
+        ok = got == want
+        failed += not ok
+        print(f"{'ok  ' if ok else 'FAIL'} {name}: {got} (expected {want})")
+    return failed
+
+
 def main():
+    if "--self-test" in sys.argv[1:]:
+        sys.exit(1 if self_test() else 0)
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("result")
     ap.add_argument("--scene")
