@@ -1,6 +1,7 @@
 // kgd_verification (1 mm elements, 0.6 s) coupled implicitly: serial-implicit IQN-ILS with no
 // load relaxation, beside the shipped explicit scheme (serial-explicit-relaxed, omega = 0.1),
-// the same solid (the gel's real density, n_sc = 16), both against the
+// the same solid (the gel's real density; n_sc = 16 implicit, as characterised, the shipped 2
+// explicit: the same crack, configs/kgd_verification.toml), both against the
 // toughness-regime KGD solution at the crack's own volume with the tolerances of
 // tests/integration/kgd_verification_test.cpp. Prints iterations per window, run times and the
 // two schemes' half-length, opening and crack pressure side by side (docs/coupling.md).
