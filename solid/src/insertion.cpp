@@ -32,14 +32,17 @@ Eigen::Vector2d traction(const Eigen::Vector3d& s, const InterfaceGeometry& g) {
 
 }  // namespace
 
-std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double threshold, TractionEstimate estimate) {
+std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double threshold, TractionEstimate estimate,
+                                               const std::vector<int>* only) {
   std::vector<FacetCandidate> out;
   const auto& facets = model.topology().facets();
   const std::vector<Eigen::Vector3d> at_node =
       estimate == TractionEstimate::NodalAverage ? nodal_stress(model) : std::vector<Eigen::Vector3d>{};
   const std::vector<Eigen::Vector2d> tip_force =
-      estimate == TractionEstimate::TipForce ? tip_force_tractions(model) : std::vector<Eigen::Vector2d>{};
-  for (int f = 0; f < static_cast<int>(facets.size()); ++f) {
+      estimate == TractionEstimate::TipForce ? tip_force_tractions(model, only) : std::vector<Eigen::Vector2d>{};
+  const int count = only ? static_cast<int>(only->size()) : static_cast<int>(facets.size());
+  for (int k = 0; k < count; ++k) {
+    const int f = only ? (*only)[k] : k;
     if (facets[f].boundary() || facets[f].cracked()) continue;
     const FractureProperties& p = model.fracture_properties(model.facet_properties(f));
     auto ratio_of = [&](const Eigen::Vector2d& t) {
@@ -59,7 +62,11 @@ std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double t
     const double ratio = ratio_of(t);
     if (ratio >= threshold) out.push_back({f, ratio, t[0], t[1]});
   }
-  std::sort(out.begin(), out.end(), [](const FacetCandidate& a, const FacetCandidate& b) { return a.ratio > b.ratio; });
+  // Ties (a symmetric crack's two tips) in facet order, so that the order does not depend on
+  // which facets were examined.
+  std::sort(out.begin(), out.end(), [](const FacetCandidate& a, const FacetCandidate& b) {
+    return a.ratio != b.ratio ? a.ratio > b.ratio : a.facet < b.facet;
+  });
   return out;
 }
 

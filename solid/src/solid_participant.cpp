@@ -191,16 +191,20 @@ int SolidParticipant::insert_at_strength(std::uint64_t step) {
   if (!scene_.insertion_enabled) return 0;
   // One insertion pass per window: the facets at the largest ratio above strength; the next
   // window's sub-steps relax them (the schedule's form of the insert-relax loop).
-  std::vector<FacetCandidate> over = facets_at_strength(m, 1.0, scene_.insertion.traction);
+  // Restricted to the connected crack, only the facets at its nodes can break: their tractions
+  // alone are computed (over all 3e4 facets of kgd_verification the check took a quarter of
+  // the solid's time once the DR ran at its stable step; docs/performance.md).
+  std::vector<int> at_crack;
   if (scene_.connected_insertion_only) {
-    std::set<int> crack_nodes;  // input numbering, as facets name their ends
+    const auto& facets = m.topology().facets();
+    std::vector<char> crack_node(m.mesh().nodes.size(), 0);  // input numbering, as facets name their ends
     for (int i : connected_interfaces())
-      for (int n : m.topology().facets()[m.interfaces()[i].facet].origin_nodes) crack_nodes.insert(n);
-    std::erase_if(over, [&](const FacetCandidate& c) {
-      const auto& ends = m.topology().facets()[c.facet].origin_nodes;
-      return !crack_nodes.count(ends[0]) && !crack_nodes.count(ends[1]);
-    });
+      for (int n : facets[m.interfaces()[i].facet].origin_nodes) crack_node[n] = 1;
+    for (int f = 0; f < static_cast<int>(facets.size()); ++f)
+      if (crack_node[facets[f].origin_nodes[0]] || crack_node[facets[f].origin_nodes[1]]) at_crack.push_back(f);
   }
+  std::vector<FacetCandidate> over =
+      facets_at_strength(m, 1.0, scene_.insertion.traction, scene_.connected_insertion_only ? &at_crack : nullptr);
   if (!over.empty()) {
     const double cut = over.front().ratio * (1.0 - scene_.insertion.simultaneous);
     for (const FacetCandidate& c : over) {

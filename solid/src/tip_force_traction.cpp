@@ -132,11 +132,13 @@ std::optional<std::pair<Vec2, Vec2>> force_across(const SolidModel& model, int f
 
 }  // namespace
 
-std::vector<Eigen::Vector2d> tip_force_tractions(const SolidModel& model) {
+std::vector<Eigen::Vector2d> tip_force_tractions(const SolidModel& model, const std::vector<int>* only) {
   const int n_facets = static_cast<int>(model.topology().facets().size());
-  std::vector<Eigen::Vector2d> out(n_facets);
+  std::vector<Eigen::Vector2d> out(n_facets, Eigen::Vector2d::Zero());
   const std::vector<std::vector<int>> interfaces_at = interfaces_at_nodes(model);
-  for (int f = 0; f < n_facets; ++f) {
+  const int count = only ? static_cast<int>(only->size()) : n_facets;
+  for (int k = 0; k < count; ++k) {
+    const int f = only ? (*only)[k] : k;
     out[f] = model.facet_traction(f);
     const auto force = force_across(model, f, 0, interfaces_at);
     if (!force) continue;

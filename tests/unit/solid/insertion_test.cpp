@@ -147,6 +147,32 @@ TEST(Insertion, TipForceTractionIsExactInAUniformFieldAroundALoadedCrack) {
   EXPECT_NEAR(unloaded.normal_pa, sigma[1] * (c.ahead_length + c.behind_length) / c.ahead_length, 1e-9 * sigma[1]);
 }
 
+TEST(Insertion, CandidatesRestrictedToSomeFacetsHaveTheTractionsOfTheWholeCheck) {
+  // The participant checks only the facets at the crack's nodes (connected insertion): each of
+  // them must get the traction and ratio the check over all facets gives it, with every
+  // estimate, and in the same order (ties by facet index).
+  CrackInUniformField c = crack_in_uniform_field();
+  SolidModel& model = *c.model;
+  const Eigen::Vector3d sigma = model.stress(0);
+  for (int i : c.crack) model.interfaces()[i].pressure_pa = -0.5 * sigma[1];
+  std::vector<int> some;
+  for (int f = 0; f < model.topology().facet_count(); f += 3) some.push_back(f);
+  for (TractionEstimate e : {TractionEstimate::FacetAverage, TractionEstimate::NodalAverage, TractionEstimate::TipForce}) {
+    const std::vector<FacetCandidate> all = facets_at_strength(model, 0.0, e), part = facets_at_strength(model, 0.0, e, &some);
+    std::vector<FacetCandidate> expected;
+    for (const FacetCandidate& x : all)
+      if (x.facet % 3 == 0) expected.push_back(x);
+    ASSERT_EQ(part.size(), expected.size());
+    ASSERT_GT(part.size(), 10u);
+    for (std::size_t k = 0; k < part.size(); ++k) {
+      EXPECT_EQ(part[k].facet, expected[k].facet) << k;
+      EXPECT_EQ(part[k].ratio, expected[k].ratio) << k;
+      EXPECT_EQ(part[k].normal_pa, expected[k].normal_pa) << k;
+      EXPECT_EQ(part[k].shear_pa, expected[k].shear_pa) << k;
+    }
+  }
+}
+
 TEST(Insertion, TipForceOnBothWedgesIsEqualAndOppositeOutOfEquilibrium) {
   // The tip node pulled off its equilibrium (as between a few DR sub-steps): its out-of-balance
   // force r_n is then a sizeable fraction of the force across the facet ahead. Each wedge's

@@ -26,9 +26,13 @@ struct FacetCandidate {
 //                 over half its length (tip_force_traction.hpp); elsewhere the facet average.
 enum class TractionEstimate { FacetAverage, NodalAverage, TipForce };
 
-// Interior, uncracked facets whose ratio is at least `threshold`, largest ratio first.
+// Interior, uncracked facets whose ratio is at least `threshold`, largest ratio first; of
+// `only` where given (the facets a caller can insert: those at a crack's nodes when insertion
+// is restricted to the connected crack), so that the tractions of the others are not computed —
+// each candidate's traction and ratio are the same as over all facets.
 std::vector<FacetCandidate> facets_at_strength(const SolidModel& model, double threshold = 1.0,
-                                               TractionEstimate estimate = TractionEstimate::FacetAverage);
+                                               TractionEstimate estimate = TractionEstimate::FacetAverage,
+                                               const std::vector<int>* only = nullptr);
 
 struct InsertionSettings {
   // Facets within this fraction of the largest ratio are inserted together in one pass, so

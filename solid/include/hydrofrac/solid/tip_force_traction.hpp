@@ -22,8 +22,9 @@
 
 namespace hydrofrac::solid {
 
-// (sigma_n, tau) per facet of the model, on the facet's own normal and tangent.
-std::vector<Eigen::Vector2d> tip_force_tractions(const SolidModel& model);
+// (sigma_n, tau) per facet of the model, on the facet's own normal and tangent; with `only`,
+// computed for those facets alone (the others' entries are zero).
+std::vector<Eigen::Vector2d> tip_force_tractions(const SolidModel& model, const std::vector<int>* only = nullptr);
 
 // The force across `facet` on the tip wedge of its triangle `side` (0 or 1), with the share of
 // the tip node's out-of-balance force that the wedge's mass carries (below); nullopt where the
