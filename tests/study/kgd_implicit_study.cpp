@@ -48,6 +48,12 @@ TEST(KgdImplicitStudy, ImplicitCouplingWithTheRealDensityMatchesTheToughnessSolu
                 100 * (a.back() / b.back() - 1));
   }
   ASSERT_GE(ci.time_s.size(), 20u) << "compared windows";
+  // The bounds of the shipped scene plus the clamped edge's share of this variant's 1 m square
+  // (support/kgd_comparison.hpp). Measured (2026-12-22, at the solid's volume): mean pressure
+  // +2.9..+4.3 % of the vertex against an upper bound of 4.7..4.9 % (without the edge's share,
+  // 4.16 %: exceeded at 0.54 s); opening -0.4..-0.2 %. The 1 m square's pressure is ~2 points
+  // above the 4 m square's, more than the (l / W)^2 / 3 = 0.5..0.7 % share accounts for: the
+  // estimate is the leading term only.
   EXPECT_EQ(ci.first_bracket_violation(h), "");
   // The interface quasi-Newton goal of docs/coupling.md for a stiff fluid: at most 8 per window.
   EXPECT_LE(mean_iterations, 8.0);

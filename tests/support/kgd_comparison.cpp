@@ -39,6 +39,12 @@ KgdComparison compare_with_toughness_solution(const std::string& result_file, co
   c.process_zone_m = M_PI / 8 * e_prime * f.phi_j_per_m2 / (f.sigma_pa * f.sigma_pa);
   c.notch_half_length_m = f.notch_half_length_m;
   c.transient_end_m = c.notch_half_length_m + 2 * c.process_zone_m;
+  {
+    // The generated meshes' square (structured, thinned): its clamped edge (header).
+    const toml::table scene = toml::parse(scene_text);
+    const double width = scene["solid"]["mesh"]["width_m"].value_or(0.0), height = scene["solid"]["mesh"]["height_m"].value_or(0.0);
+    if (width > 0 && height > 0) c.domain_half_width_m = 0.5 * std::min(width, height);
+  }
 
   const H5Reader h5(result_file);
   const auto t = h5.column("history/time_s");
@@ -85,17 +91,17 @@ std::string KgdComparison::first_bracket_violation(double element_size_m) const 
     const std::string at = "t = " + std::to_string(time_s[i]) + " s: ";
     // The notch itself is traction-free: a zero means the result has no such column.
     if (traction_free_half_length_m[i] <= 0) return at + "no solid/traction_free_span_m in the result";
-    if (mean_pressure_error[i] < mean_pressure_low() || mean_pressure_error[i] > mean_pressure_high())
+    if (mean_pressure_error[i] < mean_pressure_low() || mean_pressure_error[i] > mean_pressure_high(l))
       return at + "mean pressure error " + std::to_string(mean_pressure_error[i]) + " outside [" +
-             std::to_string(mean_pressure_low()) + ", " + std::to_string(mean_pressure_high()) + "]";
+             std::to_string(mean_pressure_low()) + ", " + std::to_string(mean_pressure_high(l)) + "]";
     if (wellbore_over_mean[i] < wellbore_over_mean_low() || wellbore_over_mean[i] > wellbore_over_mean_high())
       return at + "wellbore pressure / mean pressure - 1 = " + std::to_string(wellbore_over_mean[i]) + " outside [" +
              std::to_string(wellbore_over_mean_low()) + ", " + std::to_string(wellbore_over_mean_high()) + "]";
     if (l < traction_free_half_length_m[i] - h || l > half_span_m[i] + h)
       return at + "l_K(V) = " + std::to_string(l) + " m outside [traction-free " + std::to_string(traction_free_half_length_m[i]) +
              " - h, half span " + std::to_string(half_span_m[i]) + " + h]";
-    if (opening_error[i] < opening_low() || opening_error[i] > opening_high())
-      return at + "opening error " + std::to_string(opening_error[i]) + " outside [" + std::to_string(opening_low()) +
+    if (opening_error[i] < opening_low(l) || opening_error[i] > opening_high())
+      return at + "opening error " + std::to_string(opening_error[i]) + " outside [" + std::to_string(opening_low(l)) +
              ", " + std::to_string(opening_high()) + "]";
   }
   return "";

@@ -10,6 +10,7 @@
 // stretch, O(p / E'): 1.5-1.7 % in kgd_verification's gel (measured 2026-12-22, docs/solid.md),
 // which, compared at the fluid's volume, read as a crack 1.0-1.1 % too long, an opening 0.5 %
 // too wide and a pressure 0.5 % too low.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -72,12 +73,22 @@ struct KgdComparison {
   static constexpr double kViscousWellboreOverMean = 0.0164;
   static constexpr double kCriterionK = 0.013, kMeshStiffness = 0.0136;
   double mean_pressure_low() const { return kViscousMeanPressure - 4.0 / 3.0 * kCriterionK; }
-  double mean_pressure_high() const {
-    return kViscousMeanPressure + kCellWeighting + 4.0 / 3.0 * kCriterionK + kMeshStiffness / 3.0;
+  // * the domain: an edge clamped at W (half the square's width) stiffens a crack of half-length
+  //   l by about (l / W)^2 (docs/solid.md), which at a fixed volume raises p by 1/3 of it and
+  //   lowers w0 by 2/3, as the mesh's stiffness does: at l = 0.1 m 0.08 % and 0.17 % in the
+  //   shipped 4 m square; in the implicit variant's 1 m square (implicit_kgd_verification_scene)
+  //   0.75 % and 1.5 % at l = 0.075 m, where it was left out until 2026-12-22 (its mean pressure
+  //   then exceeded the bound by 0.001 point at the solid's volume).
+  double domain_half_width_m = INFINITY;
+  double domain_share(double l) const { return std::isfinite(domain_half_width_m) ? std::pow(l / domain_half_width_m, 2) : 0.0; }
+  double mean_pressure_high(double l) const {
+    return kViscousMeanPressure + kCellWeighting + 4.0 / 3.0 * kCriterionK + kMeshStiffness / 3.0 + domain_share(l) / 3.0;
   }
   static constexpr double wellbore_over_mean_low() { return 0.0; }
   static constexpr double wellbore_over_mean_high() { return kViscousWellboreOverMean + kCellWeighting; }
-  double opening_low() const { return kViscousOpening - kMeshStiffness - 2.0 / 3.0 * kCriterionK; }
+  double opening_low(double l) const {
+    return kViscousOpening - kMeshStiffness - 2.0 / 3.0 * kCriterionK - 2.0 / 3.0 * domain_share(l);
+  }
   double opening_high() const { return kViscousOpening + kMeshStiffness + 2.0 / 3.0 * kCriterionK; }
   std::string first_bracket_violation(double element_size_m) const;
 };
