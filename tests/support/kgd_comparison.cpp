@@ -131,7 +131,13 @@ ReferenceComparison compare_with_reference(const std::string& result_file) {
   ReferenceComparison c;
   for (std::string row; std::getline(in, row);) {
     std::vector<double> v;
-    for (std::stringstream cells(row); std::getline(cells, line, ',');) v.push_back(std::stod(line));  // "nan" too
+    for (std::stringstream cells(row); std::getline(cells, line, ',');) {
+      try {
+        v.push_back(std::stod(line));  // "nan" too
+      } catch (const std::exception&) {
+        throw std::runtime_error(csv + ": '" + line + "' is not a number (row '" + row + "')");
+      }
+    }
     if (v.size() != header.size()) throw std::runtime_error(csv + ": a row of " + std::to_string(v.size()) + " cells");
     c.time_s.push_back(v[t]), c.vertex_length_m.push_back(v[l_k]), c.length_error.push_back(v[l]);
     c.opening_error.push_back(v[w]), c.wellbore_pressure_error.push_back(v[p0]), c.mean_pressure_error.push_back(v[pm]);
@@ -152,14 +158,6 @@ std::string ReferenceComparison::first_violation(double tolerance, double from_l
                std::to_string(tolerance);
   }
   return "";
-}
-
-double ReferenceComparison::mean_abs_length_error(double from_s, double to_s) const {
-  double sum = 0;
-  int n = 0;
-  for (std::size_t i = 0; i < time_s.size(); ++i)
-    if (time_s[i] >= from_s && time_s[i] <= to_s && !std::isnan(length_error[i])) sum += std::abs(length_error[i]), ++n;
-  return n > 0 ? sum / n : std::nan("");
 }
 
 std::string cohesive_crack_violation(const std::string& result_file) {

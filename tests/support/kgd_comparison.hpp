@@ -127,8 +127,6 @@ struct ReferenceComparison {
   // "" when every window with l_K(V) >= from_length_m has all four within +-tolerance; else
   // the first that does not.
   std::string first_violation(double tolerance, double from_length_m) const;
-  // Mean |length error| over the windows with t in [from_s, to_s].
-  double mean_abs_length_error(double from_s, double to_s) const;
 };
 ReferenceComparison compare_with_reference(const std::string& result_file);
 
