@@ -38,7 +38,7 @@ add_executable(hydrofrac-incompressible-reservoir reference/incompressible_reser
 target_link_libraries(hydrofrac-incompressible-reservoir PRIVATE hydrofrac_reference_fluid)
 
 # lubrication/: the second fluid, cubic-law flow on the crack network (DESIGN §12).
-add_library(hydrofrac_lubrication lubrication/crack_network.cpp lubrication/cubic_law_flow.cpp
+add_library(hydrofrac_lubrication lubrication/crack_compliance.cpp lubrication/crack_network.cpp lubrication/cubic_law_flow.cpp
   lubrication/lubrication_fluid.cpp)
 target_include_directories(hydrofrac_lubrication PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(hydrofrac_lubrication PUBLIC hydrofrac_messages)

@@ -45,7 +45,8 @@ add_executable(hydrofrac_unit_tests
   unit/solid/solid_participant_test.cpp
   unit/fluid/fluid_participant_test.cpp
   unit/fluid/auto_time_step_test.cpp
-  unit/fluid/lubrication_test.cpp)
+  unit/fluid/lubrication_test.cpp
+  unit/fluid/crack_compliance_test.cpp)
 target_link_libraries(hydrofrac_unit_tests PRIVATE
   hydrofrac_coupler hydrofrac_solid hydrofrac_solid_participant hydrofrac_fluid hydrofrac_reference_solid hydrofrac_reference_fluid hydrofrac_lubrication hydrofrac_test_support GTest::gtest_main)
 target_compile_definitions(hydrofrac_unit_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -58,11 +58,27 @@ WindowResult SerialImplicitScheme::advance(const Window& window) {
                                " without a wall mesh");
     const protocol::WallMesh walls = *solid.result.output.wall_mesh;
 
-    // The fluid gets the new walls and the loads the solid was given (an incompressible fluid
-    // corrects that pressure; others ignore it).
+    // The fluid gets the new walls and the loads the solid was given, moved onto those walls'
+    // segments by key (an insertion in this window added segments, dry here): an
+    // incompressible fluid corrects that pressure, the lubrication fluid anticipates the
+    // solid's response from it (crack_compliance.hpp); others ignore it.
     protocol::Advance to_fluid = base;
     to_fluid.input.wall_mesh = walls;
-    to_fluid.input.wall_loads = to_solid.input.wall_loads;
+    const InterfaceLayout walls_layout = segment_layout(walls);
+    if (walls_layout == layout) {
+      to_fluid.input.wall_loads = to_solid.input.wall_loads;
+    } else {
+      Eigen::VectorXd flags(static_cast<Eigen::Index>(layout.keys.size()));
+      for (std::size_t i = 0; i < wetted.size(); ++i) flags[static_cast<Eigen::Index>(i)] = wetted[i];
+      const InterfaceLayout flag_from{layout.keys, 1}, flag_to{walls_layout.keys, 1};
+      const Eigen::VectorXd moved_flags =
+          remap(flags, flag_from, flag_to, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(walls_layout.keys.size())));
+      std::vector<char> moved_wetted(walls_layout.keys.size());
+      for (std::size_t i = 0; i < moved_wetted.size(); ++i) moved_wetted[i] = moved_flags[static_cast<Eigen::Index>(i)] != 0;
+      to_fluid.input.wall_loads = loads_from_values(
+          walls, remap(x, layout, walls_layout, Eigen::VectorXd::Zero(static_cast<Eigen::Index>(walls_layout.size()))),
+          moved_wetted);
+    }
     try {
       fluid_report.emplace(ParticipantReport{fluid_, fluid_->advance(to_fluid), fluid_->last_round_trip_s()});
     } catch (const std::exception&) {

@@ -1,5 +1,6 @@
 #include "fluid/lubrication/cubic_law_flow.hpp"
 
+#include <Eigen/Dense>
 #include <Eigen/Sparse>
 #include <Eigen/SparseLU>
 #include <algorithm>
@@ -44,42 +45,74 @@ struct System {
   const CrackNetwork& net;
   const FluidProperties& fluid;
   const std::vector<double>& mass_old;
-  std::vector<int> unknown;  // cell -> row, -1 when not wetted
-  std::vector<double> storage_m2, transmissibility;
+  const OpeningResponse* response;  // null: the openings are the network's
+  std::vector<int> unknown;         // cell -> row, -1 when not wetted
+  std::vector<int> cell_of_row;
   double source_kg_per_s;
   double dt;
 
-  // R_i dt (kg/m) for every row; the Jacobian when J is given.
-  Eigen::VectorXd residual(const std::vector<double>& p, Eigen::SparseMatrix<double>* J) const {
-    const int n = static_cast<int>(std::count_if(unknown.begin(), unknown.end(), [](int r) { return r >= 0; }));
+  // The openings at these pressures: the network's, plus the anticipated response (Robin).
+  std::vector<double> openings(const std::vector<double>& p) const {
+    std::vector<double> w(net.cells.size());
+    for (std::size_t i = 0; i < w.size(); ++i) w[i] = net.cells[i].opening_m;
+    if (!response) return w;
+    const Eigen::Index n = static_cast<Eigen::Index>(cell_of_row.size());
+    Eigen::VectorXd dp(n);
+    for (Eigen::Index r = 0; r < n; ++r) {
+      const int c = cell_of_row[static_cast<std::size_t>(r)];
+      dp[r] = p[c] - response->loaded_pressure_pa[c];
+    }
+    const Eigen::VectorXd dw = response->share * (*response->compliance_m_per_pa * dp);
+    for (Eigen::Index r = 0; r < n; ++r) w[cell_of_row[static_cast<std::size_t>(r)]] += dw[r];
+    return w;
+  }
+
+  // R_i dt (kg/m) for every row. With jp and jw, the derivatives of R by the pressures and by
+  // the openings of the wetted cells (the latter non-zero only where a response is anticipated).
+  Eigen::VectorXd residual(const std::vector<double>& p, std::vector<Eigen::Triplet<double>>* jp,
+                           std::vector<Eigen::Triplet<double>>* jw) const {
+    const std::vector<double> w = openings(p);
+    const int n = static_cast<int>(cell_of_row.size());
     Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
-    std::vector<Eigen::Triplet<double>> t;
     for (std::size_t i = 0; i < net.cells.size(); ++i) {
       const int row = unknown[i];
       if (row < 0) continue;
-      r[row] += fluid.density(p[i]) * storage_m2[i] - mass_old[i] - dt * source_kg_per_s * net.cells[i].source_share;
-      if (J) t.emplace_back(row, row, fluid.density_slope(p[i]) * storage_m2[i]);
+      const double storage = std::max(w[i], 0.0) * net.cells[i].length_m;
+      r[row] += fluid.density(p[i]) * storage - mass_old[i] - dt * source_kg_per_s * net.cells[i].source_share;
+      if (jp) jp->emplace_back(row, row, fluid.density_slope(p[i]) * storage);
+      if (jw && w[i] > 0) jw->emplace_back(row, row, fluid.density(p[i]) * net.cells[i].length_m);
     }
-    for (std::size_t c = 0; c < net.connections.size(); ++c) {
-      const CrackConnection& k = net.connections[c];
+    const double mu12 = 12.0 * fluid.viscosity_pa_s;
+    for (const CrackConnection& k : net.connections) {
       const int ra = unknown[k.a], rb = unknown[k.b];
       if (ra < 0 || rb < 0) continue;
+      const double wa = std::max(w[k.a], fluid.minimum_opening_m), wb = std::max(w[k.b], fluid.minimum_opening_m);
+      const double ra3 = 0.5 * k.distance_m / (wa * wa * wa), rb3 = 0.5 * k.distance_m / (wb * wb * wb);
+      const double T = dt / (mu12 * (ra3 + rb3));
       const double rho = 0.5 * (fluid.density(p[k.a]) + fluid.density(p[k.b]));
-      const double T = transmissibility[c] * dt;
-      const double flow = rho * T * (p[k.b] - p[k.a]);  // into a, out of b
+      const double dp = p[k.b] - p[k.a];
+      const double flow = rho * T * dp;  // into a, out of b
       r[ra] -= flow, r[rb] += flow;
-      if (J) {
-        const double da = 0.5 * fluid.density_slope(p[k.a]) * T * (p[k.b] - p[k.a]) - rho * T;  // d flow / d p_a
-        const double db = 0.5 * fluid.density_slope(p[k.b]) * T * (p[k.b] - p[k.a]) + rho * T;  // d flow / d p_b
-        t.emplace_back(ra, ra, -da), t.emplace_back(ra, rb, -db);
-        t.emplace_back(rb, ra, da), t.emplace_back(rb, rb, db);
+      if (jp) {
+        const double da = 0.5 * fluid.density_slope(p[k.a]) * T * dp - rho * T;  // d flow / d p_a
+        const double db = 0.5 * fluid.density_slope(p[k.b]) * T * dp + rho * T;  // d flow / d p_b
+        jp->emplace_back(ra, ra, -da), jp->emplace_back(ra, rb, -db);
+        jp->emplace_back(rb, ra, da), jp->emplace_back(rb, rb, db);
+      }
+      if (jw) {
+        // dT / dw = T^2 mu12 3 (d / 2) / w^4 = 3 T r3 / (w (ra3 + rb3)), where w is above the floor.
+        const double dwa = w[k.a] > fluid.minimum_opening_m ? rho * dp * 3.0 * T * ra3 / (wa * (ra3 + rb3)) : 0.0;
+        const double dwb = w[k.b] > fluid.minimum_opening_m ? rho * dp * 3.0 * T * rb3 / (wb * (ra3 + rb3)) : 0.0;
+        jw->emplace_back(ra, ra, -dwa), jw->emplace_back(ra, rb, -dwb);
+        jw->emplace_back(rb, ra, dwa), jw->emplace_back(rb, rb, dwb);
       }
     }
-    if (J) {
-      J->resize(n, n);
-      J->setFromTriplets(t.begin(), t.end());
-    }
     return r;
+  }
+
+  double transmissibility(const std::vector<double>& w, const CrackConnection& k) const {
+    const double wa = std::max(w[k.a], fluid.minimum_opening_m), wb = std::max(w[k.b], fluid.minimum_opening_m);
+    return 1.0 / (12.0 * fluid.viscosity_pa_s * (0.5 * k.distance_m / (wa * wa * wa) + 0.5 * k.distance_m / (wb * wb * wb)));
   }
 };
 
@@ -87,32 +120,56 @@ struct System {
 
 FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fluid, const std::vector<double>& mass_old,
                               const std::vector<double>& pressure_guess, double injection_rate_m2_per_s, double dt_s,
-                              std::uint64_t step) {
+                              std::uint64_t step, const OpeningResponse* response) {
   const std::size_t n_cells = net.cells.size();
-  System sys{net, fluid, mass_old, std::vector<int>(n_cells, -1), std::vector<double>(n_cells, 0.0),
-             std::vector<double>(net.connections.size(), 0.0), fluid.density_kg_per_m3 * injection_rate_m2_per_s, dt_s};
-  int rows = 0;
+  System sys{net, fluid, mass_old, response, std::vector<int>(n_cells, -1), {},
+             fluid.density_kg_per_m3 * injection_rate_m2_per_s, dt_s};
   double mass_scale = 0;
   for (std::size_t i = 0; i < n_cells; ++i) {
-    const CrackCell& c = net.cells[i];
-    sys.storage_m2[i] = std::max(c.opening_m, 0.0) * c.length_m;
-    if (c.wetted) sys.unknown[i] = rows++;
+    if (net.cells[i].wetted) {
+      sys.unknown[i] = static_cast<int>(sys.cell_of_row.size());
+      sys.cell_of_row.push_back(static_cast<int>(i));
+    }
     mass_scale += mass_old[i];
   }
-  for (std::size_t k = 0; k < net.connections.size(); ++k) {
-    const CrackConnection& con = net.connections[k];
-    const double wa = std::max(net.cells[con.a].opening_m, fluid.minimum_opening_m);
-    const double wb = std::max(net.cells[con.b].opening_m, fluid.minimum_opening_m);
-    sys.transmissibility[k] = 1.0 / (12.0 * fluid.viscosity_pa_s * (0.5 * con.distance_m / (wa * wa * wa) +
-                                                                     0.5 * con.distance_m / (wb * wb * wb)));
-  }
+  const Eigen::Index rows = static_cast<Eigen::Index>(sys.cell_of_row.size());
+  if (response && (!response->compliance_m_per_pa || response->compliance_m_per_pa->rows() != rows ||
+                   response->compliance_m_per_pa->cols() != rows || response->loaded_pressure_pa.size() != n_cells))
+    throw std::invalid_argument("lubrication: step " + std::to_string(step) +
+                                ": the anticipated solid response does not match the " + std::to_string(rows) +
+                                " wetted cells");
   mass_scale = std::max(mass_scale + dt_s * sys.source_kg_per_s, 1e-300);
 
   FlowStepResult out;
   std::vector<double> p(n_cells, 0.0);
   for (std::size_t i = 0; i < n_cells; ++i) p[i] = sys.unknown[i] >= 0 ? pressure_guess[i] : 0.0;
-  Eigen::SparseMatrix<double> J;
-  Eigen::VectorXd r = sys.residual(p, &J);
+
+  // The Newton matrix: sparse (the openings given), or dense where the openings answer the
+  // pressures through the compliance: J = dR/dp + dR/dw share C.
+  std::vector<Eigen::Triplet<double>> tp, tw;
+  auto evaluate = [&](const std::vector<double>& at, bool with_jacobian) {
+    tp.clear(), tw.clear();
+    return sys.residual(at, with_jacobian ? &tp : nullptr, with_jacobian && response ? &tw : nullptr);
+  };
+  auto newton_step = [&](const Eigen::VectorXd& r, Eigen::VectorXd& dp) {
+    Eigen::SparseMatrix<double> Jp(rows, rows);
+    Jp.setFromTriplets(tp.begin(), tp.end());
+    if (!response) {
+      Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
+      lu.compute(Jp);
+      if (lu.info() != Eigen::Success) return false;
+      dp = lu.solve(-r);
+      return true;
+    }
+    Eigen::SparseMatrix<double> Jw(rows, rows);
+    Jw.setFromTriplets(tw.begin(), tw.end());
+    const Eigen::MatrixXd J = Eigen::MatrixXd(Jp) + response->share * (Jw * *response->compliance_m_per_pa);
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(J);
+    dp = lu.solve(-r);
+    return dp.allFinite();
+  };
+
+  Eigen::VectorXd r = evaluate(p, true);
   // Converged when the mass residual is round-off against the crack's mass (1e-12) and the last
   // update was small (1e-6 of the pressure): Newton's next update is then its square. The
   // update itself has a round-off floor of about K_f 1e-16 — far above 1e-16 p for a stiff
@@ -121,36 +178,34 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
   // (1e-14 (p + K_f)) ends the iteration.
   constexpr int kMaxIterations = 60;
   for (int it = 0; it < kMaxIterations; ++it) {
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    lu.compute(J);
-    if (lu.info() != Eigen::Success) {
+    Eigen::VectorXd dp;
+    if (!newton_step(r, dp)) {
+      const std::vector<double> w = sys.openings(p);
       double w_lo = INFINITY, w_hi = -INFINITY;
       int closed = 0;
-      for (std::size_t i = 0; i < n_cells; ++i)
-        if (sys.unknown[i] >= 0) {
-          w_lo = std::min(w_lo, net.cells[i].opening_m), w_hi = std::max(w_hi, net.cells[i].opening_m);
-          closed += net.cells[i].opening_m <= 0;
-        }
+      for (int c : sys.cell_of_row) {
+        w_lo = std::min(w_lo, w[c]), w_hi = std::max(w_hi, w[c]);
+        closed += w[c] <= 0;
+      }
       throw std::runtime_error("lubrication: step " + std::to_string(step) + ": the flow system is singular: " +
                                std::to_string(closed) + " of " + std::to_string(rows) +
                                " wetted elements are closed (openings " + significant(w_lo) + " .. " +
                                significant(w_hi) + " m)" +
                                (closed == rows ? "; with the crack closed everywhere the fluid has no volume to fill" : ""));
     }
-    const Eigen::VectorXd dp = lu.solve(-r);
     double norm = r.lpNorm<Eigen::Infinity>(), alpha = 1.0;
     std::vector<double> trial(p);
     Eigen::VectorXd r_trial;
     for (int halving = 0; halving < 30; ++halving) {
       for (std::size_t i = 0; i < n_cells; ++i)
         if (sys.unknown[i] >= 0) trial[i] = p[i] + alpha * dp[sys.unknown[i]];
-      r_trial = sys.residual(trial, nullptr);
+      r_trial = evaluate(trial, false);
       const bool finite = r_trial.allFinite();
       if (finite && (r_trial.lpNorm<Eigen::Infinity>() < norm || norm <= 1e-12 * mass_scale)) break;
       alpha *= 0.5;
     }
     p = trial;
-    r = sys.residual(p, &J);
+    r = evaluate(p, true);
     out.iterations = it + 1;
     double p_scale = 0;
     for (std::size_t i = 0; i < n_cells; ++i) p_scale = std::max(p_scale, std::abs(p[i]));
@@ -167,15 +222,17 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
                                " of the crack's mass, last update " + significant(update) +
                                " Pa); shorten the coupling window");
   }
+  const std::vector<double> w = sys.openings(p);
   out.pressure_pa = p;
+  out.opening_m = w;
   out.mass_kg_per_m.assign(n_cells, 0.0);
   for (std::size_t i = 0; i < n_cells; ++i)
-    out.mass_kg_per_m[i] = sys.unknown[i] >= 0 ? fluid.density(p[i]) * sys.storage_m2[i] : mass_old[i];
-  for (std::size_t c = 0; c < net.connections.size(); ++c) {
-    const CrackConnection& k = net.connections[c];
+    out.mass_kg_per_m[i] =
+        sys.unknown[i] >= 0 ? fluid.density(p[i]) * std::max(w[i], 0.0) * net.cells[i].length_m : mass_old[i];
+  for (const CrackConnection& k : net.connections) {
     if (sys.unknown[k.a] < 0 || sys.unknown[k.b] < 0) continue;
     const double rho = 0.5 * (fluid.density(p[k.a]) + fluid.density(p[k.b]));
-    const double q = sys.transmissibility[c] * std::abs(p[k.b] - p[k.a]);
+    const double q = sys.transmissibility(w, k) * std::abs(p[k.b] - p[k.a]);
     out.max_reynolds = std::max(out.max_reynolds, rho * q / fluid.viscosity_pa_s);
   }
   return out;

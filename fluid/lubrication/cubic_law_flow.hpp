@@ -14,11 +14,14 @@
 // Storage uses the true opening (a closed cell holds no fluid, so mass is conserved exactly);
 // conductivity uses the hydraulic opening wh, so a just-inserted tip element (w ~ 0) still
 // conducts and its pressure is defined — it equals its neighbours' where it stores nothing.
-// Solved by Newton on the wetted cells' pressures with a sparse LU; a step that does not reduce
-// the residual is halved.
+// Solved by Newton on the wetted cells' pressures with a sparse LU (a dense one where the
+// openings answer the pressures, OpeningResponse below); a step that does not reduce the
+// residual is halved.
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "fluid/lubrication/crack_network.hpp"
 
@@ -41,8 +44,19 @@ struct FluidProperties {
   double density_slope(double pressure_pa) const;  // d rho / dp
 };
 
+// The solid's response the fluid anticipates (crack_compliance.hpp): the openings become
+// w_i(p) = w_i + share sum_j C_ij (p_j - p_loaded_j) over the wetted cells (rows of C in the
+// network's order of wetted cells), where p_loaded is the pressure the solid was given and share
+// the fraction of the window this step ends at (the walls move linearly through the window).
+struct OpeningResponse {
+  const Eigen::MatrixXd* compliance_m_per_pa = nullptr;
+  std::vector<double> loaded_pressure_pa;  // per cell
+  double share = 1.0;
+};
+
 struct FlowStepResult {
   std::vector<double> pressure_pa;    // per cell (0 where not wetted)
+  std::vector<double> opening_m;      // per cell: the network's, or with the anticipated response
   std::vector<double> mass_kg_per_m;  // per cell, rho max(w, 0) L
   int iterations = 0;
   double max_reynolds = 0;            // rho |q| / mu over the connections
@@ -53,6 +67,7 @@ struct FlowStepResult {
 // step and the residual when Newton does not converge, and on a non-finite pressure.
 FlowStepResult cubic_law_step(const CrackNetwork& network, const FluidProperties& fluid,
                               const std::vector<double>& mass_old, const std::vector<double>& pressure_guess,
-                              double injection_rate_m2_per_s, double dt_s, std::uint64_t step);
+                              double injection_rate_m2_per_s, double dt_s, std::uint64_t step,
+                              const OpeningResponse* response = nullptr);
 
 }  // namespace hydrofrac::lubrication

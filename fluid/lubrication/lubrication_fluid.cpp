@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -38,16 +39,20 @@ protocol::Ack LubricationFluid::configure(const protocol::Configure& request) {
   injection_rate_m2_per_s_ = s.number("injection_rate_m2_per_s", Bounds::at_least(0));
   initial_pressure_pa_ = s.number_or("initial_pressure_pa", 0.0, Bounds::at_least(0));
   steps_per_window_ = static_cast<std::uint32_t>(s.integer_or("steps_per_window", 1, Bounds::between(1, 1e6)));
+  coupling_plane_modulus_pa_ = s.number_or("coupling_plane_modulus_pa", 0.0, Bounds::at_least(0));
+  warned_no_loads_ = false;
+  compliance_ = {};
   std::string lb_only;
   for (const std::string& k : s.keys())
     for (const char* lb : {"dx_m", "window", "collision", "trt_magic", "injection_radius_m", "max_mach", "max_wall_mach",
                            "slot"})
       if (k == lb) lb_only += (lb_only.empty() ? "" : ", ") + k;
   std::fprintf(stderr,
-               "[lubrication] rho %g kg/m^3, mu %g Pa s, K_f %g Pa (%s), w_min %g m, Q0 %g m^2/s, %u step(s) per window%s%s\n",
+               "[lubrication] rho %g kg/m^3, mu %g Pa s, K_f %g Pa (%s), w_min %g m, Q0 %g m^2/s, %u step(s) per window%s%s%s\n",
                fluid_.density_kg_per_m3, fluid_.viscosity_pa_s, fluid_.bulk_modulus_pa, eos.c_str(), fluid_.minimum_opening_m,
-               injection_rate_m2_per_s_, steps_per_window_, lb_only.empty() ? "" : "; not used here (LB keys): ",
-               lb_only.c_str());
+               injection_rate_m2_per_s_, steps_per_window_,
+               coupling_plane_modulus_pa_ > 0 ? "; anticipating a straight crack's compliance (E' given)" : "",
+               lb_only.empty() ? "" : "; not used here (LB keys): ", lb_only.c_str());
   state_ = {};
   checkpoints_.clear();
   initial_fill_.clear();
@@ -110,14 +115,32 @@ protocol::AdvanceResult LubricationFluid::advance(const protocol::Advance& reque
   }
   state_.started = true;
 
+  // The solid's response anticipated (crack_compliance.hpp): needs the loads the solid was given
+  // on these walls, which the serial-implicit scheme sends.
+  std::optional<OpeningResponse> response;
+  if (coupling_plane_modulus_pa_ > 0) {
+    const protocol::WallLoads* loads = request.input.wall_loads ? &*request.input.wall_loads : nullptr;
+    if (loads && loads->segments.size() == walls.segments.size()) {
+      response.emplace(loaded_pressures(net, *loads));
+    } else if (!warned_no_loads_) {
+      std::fprintf(stderr,
+                   "[lubrication] warning: fluid.coupling_plane_modulus_pa is set but Advance of step %llu carries %s; "
+                   "the solid's response is anticipated only under coupling.scheme = \"serial-implicit\"\n",
+                   static_cast<unsigned long long>(request.step),
+                   loads ? "loads for another wall mesh" : "no loads the solid was given");
+      warned_no_loads_ = true;
+    }
+  }
+
   FlowStepResult step;
   int newton = 0;
   double reynolds = 0;
   for (std::uint32_t k = 1; k <= steps_per_window_; ++k) {
     const double f = static_cast<double>(k) / steps_per_window_;
     for (std::size_t i = 0; i < n; ++i) net.cells[i].opening_m = w_start[i] + f * (w_end[i] - w_start[i]);
+    if (response) response->share = f;
     step = cubic_law_step(net, fluid_, mass, pressure, injection_rate_m2_per_s_, window_s / steps_per_window_,
-                          request.step);
+                          request.step, response ? &*response : nullptr);
     mass = step.mass_kg_per_m;
     pressure = step.pressure_pa;
     newton = std::max(newton, step.iterations);
@@ -176,6 +199,36 @@ protocol::AdvanceResult LubricationFluid::advance(const protocol::Advance& reque
       {"max_reynolds", reynolds},
       {"newton_iterations", static_cast<double>(newton)}};
   return result;
+}
+
+OpeningResponse LubricationFluid::loaded_pressures(const CrackNetwork& net, const protocol::WallLoads& loads) {
+  std::vector<std::uint32_t> wetted;
+  for (const CrackCell& c : net.cells)
+    if (c.wetted) wetted.push_back(c.element);
+  // The compliance of the wetted cells, kept while they stay the same (between insertions).
+  if (wetted != compliance_.elements) compliance_ = straight_crack_compliance(net, coupling_plane_modulus_pa_);
+  OpeningResponse r;
+  r.compliance_m_per_pa = &compliance_.compliance_m_per_pa;
+  r.loaded_pressure_pa.assign(net.cells.size(), 0.0);
+  bool any_wetted = false;
+  for (const protocol::SegmentLoad& sl : loads.segments) any_wetted = any_wetted || sl.wetted;
+  for (std::size_t i = 0; i < net.cells.size(); ++i) {
+    const CrackCell& c = net.cells[i];
+    if (!any_wetted) {
+      // No wetted load: the solid stood under its own priming pressure (solid.loading), which
+      // the shipped scenes give as the fluid's initial pressure too.
+      r.loaded_pressure_pa[i] = initial_pressure_pa_;
+      continue;
+    }
+    double sum = 0;
+    int count = 0;
+    for (int side = 0; side < 2; ++side) {
+      const protocol::SegmentLoad& sl = loads.segments[static_cast<std::size_t>(c.face[side])];
+      if (sl.wetted) sum += sl.pressure_pa, ++count;
+    }
+    r.loaded_pressure_pa[i] = count ? sum / count : 0.0;  // a dry face: the solid got no pressure there
+  }
+  return r;
 }
 
 void LubricationFluid::checkpoint(std::uint32_t id) { checkpoints_[id] = state_; }

@@ -22,7 +22,9 @@
 // density_kg_per_m3 (1000), viscosity_m2_per_s (kinematic, as the LB's; or viscosity_pa_s),
 // bulk_modulus_pa (2.2e9, water), initial_pressure_pa (0: the fluid already in the crack at
 // the start), minimum_opening_m (1e-6), steps_per_window (1), equation_of_state
-// ("exponential", or "linear" as the LB's). The LB's own keys (dx_m, window,
+// ("exponential", or "linear" as the LB's), coupling_plane_modulus_pa (absent: off; E' of the
+// solid, whose response under serial-implicit coupling the fluid then anticipates:
+// crack_compliance.hpp). The LB's own keys (dx_m, window,
 // collision, ...) are ignored, so the LB's [fluid] section runs with the executable swapped.
 //
 // State — per element id the fluid mass and pressure, the time, the initial and injected
@@ -32,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "fluid/lubrication/crack_compliance.hpp"
 #include "fluid/lubrication/cubic_law_flow.hpp"
 #include "hydrofrac/messages/solver.hpp"
 
@@ -60,6 +63,9 @@ class LubricationFluid final : public protocol::Solver {
     std::map<std::uint32_t, CellState> cells;  // by interface element id
   };
 
+  // The anticipated response's input: the compliance and the pressure the solid was given per cell.
+  OpeningResponse loaded_pressures(const CrackNetwork& net, const protocol::WallLoads& loads);
+
   FluidProperties fluid_;
   double injection_rate_m2_per_s_ = 0;
   double initial_pressure_pa_ = 0;
@@ -67,6 +73,9 @@ class LubricationFluid final : public protocol::Solver {
   State state_;
   std::map<std::uint32_t, State> checkpoints_;
   std::map<std::uint32_t, double> initial_fill_;  // kg/m per element id: the first walls, full
+  double coupling_plane_modulus_pa_ = 0;  // > 0: anticipate a straight crack's compliance
+  CrackCompliance compliance_;            // of the last wetted cells (not state: rebuilt on demand)
+  bool warned_no_loads_ = false;
 };
 
 }  // namespace hydrofrac::lubrication
