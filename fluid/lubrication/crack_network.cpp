@@ -104,27 +104,37 @@ CrackNetwork build_crack_network(const protocol::WallMesh& walls) {
         }
       }
 
-  // The injection cells: nearest centre(s) to each injection point, equal shares. A point must
-  // lie on the crack: within the nearest element's own length of its centre (a KGD's source on
-  // the node between two elements is half a length away).
+  // The injection cells: the source spread over the cells by the hat function of each cell's
+  // length, weight max(0, 1 - d / L) at distance d from its centre, normalised — linear
+  // interpolation along the crack: a point on the node between two elements gives each half, a
+  // point at a centre gives that cell all. Continuous in the wall positions, so an implicit
+  // iteration does not see the source jump between two equally near cells on round-off (it did
+  // with "the nearest ones, within 1e-9": a discrete switch that stalled the coupling). A point
+  // must lie on the crack: within the nearest element's own length of its centre.
   std::vector<std::uint32_t> sources;
   for (const protocol::Point& p : walls.injection_points) {
     double nearest = INFINITY, nearest_length = 0;
-    for (const CrackCell& c : net.cells) {
+    std::uint32_t nearest_cell = 0;
+    for (std::uint32_t i = 0; i < net.cells.size(); ++i) {
+      const CrackCell& c = net.cells[i];
       const double d = std::hypot(c.x - p.x, c.y - p.y);
-      if (d < nearest) nearest = d, nearest_length = c.length_m;
+      if (d < nearest) nearest = d, nearest_length = c.length_m, nearest_cell = i;
     }
     if (nearest > nearest_length)
       throw std::runtime_error("lubrication: the injection point (" + std::to_string(p.x) + ", " + std::to_string(p.y) +
                                ") m is " + std::to_string(nearest) +
                                " m from the nearest crack element: the crack does not reach it");
     std::vector<std::uint32_t> here;
+    std::vector<double> weight;
+    double total = 0;
     for (std::uint32_t i = 0; i < net.cells.size(); ++i) {
       const double d = std::hypot(net.cells[i].x - p.x, net.cells[i].y - p.y);
-      if (d <= nearest + 1e-9 * std::max(nearest, net.cells[i].length_m)) here.push_back(i);
+      const double w = 1.0 - d / net.cells[i].length_m;
+      if (w > 0) here.push_back(i), weight.push_back(w), total += w;
     }
-    for (std::uint32_t i : here)
-      net.cells[i].source_share += 1.0 / (static_cast<double>(here.size()) * walls.injection_points.size());
+    if (here.empty()) here = {nearest_cell}, weight = {1.0}, total = 1.0;  // exactly one length away
+    for (std::size_t k = 0; k < here.size(); ++k)
+      net.cells[here[k]].source_share += weight[k] / (total * static_cast<double>(walls.injection_points.size()));
     sources.insert(sources.end(), here.begin(), here.end());
   }
 

@@ -9,9 +9,10 @@
 //     elements share the duplicated node on each side; where cracks meet (a branch, a crack
 //     reaching a discontinuity) the copies of the junction node join every pair of elements
 //     around it, so a junction is the set of pairwise connections between its elements.
-//   * the cells that take the injection: the ones whose centre is nearest the injection point
-//     (all of them, in equal shares, where several are equally near: a source on a node between
-//     two elements, as in a symmetric KGD).
+//   * the cells that take the injection: the source spread by each cell's hat function,
+//     weight max(0, 1 - d / L) at distance d from its centre, normalised (linear interpolation
+//     along the crack: a source on the node between two elements, as in a symmetric KGD, gives
+//     each half; continuous in the wall positions, as an implicit coupling iteration needs).
 //
 // Only the cells connected to an injection cell are wetted; the rest (cracks the fluid cannot
 // reach) carry no load.

@@ -58,6 +58,29 @@ TEST(CrackNetwork, AStraightCrackHasOneCellPerElementWithItsOpeningAndItsNeighbo
   for (const CrackCell& c : net.cells) EXPECT_TRUE(c.wetted);
 }
 
+// The source is spread by each cell's hat function (linear interpolation along the crack): a
+// point 0.3 of an element length from a node gives 0.8 and 0.2 to the two elements around it,
+// and a wall moved by round-off moves the shares by round-off, not by a half (the nearest-cell
+// rule switched between 1/2 + 1/2 and 1 + 0 there, which stalled implicit coupling iterations).
+TEST(CrackNetwork, TheSourceIsSharedByHatFunctionsContinuouslyInTheWalls) {
+  auto walls = straight_crack(4, 1.0, [](double x) { return 1e-3 * (1.0 - x * x); });
+  walls.injection_points.front().x = 0.15;  // elements 2 ([0, 0.5], centre 0.25) and 1 (centre -0.25)
+  CrackNetwork net = build_crack_network(walls);
+  // Weights 1 - 0.1 / 0.5 = 0.8 and 1 - 0.4 / 0.5 = 0.2 (the tilt changes the length by 6e-7).
+  EXPECT_NEAR(net.cells[2].source_share, 0.8, 1e-6);
+  EXPECT_NEAR(net.cells[1].source_share, 0.2, 1e-6);
+  EXPECT_NEAR(net.cells[0].source_share + net.cells[3].source_share, 0.0, 1e-15);
+
+  // The symmetric source, one node moved by 1e-9 m (element 2's centre by 5e-10 m, above the old
+  // rule's 1e-9 relative tie, so that rule gave element 1 all): the shares stay 1/2 to 1e-8.
+  auto nudged = straight_crack(4, 1.0, [](double x) { return 1e-3 * (1.0 - x * x); });
+  for (protocol::WallNode& n : nudged.nodes)
+    if (std::abs(n.x - 0.5) < 1e-12) n.x += 1e-9;
+  net = build_crack_network(nudged);
+  EXPECT_NEAR(net.cells[1].source_share, 0.5, 1e-8);
+  EXPECT_NEAR(net.cells[2].source_share, 0.5, 1e-8);
+}
+
 TEST(CrackNetwork, ABranchJoinsEveryPairAroundTheJunctionAndADisconnectedCrackStaysDry) {
   // Two elements on y = 0 meeting at x = 0 (lower copy 1, upper copy 4), and a branch element 7
   // going up from the junction to node 10. The junction has three copies: 1 (below the main
