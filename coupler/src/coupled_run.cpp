@@ -351,6 +351,8 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
       const auto window_start = Clock::now();
       WindowResult result = scheme->advance(window);
       for (const ParticipantReport& r : result.reports) monitor.check(r, window);
+      for (const protocol::Scalar& sc : result.scalars)
+        if (sc.name == "converged" && sc.value == 0) ++summary.unconverged_coupling;
       step += n;
       ++summary.windows;
       if (file.columns().empty()) file.define_columns(history.define(result));
@@ -380,6 +382,7 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
     file.set_attribute("status", "completed");
     file.set_attribute("message", "");
     file.set_attribute("unconverged_windows", static_cast<double>(summary.unconverged));
+    file.set_attribute("unconverged_coupling_windows", static_cast<double>(summary.unconverged_coupling));
     file.set_attribute("max_residual", monitor.max_residual());
     file.set_attribute("wall_s", summary.wall_s);
     file.set_attribute("comm_s", summary.comm_s);

@@ -30,10 +30,15 @@ int main(int argc, char** argv) {
   try {
     const auto settings = hydrofrac::coupler::read_run_settings(scene_path);
     const auto summary = hydrofrac::coupler::run_coupled(settings, options);
-    std::printf("hydrofrac: %llu steps in %llu windows, %.2f s (%.1f %% waiting on communication); %llu unconverged\n",
+    std::printf("hydrofrac: %llu steps in %llu windows, %.2f s (%.1f %% waiting on communication); %llu unconverged",
                 static_cast<unsigned long long>(summary.steps), static_cast<unsigned long long>(summary.windows),
                 summary.wall_s, summary.wall_s > 0 ? 100.0 * summary.comm_s / summary.wall_s : 0.0,
                 static_cast<unsigned long long>(summary.unconverged));
+    // An implicit scheme's windows accepted at coupling.max_iterations (on_unconverged = "warn").
+    if (summary.unconverged_coupling)
+      std::printf(", %llu windows' coupling iterations unconverged",
+                  static_cast<unsigned long long>(summary.unconverged_coupling));
+    std::printf("\n");
     std::printf("hydrofrac: results in %s\n", summary.output_path.c_str());
     return 0;
   } catch (const std::exception& e) {

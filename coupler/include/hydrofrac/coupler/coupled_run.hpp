@@ -30,7 +30,8 @@ struct RunSummary {
   std::string output_path;
   std::uint64_t steps = 0;
   std::uint64_t windows = 0;
-  std::uint64_t unconverged = 0;
+  std::uint64_t unconverged = 0;           // windows a participant left above its residual tolerance
+  std::uint64_t unconverged_coupling = 0;  // implicit schemes: windows accepted at max_iterations
   double wall_s = 0;
   double comm_s = 0;
 };
