@@ -60,6 +60,13 @@ double relative_pressure_change(const Eigen::VectorXd& y, const Eigen::VectorXd&
   return norm > 0 ? std::sqrt(change / norm) : std::numeric_limits<double>::infinity();
 }
 
+void CouplingIteration::trace(const IterationMeasures& m, std::uint32_t k) const {
+  if (!settings_.trace) return;
+  std::fprintf(stderr, "[coupler] trace: window at step %llu, iteration %u: walls change %.3e (limit %.1e), loads residual %.3e (limit %.1e)\n",
+               static_cast<unsigned long long>(window_.first_step), k, m.walls, settings_.walls_limit, m.loads,
+               settings_.loads_limit);
+}
+
 std::string CouplingIteration::where() const {
   std::ostringstream os;
   os << "coupling.scheme = \"" << scheme_ << "\" with acceleration \"" << settings_.acceleration.kind

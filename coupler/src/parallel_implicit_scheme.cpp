@@ -121,6 +121,7 @@ WindowResult ParallelImplicitScheme::advance(const Window& window) {
     iteration.add(std::move(solid));
     iteration.add(std::move(fluid));
     const bool done = iteration.converged(m);
+    iteration.trace(m, k);
     if (!done) iteration.check_divergence(m, k);
     if (done || k >= settings_.max_iterations) {
       if (!done) iteration.unconverged(m, unconverged_windows_);

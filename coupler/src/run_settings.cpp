@@ -31,7 +31,7 @@ ParticipantSpec read_participant(const SceneTable& section, protocol::Role role)
 void read_implicit_settings(const SceneTable& c, const std::string& source, CouplingSettings& cs) {
   static const char* keys[] = {"acceleration", "initial_relaxation", "max_iterations", "windows_reused",
                                "max_used_iterations", "filter", "filter_limit", "walls_limit", "loads_limit",
-                               "divergence_factor"};
+                               "divergence_factor", "trace"};
   if (!cs.implicit()) {
     for (const char* k : keys)
       if (c.has(k))
@@ -60,6 +60,7 @@ void read_implicit_settings(const SceneTable& c, const std::string& source, Coup
   cs.walls_limit = c.number_or("walls_limit", cs.walls_limit, Bounds::positive());
   cs.loads_limit = c.number_or("loads_limit", cs.loads_limit, Bounds::positive());
   cs.divergence_factor = c.number_or("divergence_factor", cs.divergence_factor, Bounds::at_least(1.0));
+  cs.trace = c.boolean_or("trace", false);
 }
 
 }  // namespace

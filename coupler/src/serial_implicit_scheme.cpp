@@ -100,6 +100,7 @@ WindowResult SerialImplicitScheme::advance(const Window& window) {
     iteration.add(std::move(fluid));
     // At k = 1 the walls measure compares with the last window's walls (as preCICE does).
     const bool done = iteration.converged(m);
+    iteration.trace(m, k);
     if (!done) iteration.check_divergence(m, k);
     if (done || k >= settings_.max_iterations) {
       if (!done) iteration.unconverged(m, unconverged_windows_);

@@ -52,6 +52,8 @@ class CouplingIteration {
   // Throws ConvergenceError when a measure is not finite or the residual has grown past
   // coupling.divergence_factor times the window's first.
   void check_divergence(const IterationMeasures& m, std::uint32_t iteration);
+  // With coupling.trace, one line per iteration on stderr: the measures against their limits.
+  void trace(const IterationMeasures& m, std::uint32_t iteration) const;
   // A participant failed (threw) at iteration k. If the coupling residual was growing, the
   // failure is the divergence's symptom (walls crossing, a blown-up pressure): throws a
   // ConvergenceError naming the divergence and quoting the participant; otherwise rethrows.

@@ -43,6 +43,7 @@ struct CouplingSettings {
   // A window whose coupling residual exceeds this multiple of its first iteration's stops the
   // run: the iteration diverges (e.g. constant relaxation with omega above 2 / (1 + r)).
   double divergence_factor = 1e3;
+  bool trace = false;                   // print every coupling iteration's measures (stderr)
   bool implicit() const { return scheme == "serial-implicit" || scheme == "parallel-implicit"; }
 };
 
