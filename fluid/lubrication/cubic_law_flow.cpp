@@ -147,11 +147,35 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
   // The Newton matrix: sparse (the openings given), or dense where the openings answer the
   // pressures through the compliance: J = dR/dp + dR/dw share C.
   std::vector<Eigen::Triplet<double>> tp, tw;
+  // The fluid lag (fluid.cavitation_pressure_pa): per cell the complementarity of the mass
+  // residual R >= 0 (room left) and p - p_cav >= 0, written as min(R, (p - p_cav) M / K_f) = 0
+  // (semi-smooth Newton; M the crack's mass, so both are masses): a cell the fluid cannot fill
+  // stays partly empty at p_cav. `lag` marks the rows where the pressure branch is the smaller.
+  const bool lagging = std::isfinite(fluid.cavitation_pressure_pa);
+  std::vector<char> lag(static_cast<std::size_t>(rows), 0);
   auto evaluate = [&](const std::vector<double>& at, bool with_jacobian) {
     tp.clear(), tw.clear();
-    return sys.residual(at, with_jacobian ? &tp : nullptr, with_jacobian && response ? &tw : nullptr);
+    Eigen::VectorXd F = sys.residual(at, with_jacobian ? &tp : nullptr, with_jacobian && response ? &tw : nullptr);
+    if (lagging)
+      for (Eigen::Index row = 0; row < rows; ++row) {
+        const double b = (at[sys.cell_of_row[static_cast<std::size_t>(row)]] - fluid.cavitation_pressure_pa) *
+                         mass_scale / fluid.bulk_modulus_pa;
+        const bool lagged = b < F[row];
+        if (lagged) F[row] = b;
+        if (with_jacobian) lag[static_cast<std::size_t>(row)] = lagged;
+      }
+    return F;
   };
   auto newton_step = [&](const Eigen::VectorXd& r, Eigen::VectorXd& dp) {
+    if (lagging) {
+      // The lagged rows are p_row = p_cav: their derivatives replace the mass equation's.
+      const auto drop = [&](std::vector<Eigen::Triplet<double>>& t) {
+        std::erase_if(t, [&](const Eigen::Triplet<double>& e) { return lag[static_cast<std::size_t>(e.row())] != 0; });
+      };
+      drop(tp), drop(tw);
+      for (Eigen::Index row = 0; row < rows; ++row)
+        if (lag[static_cast<std::size_t>(row)]) tp.emplace_back(row, row, mass_scale / fluid.bulk_modulus_pa);
+    }
     Eigen::SparseMatrix<double> Jp(rows, rows);
     Jp.setFromTriplets(tp.begin(), tp.end());
     if (!response) {
@@ -225,10 +249,17 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
   const std::vector<double> w = sys.openings(p);
   out.pressure_pa = p;
   out.opening_m = w;
+  // The mass each cell holds: its old mass plus what flowed in, rho S - R (R the mass residual:
+  // the room left in a lagging cell, round-off in a full one), so the total changes by the
+  // injected mass exactly, the flows cancelling pair by pair.
+  const Eigen::VectorXd room = sys.residual(p, nullptr, nullptr);
   out.mass_kg_per_m.assign(n_cells, 0.0);
-  for (std::size_t i = 0; i < n_cells; ++i)
+  for (std::size_t i = 0; i < n_cells; ++i) {
+    const int row = sys.unknown[i];
     out.mass_kg_per_m[i] =
-        sys.unknown[i] >= 0 ? fluid.density(p[i]) * std::max(w[i], 0.0) * net.cells[i].length_m : mass_old[i];
+        row >= 0 ? fluid.density(p[i]) * std::max(w[i], 0.0) * net.cells[i].length_m - room[row] : mass_old[i];
+    if (row >= 0 && lagging && lag[static_cast<std::size_t>(row)]) ++out.lagging_cells;
+  }
   for (const CrackConnection& k : net.connections) {
     if (sys.unknown[k.a] < 0 || sys.unknown[k.b] < 0) continue;
     const double rho = 0.5 * (fluid.density(p[k.a]) + fluid.density(p[k.b]));

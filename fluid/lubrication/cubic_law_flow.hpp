@@ -14,9 +14,13 @@
 // Storage uses the true opening (a closed cell holds no fluid, so mass is conserved exactly);
 // conductivity uses the hydraulic opening wh, so a just-inserted tip element (w ~ 0) still
 // conducts and its pressure is defined — it equals its neighbours' where it stores nothing.
+// With a cavitation pressure p_cav (FluidProperties) a cell may instead hold less than it has
+// room for, at p = p_cav: per cell R_i >= 0, p_i >= p_cav, R_i (p_i - p_cav) = 0 (R_i the left
+// side minus the right, the room left), a front advancing cell by cell behind a lag.
 // Solved by Newton on the wetted cells' pressures with a sparse LU (a dense one where the
 // openings answer the pressures, OpeningResponse below); a step that does not reduce the
 // residual is halved.
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -38,6 +42,10 @@ struct FluidProperties {
   double viscosity_pa_s = 1e-3;      // dynamic
   double bulk_modulus_pa = 2.2e9;    // water
   double minimum_opening_m = 1e-6;   // w_min: conductivity floor
+  // p_cav: the fluid lags the crack where it cannot fill it — a cell stays partly empty at this
+  // pressure (the lag at zero pressure of Garagash & Detournay, J. Appl. Mech. 67, 2000, at
+  // p_cav = 0) instead of sucking below it. Infinite (the default): no lag, any pressure.
+  double cavitation_pressure_pa = -INFINITY;
   EquationOfState equation_of_state = EquationOfState::Exponential;
 
   double density(double pressure_pa) const;
@@ -59,6 +67,7 @@ struct FlowStepResult {
   std::vector<double> opening_m;      // per cell: the network's, or with the anticipated response
   std::vector<double> mass_kg_per_m;  // per cell, rho max(w, 0) L
   int iterations = 0;
+  int lagging_cells = 0;              // partly empty, at the cavitation pressure
   double max_reynolds = 0;            // rho |q| / mu over the connections
 };
 

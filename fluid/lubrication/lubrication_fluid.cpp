@@ -28,6 +28,8 @@ protocol::Ack LubricationFluid::configure(const protocol::Configure& request) {
                               : s.number_or("viscosity_pa_s", fluid_.viscosity_pa_s, Bounds::positive());
   fluid_.bulk_modulus_pa = s.number_or("bulk_modulus_pa", fluid_.bulk_modulus_pa, Bounds::positive());
   fluid_.minimum_opening_m = s.number_or("minimum_opening_m", fluid_.minimum_opening_m, Bounds::positive());
+  if (s.has("cavitation_pressure_pa"))
+    fluid_.cavitation_pressure_pa = s.number("cavitation_pressure_pa", Bounds::between(-1e12, 1e12));
   const std::string eos = s.string_or("equation_of_state", "exponential");
   if (eos != "exponential" && eos != "linear")
     throw protocol::SceneError("scene: key 'fluid.equation_of_state' = \"" + eos +
@@ -48,10 +50,11 @@ protocol::Ack LubricationFluid::configure(const protocol::Configure& request) {
                            "slot"})
       if (k == lb) lb_only += (lb_only.empty() ? "" : ", ") + k;
   std::fprintf(stderr,
-               "[lubrication] rho %g kg/m^3, mu %g Pa s, K_f %g Pa (%s), w_min %g m, Q0 %g m^2/s, %u step(s) per window%s%s%s\n",
+               "[lubrication] rho %g kg/m^3, mu %g Pa s, K_f %g Pa (%s), w_min %g m, Q0 %g m^2/s, %u step(s) per window%s%s%s%s\n",
                fluid_.density_kg_per_m3, fluid_.viscosity_pa_s, fluid_.bulk_modulus_pa, eos.c_str(), fluid_.minimum_opening_m,
                injection_rate_m2_per_s_, steps_per_window_,
                coupling_plane_modulus_pa_ > 0 ? "; anticipating a straight crack's compliance (E' given)" : "",
+               std::isfinite(fluid_.cavitation_pressure_pa) ? ("; lag at " + std::to_string(fluid_.cavitation_pressure_pa) + " Pa").c_str() : "",
                lb_only.empty() ? "" : "; not used here (LB keys): ", lb_only.c_str());
   state_ = {};
   checkpoints_.clear();
@@ -133,7 +136,7 @@ protocol::AdvanceResult LubricationFluid::advance(const protocol::Advance& reque
   }
 
   FlowStepResult step;
-  int newton = 0;
+  int newton = 0, lagging = 0;
   double reynolds = 0;
   for (std::uint32_t k = 1; k <= steps_per_window_; ++k) {
     const double f = static_cast<double>(k) / steps_per_window_;
@@ -145,6 +148,7 @@ protocol::AdvanceResult LubricationFluid::advance(const protocol::Advance& reque
     pressure = step.pressure_pa;
     newton = std::max(newton, step.iterations);
     reynolds = std::max(reynolds, step.max_reynolds);
+    lagging = step.lagging_cells;
   }
   state_.injected_kg_per_m += fluid_.density_kg_per_m3 * injection_rate_m2_per_s_ * window_s;
 
@@ -197,7 +201,8 @@ protocol::AdvanceResult LubricationFluid::advance(const protocol::Advance& reque
       {"front_distance_m", front},
       {"min_opening_m", std::isfinite(min_opening) ? min_opening : 0.0},
       {"max_reynolds", reynolds},
-      {"newton_iterations", static_cast<double>(newton)}};
+      {"newton_iterations", static_cast<double>(newton)},
+      {"lagging_cells", static_cast<double>(lagging)}};
   return result;
 }
 

@@ -11,10 +11,11 @@
 // The first walls the fluid is given hold fluid at fluid.initial_pressure_pa; every iteration
 // of the first window starts from that fluid.
 //
-// Front: no lag — every element connected to the injection point is wetted, as in the KGD
-// reference (scripts/kgd_reference.py) and cohesive-zone models of hydraulic fracture; a
-// just-inserted element starts empty (mass 0) and fills through its conductivity floor
-// (fluid.minimum_opening_m). Viscous shear on the faces, (w/2) dp/ds, is not applied: against
+// Front: every element connected to the injection point is wetted, as in the KGD reference
+// (scripts/kgd_reference.py) and cohesive-zone models of hydraulic fracture; a just-inserted
+// element starts empty (mass 0) and fills through its conductivity floor
+// (fluid.minimum_opening_m) — at whatever suction that takes, or, with
+// fluid.cavitation_pressure_pa, partly empty at that pressure until it fills (a lag). Viscous shear on the faces, (w/2) dp/ds, is not applied: against
 // the pressure it is of order (w / 2l)(dp_viscous / p), small where the viscous drop is (the
 // toughness regime; at K = 4 the reference's drop is ~3 %), not near the M-vertex's tip.
 //
@@ -22,7 +23,8 @@
 // density_kg_per_m3 (1000), viscosity_m2_per_s (kinematic, as the LB's; or viscosity_pa_s),
 // bulk_modulus_pa (2.2e9, water), initial_pressure_pa (0: the fluid already in the crack at
 // the start), minimum_opening_m (1e-6), steps_per_window (1), equation_of_state
-// ("exponential", or "linear" as the LB's), coupling_plane_modulus_pa (absent: off; E' of the
+// ("exponential", or "linear" as the LB's), cavitation_pressure_pa (absent: no lag; else the
+// pressure of the partly empty cells the fluid lags in, cubic_law_flow.hpp), coupling_plane_modulus_pa (absent: off; E' of the
 // solid, whose response under serial-implicit coupling the fluid then anticipates:
 // crack_compliance.hpp). The LB's own keys (dx_m, window,
 // collision, ...) are ignored, so the LB's [fluid] section runs with the executable swapped.

@@ -186,6 +186,47 @@ TEST(CubicLawStep, TheLinearEquationOfStateIsTheLbsAndStaysPositive) {
   EXPECT_GT(gel.density(-10 * gel.bulk_modulus_pa), 0.0);
 }
 
+// The fluid lag (fluid.cavitation_pressure_pa): a rigid slot of four cells, the two middle ones
+// full and fed by the source, the two tip cells empty. Without a lag the tips suck (a pressure
+// below zero draws their fill); with p_cav = 0 they stay partly empty at 0 (to round-off), holding just
+// what flowed in, rho_ik T p_A dt each, and the middle cells' pressure solves one scalar equation
+// — rho(p) S - m_A - dt Q rho_0 / 2 + (rho(p) + rho(0)) / 2 T p dt = 0, T = w^3 / (12 mu d) —
+// found here by bisection, independently of the step's Newton (1e-9 relative: both to round-off).
+// The total mass is the initial plus the injected, to round-off (1e-13).
+TEST(CubicLawStep, ACellTheFluidCannotFillLagsAtTheCavitationPressure) {
+  const double w = 1e-4;
+  const auto walls = straight_crack(4, 0.05, [&](double) { return w; });
+  CrackNetwork net = build_crack_network(walls);
+  for (CrackCell& c : net.cells) c.opening_m = w;  // a uniform rigid slot, the tips too
+  FluidProperties water;
+  const double L = net.cells[1].length_m, d = net.connections[0].distance_m, q0 = 1e-7, dt = 1e-3;
+  std::vector<double> mass(4, 0.0), p(4, 0.0);
+  mass[1] = mass[2] = water.density_kg_per_m3 * w * L;  // full at p = 0
+  const FlowStepResult suction = cubic_law_step(net, water, mass, p, q0, dt, 0);
+  EXPECT_LT(suction.pressure_pa[0], 0.0) << "without a lag the empty tip sucks";
+
+  water.cavitation_pressure_pa = 0.0;
+  const FlowStepResult r = cubic_law_step(net, water, mass, p, q0, dt, 0);
+  const double T = w * w * w / (12 * water.viscosity_pa_s * d);
+  auto f = [&](double pa) {
+    return water.density(pa) * w * L - mass[1] - 0.5 * dt * q0 * water.density_kg_per_m3 +
+           0.5 * (water.density(pa) + water.density(0.0)) * T * pa * dt;
+  };
+  double lo = 0, hi = 1e7;
+  for (int k = 0; k < 200; ++k) (f(0.5 * (lo + hi)) > 0 ? hi : lo) = 0.5 * (lo + hi);
+  const double p_a = 0.5 * (lo + hi);
+  EXPECT_NEAR(r.pressure_pa[1] / p_a, 1.0, 1e-9);
+  EXPECT_NEAR(r.pressure_pa[2] / p_a, 1.0, 1e-9);
+  EXPECT_NEAR(r.pressure_pa[0], 0.0, 1e-12 * p_a);
+  EXPECT_NEAR(r.pressure_pa[3], 0.0, 1e-12 * p_a);
+  EXPECT_EQ(r.lagging_cells, 2);
+  const double inflow = 0.5 * (water.density(p_a) + water.density(0.0)) * T * p_a * dt;
+  EXPECT_NEAR(r.mass_kg_per_m[0] / inflow, 1.0, 1e-9);
+  EXPECT_LT(r.mass_kg_per_m[0], water.density_kg_per_m3 * w * L) << "partly empty";
+  const double total = std::accumulate(r.mass_kg_per_m.begin(), r.mass_kg_per_m.end(), 0.0);
+  EXPECT_NEAR(total / (mass[1] + mass[2] + dt * q0 * water.density_kg_per_m3), 1.0, 1e-13);
+}
+
 // Pressure diffusion from a line source in a long rigid slot of opening w (p << K_f, so the
 // storage is linear): c dp/dt = k d2p/dx2 with c = w / K_f, k = w^3 / (12 mu) and the flux
 // Q0 / 2 into each side; the source's pressure is p(0, t) = Q0 sqrt(t / (pi k c)) (Carslaw &
