@@ -148,22 +148,39 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
   // pressures through the compliance: J = dR/dp + dR/dw share C.
   std::vector<Eigen::Triplet<double>> tp, tw;
   // The fluid lag (fluid.cavitation_pressure_pa): per cell the complementarity of the mass
-  // residual R >= 0 (room left) and p - p_cav >= 0, written as min(R, (p - p_cav) M / K_f) = 0
-  // (semi-smooth Newton; M the crack's mass, so both are masses): a cell the fluid cannot fill
-  // stays partly empty at p_cav. `lag` marks the rows where the pressure branch is the smaller.
+  // residual R >= 0 (room left) and p - p_cav >= 0, written as min(R, c (p - p_cav)) = 0
+  // (semi-smooth Newton), c = dR/dp of the cell itself — what the cell would take in per pascal,
+  // through its compressibility, its anticipated opening and its flow — so that both branches
+  // are masses of the same scale (with c = M / K_f a stiff fluid's tiny c sent every cell with a
+  // little room in an iterate to the lag branch). A cell the fluid cannot fill stays partly
+  // empty at p_cav. `lag` marks the rows where the pressure branch is the smaller; c is taken at
+  // each Jacobian's point and kept through its line search.
+  // A tip cell near both branches at once can make them cycle through the dense response rows:
+  // after kFreezeAfter iterations the set is kept and Newton converges on it.
   const bool lagging = std::isfinite(fluid.cavitation_pressure_pa);
+  constexpr int kFreezeAfter = 30;
+  bool frozen = false;
   std::vector<char> lag(static_cast<std::size_t>(rows), 0);
+  std::vector<double> self(static_cast<std::size_t>(rows), 0.0);  // c per row
   auto evaluate = [&](const std::vector<double>& at, bool with_jacobian) {
     tp.clear(), tw.clear();
     Eigen::VectorXd F = sys.residual(at, with_jacobian ? &tp : nullptr, with_jacobian && response ? &tw : nullptr);
-    if (lagging)
-      for (Eigen::Index row = 0; row < rows; ++row) {
-        const double b = (at[sys.cell_of_row[static_cast<std::size_t>(row)]] - fluid.cavitation_pressure_pa) *
-                         mass_scale / fluid.bulk_modulus_pa;
-        const bool lagged = b < F[row];
-        if (lagged) F[row] = b;
-        if (with_jacobian) lag[static_cast<std::size_t>(row)] = lagged;
-      }
+    if (!lagging) return F;
+    if (with_jacobian) {
+      std::fill(self.begin(), self.end(), 0.0);
+      for (const auto& e : tp)
+        if (e.row() == e.col()) self[static_cast<std::size_t>(e.row())] += e.value();
+      for (const auto& e : tw)  // share dR_i/dw_k C_ki
+        self[static_cast<std::size_t>(e.row())] += response->share * e.value() * (*response->compliance_m_per_pa)(e.col(), e.row());
+      for (double& c : self) c = std::max(std::abs(c), 1e-300);
+    }
+    for (Eigen::Index row = 0; row < rows; ++row) {
+      const std::size_t k = static_cast<std::size_t>(row);
+      const double b = (at[sys.cell_of_row[k]] - fluid.cavitation_pressure_pa) * self[k];
+      const bool lagged = frozen ? lag[k] != 0 : b < F[row];  // the min, or the kept set
+      if (with_jacobian) lag[k] = lagged;
+      if (lagged) F[row] = b;
+    }
     return F;
   };
   auto newton_step = [&](const Eigen::VectorXd& r, Eigen::VectorXd& dp) {
@@ -174,7 +191,7 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
       };
       drop(tp), drop(tw);
       for (Eigen::Index row = 0; row < rows; ++row)
-        if (lag[static_cast<std::size_t>(row)]) tp.emplace_back(row, row, mass_scale / fluid.bulk_modulus_pa);
+        if (lag[static_cast<std::size_t>(row)]) tp.emplace_back(row, row, self[static_cast<std::size_t>(row)]);
     }
     Eigen::SparseMatrix<double> Jp(rows, rows);
     Jp.setFromTriplets(tp.begin(), tp.end());
@@ -200,8 +217,9 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
   // fluid — so it cannot be the test alone. Where large, nearly cancelling fluxes put the
   // residual's own floor above 1e-12 of the mass, an update at the pressure's round-off
   // (1e-14 (p + K_f)) ends the iteration.
-  constexpr int kMaxIterations = 60;
+  constexpr int kMaxIterations = 90;
   for (int it = 0; it < kMaxIterations; ++it) {
+    frozen = it >= kFreezeAfter;
     Eigen::VectorXd dp;
     if (!newton_step(r, dp)) {
       const std::vector<double> w = sys.openings(p);
@@ -217,7 +235,10 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
                                significant(w_hi) + " m)" +
                                (closed == rows ? "; with the crack closed everywhere the fluid has no volume to fill" : ""));
     }
-    double norm = r.lpNorm<Eigen::Infinity>(), alpha = 1.0;
+    // The line search on |F|_2, for which a Newton direction always descends (|F|_inf need not
+    // fall along it where the response rows couple every cell).
+    const double norm = r.norm(), inf_norm = r.lpNorm<Eigen::Infinity>();
+    double alpha = 1.0;
     std::vector<double> trial(p);
     Eigen::VectorXd r_trial;
     for (int halving = 0; halving < 30; ++halving) {
@@ -225,7 +246,7 @@ FlowStepResult cubic_law_step(const CrackNetwork& net, const FluidProperties& fl
         if (sys.unknown[i] >= 0) trial[i] = p[i] + alpha * dp[sys.unknown[i]];
       r_trial = evaluate(trial, false);
       const bool finite = r_trial.allFinite();
-      if (finite && (r_trial.lpNorm<Eigen::Infinity>() < norm || norm <= 1e-12 * mass_scale)) break;
+      if (finite && (r_trial.norm() < norm || inf_norm <= 1e-12 * mass_scale)) break;
       alpha *= 0.5;
     }
     p = trial;

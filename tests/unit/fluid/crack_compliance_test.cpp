@@ -152,5 +152,35 @@ TEST(CubicLawStep, AnticipatingTheCracksComplianceConvergesToTheCoupledSolution)
   EXPECT_GT(last, 100 * first);
 }
 
+// The lag's two branches at the same scale, where the openings answer the pressures: the model
+// solid's crack with 0.1 % more room than its fluid fills at 2 kPa closes onto the fluid by a
+// small pressure drop (C_s dp), every cell full. With a lag at p_cav = 0 the step must give the
+// no-lag solution (computed without the lag, 1e-9) and no lagging cell: the lag changes nothing
+// where the fluid fills the crack, though the first iterate (0.1 % room against p / K_f = 1e-6)
+// starts every cell on the lag branch.
+TEST(CubicLawStep, WithTheSolidsResponseAFullCrackWithRoomClosesOntoItsFluidRatherThanLagging) {
+  const double E = 1e5, a = 0.05, p_ref = 2000;
+  CrackNetwork net = straight_network(40, a, 0.0);
+  const Eigen::MatrixXd Cs = 0.6 * straight_crack_compliance(net, E).compliance_m_per_pa;
+  const int n = static_cast<int>(net.cells.size());
+  FluidProperties water;
+  water.viscosity_pa_s = 0.05;
+  const Eigen::VectorXd w = Cs * Eigen::VectorXd::Constant(n, p_ref);
+  std::vector<double> mass(n), p(n, p_ref);
+  for (int i = 0; i < n; ++i) {
+    net.cells[i].opening_m = w[i];
+    mass[i] = water.density(p_ref) * w[i] * net.cells[i].length_m / 1.001;
+  }
+  OpeningResponse response{&Cs, std::vector<double>(n, p_ref), 1.0};
+  const FlowStepResult plain = cubic_law_step(net, water, mass, p, 0.0, 1e-3, 0, &response);
+  water.cavitation_pressure_pa = 0.0;
+  const FlowStepResult lagged = cubic_law_step(net, water, mass, p, 0.0, 1e-3, 0, &response);
+  EXPECT_EQ(lagged.lagging_cells, 0);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_GT(plain.pressure_pa[i], 0.5 * p_ref);  // the room costs little pressure
+    EXPECT_NEAR(lagged.pressure_pa[i] / plain.pressure_pa[i], 1.0, 1e-9) << "cell " << i;
+  }
+}
+
 }  // namespace
 }  // namespace hydrofrac::lubrication
