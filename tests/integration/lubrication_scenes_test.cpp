@@ -6,10 +6,17 @@
 //   solid's lengths, which are the same), and the fluid conserves mass to round-off across
 //   every insertion;
 // * configs/discontinuity_weak_lubrication.toml for 2.2 s (about 27 s): the paper's 5.2 outcome
-//   with a fluid in the crack — captured by both weak discontinuities, nothing crosses.
+//   with a fluid in the crack — captured by both weak discontinuities, nothing crosses;
+// * configs/kgd_verification_lubrication_implicit.toml (water's bulk modulus, Newton solid,
+//   serial-implicit) for its first 0.03 s (~20 s): the fluid anticipating the solid's response
+//   couples in a few iterations a window, every window converged, the mass exact and the lag at
+//   the tips; without the anticipated response the first window diverges.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <numeric>
 
 #include "support/crack_paths.hpp"
 #include "support/h5_reader.hpp"
@@ -62,6 +69,47 @@ TEST(LubricationScenes, AWeakDiscontinuityCapturesTheFluidDrivenCrack) {
   const auto volume = h5.column("history/fluid/fracture_volume_m2");
   const auto error = h5.column("history/fluid/mass_balance_error_m2");
   for (std::size_t i = 0; i < volume.size(); ++i) ASSERT_LT(std::abs(error[i]) / volume[i], 1e-10) << "window " << i;
+}
+
+// Water in the gel KGD under serial-implicit IQN-ILS (K_f / p ~ 1e6). The fluid's answer holds
+// its mass in w(p) = W + C (p - p_solid) (crack_compliance.hpp); the iteration converges to the
+// coupled solution if C over-estimates the solid's compliance by less than 2x in every mode.
+// Asserted over the first 30 windows (notch at rest, cohesive zone forming, first insertions):
+// every window converged to the scene's limits (1e-6), at most 8 iterations a window on average
+// (measured 5.2; the goal for a stiff fluid), the fluid's mass the initial plus the
+// injected to 1e-12 of the fracture volume (the cells' masses are old mass + inflow: measured
+// 1e-15), and the lag only at the crack's ends: at most 3 cells a tip, at the cavitation
+// pressure. And the same scene without fluid.coupling_plane_modulus_pa stops at the first
+// window as diverging (residual x1e4 at the second iteration, measured) — the stop names it.
+TEST(LubricationScenes, WaterCouplesImplicitlyInAFewIterationsWhenTheFluidAnticipatesTheSolid) {
+  std::string scene = read_config("kgd_verification_lubrication_implicit.toml");
+  scene = replace_all(scene, "end_time_s = 0.6", "end_time_s = 0.03");
+  const H5Reader h5(run_to_result(scene, "lubrication_kgd_implicit", kLongestRunWaitS));
+  const auto iterations = h5.column("history/coupler/iterations");
+  const auto converged = h5.column("history/coupler/converged");
+  ASSERT_EQ(iterations.size(), 30u);
+  for (std::size_t i = 0; i < converged.size(); ++i) EXPECT_EQ(converged[i], 1.0) << "window " << i;
+  const double mean = std::accumulate(iterations.begin(), iterations.end(), 0.0) / iterations.size();
+  std::printf("[ measured ] %.2f coupling iterations a window\n", mean);
+  EXPECT_LE(mean, 8.0);
+  const auto volume = h5.column("history/fluid/fracture_volume_m2");
+  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  const auto lagging = h5.column("history/fluid/lagging_cells");
+  for (std::size_t i = 0; i < volume.size(); ++i) {
+    EXPECT_LT(std::abs(error[i]) / volume[i], 1e-12) << "window " << i;
+    EXPECT_LE(lagging[i], 6.0) << "window " << i;
+  }
+  EXPECT_GT(*std::max_element(lagging.begin(), lagging.end()), 0.0) << "new tip elements lag";
+
+  const std::string dir = scratch_dir("lubrication_kgd_implicit_plain");
+  std::ofstream(dir + "/scene.toml") << replace_all(scene, "coupling_plane_modulus_pa = 1.0e5", "");
+  Subprocess coupler({bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5", "-q"},
+                     dir + "/coupler.log");
+  const auto code = coupler.wait_for(kLongestRunWaitS);
+  ASSERT_TRUE(code.has_value()) << coupler.output();
+  EXPECT_NE(*code, 0);
+  EXPECT_NE(coupler.output().find("window at step 0 (t = 0 s): the coupling iteration diverges"), std::string::npos)
+      << coupler.output();
 }
 
 }  // namespace
