@@ -174,7 +174,9 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
                                                            significant(settings.schedule.dt_s) + " s") +
                           ", window k = " +
                           std::to_string(settings.schedule.coupling_window) + ", n_sc = " +
-                          std::to_string(settings.coupling.substeps) + ", endpoint " + session->endpoint());
+                          (settings.coupling.substeps ? std::to_string(settings.coupling.substeps)
+                                                      : std::string("chosen by the solid")) +
+                          ", endpoint " + session->endpoint());
 
     // CURVE: the participants get the coupler's public key on their command line.
     const std::string coupler_public_key =
@@ -251,6 +253,17 @@ RunSummary run_coupled(RunSettings settings, const RunOptions& options) {
         set_step_count(settings);
         note(options.log, "time step chosen by " + remote->name() + ": dt = " + significant(settings.schedule.dt_s) +
                               " s, " + std::to_string(settings.schedule.n_steps) + " steps");
+      }
+      if (p->role == protocol::Role::Solid && settings.coupling.substeps == 0) {
+        // coupling.substeps = "auto": the solid answers the count it took (scalar "substeps").
+        for (const protocol::Scalar& s : ack.diagnostics.scalars)
+          if (s.name == "substeps") settings.coupling.substeps = static_cast<std::uint32_t>(s.value);
+        if (settings.coupling.substeps == 0)
+          throw protocol::PeerError("participant '" + remote->name() +
+                                    "' was asked to choose the sub-step count (coupling.substeps = \"auto\") but answered none");
+        if (!settings.coupling.max_substeps_given) settings.coupling.max_substeps = 100 * settings.coupling.substeps;
+        note(options.log, "sub-steps chosen by " + remote->name() + ": n_sc = " + std::to_string(settings.coupling.substeps) +
+                              " (DR step " + significant(settings.schedule.dt_s / settings.coupling.substeps) + " s)");
       }
       note(options.log, "configured " + remote->name() + " (pid " + std::to_string(session->peer(p->role).pid) +
                             " on " + session->peer(p->role).host +

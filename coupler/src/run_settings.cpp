@@ -111,13 +111,24 @@ RunSettings read_run_settings(const std::string& scene_text, const std::string& 
     else if (c->has("load_relaxation"))
       throw SceneError("scene '" + source + "': key 'coupling.load_relaxation' needs coupling.scheme = "
                        "\"serial-explicit-relaxed\"");
-    s.coupling.substeps = static_cast<std::uint32_t>(c->integer_or("substeps", 1, {1, 1e9}));
-    s.coupling.residual_tolerance = c->number_or("residual_tolerance", s.coupling.residual_tolerance, Bounds::positive());
     s.coupling.until_converged = c->boolean_or("until_converged", false);
+    // "auto" (the default of an until_converged scene): the solid takes the count that puts its
+    // DR step just below its stable step, and says it at Configure.
+    if (c->is_string("substeps")) {
+      if (c->string("substeps") != "auto")
+        throw SceneError("scene '" + source + "': key 'coupling.substeps' = \"" + c->string("substeps") +
+                         "\" must be a count or \"auto\"");
+      s.coupling.substeps = 0;
+    } else {
+      s.coupling.substeps =
+          static_cast<std::uint32_t>(c->integer_or("substeps", s.coupling.until_converged ? 0 : 1, {1, 1e9}));
+    }
+    s.coupling.residual_tolerance = c->number_or("residual_tolerance", s.coupling.residual_tolerance, Bounds::positive());
     s.coupling.max_unconverged_share =
         c->number_or("max_unconverged_share", s.coupling.max_unconverged_share, Bounds::positive());
+    s.coupling.max_substeps_given = c->has("max_substeps");
     s.coupling.max_substeps = static_cast<std::uint32_t>(
-        c->integer_or("max_substeps", 100 * static_cast<std::int64_t>(s.coupling.substeps), {1, 4e9}));
+        c->integer_or("max_substeps", 100 * static_cast<std::int64_t>(std::max<std::uint32_t>(s.coupling.substeps, 1)), {1, 4e9}));
     const std::string policy = c->string_or("on_unconverged", "warn");
     if (policy == "warn") s.coupling.on_unconverged = OnUnconverged::Warn;
     else if (policy == "error") s.coupling.on_unconverged = OnUnconverged::Error;

@@ -45,10 +45,13 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
   scene_text_ = request.scene;
   rebuild();
   dt_s_ = request.dt_s;
-  substeps_ = request.substeps;
+  const double stable = scene_.newton ? INFINITY : built_.model->stable_time_step();
+  // substeps 0 ("auto"): the least count whose DR step is at most 0.9 of the stable step (the
+  // margin for the cohesive elements' stiffness that insertion adds, which lowers it).
+  substeps_ = request.substeps ? request.substeps
+                               : static_cast<std::uint32_t>(std::max(1.0, std::ceil(dt_s_ / (0.9 * stable))));
   RelaxationSettings rs = scene_.relaxation;
   rs.dt_s = dr_step(dt_s_, substeps_);
-  const double stable = scene_.newton ? INFINITY : built_.model->stable_time_step();
   if (rs.dt_s > stable) {
     std::ostringstream os;
     os << "the DR step dt / n_sc = " << dt_s_ << " s / " << substeps_ << " = " << rs.dt_s
@@ -94,6 +97,7 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
   protocol::Ack ack;
   ack.output.wall_mesh = wall_mesh();
   ack.diagnostics = diagnostics(0.0, 0, 0, 0.0);
+  ack.diagnostics.scalars.push_back({"substeps", static_cast<double>(substeps_)});
   return ack;
 }
 

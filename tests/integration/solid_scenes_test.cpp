@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 
 #include "support/crack_paths.hpp"
 #include "support/h5_reader.hpp"
@@ -47,6 +48,40 @@ TEST(SolidScenes, SneddonOpeningMatchesTheAnalyticSolution) {
   // sneddon_test.cpp, direct solve); DR converged to 1e-5 adds nothing visible. 5 % bound.
   EXPECT_NEAR(w, exact, 0.05 * exact) << "FEM " << w << " m, analytic " << exact << " m";
   EXPECT_LT(w, exact) << "linear triangles are stiffer than the continuum";
+}
+
+// configs/sneddon.toml at another element size without a sub-step count: an until_converged
+// scene takes it from the solid's stable step ("auto"), which scales with the smallest element.
+// At h = a/20 (half the shipped size) the count is twice the shipped mesh's, to the rounding of
+// the ceiling (+-1 on each), and the opening meets Sneddon within the same 5 % (the centre error
+// halves with h: tests/unit/solid/sneddon_test.cpp).
+TEST(SolidScenes, SneddonAtAnotherSizeTakesItsSubStepCountFromTheStableStep) {
+  auto chosen = [](const std::string& output) {
+    const auto at = output.find("sub-steps chosen by solid: n_sc = ");
+    return at == std::string::npos ? -1 : std::stoi(output.substr(at + 34));
+  };
+  auto scene_of = [](const std::string& size) {
+    std::string s = replace_all(read_config("sneddon.toml"), "substeps = 500 ", "# substeps: auto ");
+    return replace_all(s, "fine_size_m = 0.01", "fine_size_m = " + size);
+  };
+  auto run = [](const std::string& scene, const std::string& name) {
+    const std::string dir = scratch_dir(name);
+    std::ofstream(dir + "/scene.toml") << scene;
+    Subprocess coupler({bin("hydrofrac-coupler"), dir + "/scene.toml", "--output", dir + "/run.h5"}, dir + "/coupler.log");
+    const auto code = coupler.wait_for(300);
+    EXPECT_EQ(code.value_or(-1), 0) << coupler.output();
+    return std::make_pair(coupler.output(), dir + "/run.h5");
+  };
+  const auto [coarse_out, coarse_file] = run(scene_of("0.01"), "scene_sneddon_auto_coarse");
+  const auto [fine_out, fine_file] = run(scene_of("0.005"), "scene_sneddon_auto_fine");
+  const int n_coarse = chosen(coarse_out), n_fine = chosen(fine_out);
+  std::printf("[ measured ] n_sc chosen: %d at h = a/10, %d at h = a/20\n", n_coarse, n_fine);
+  ASSERT_GT(n_coarse, 1) << coarse_out;
+  EXPECT_NEAR(n_fine, 2.0 * n_coarse, 3.0);
+  const double e_prime = 5e9 / (1 - 0.2 * 0.2), a = 0.1, x = 0.0025;  // the element nearest x = 0 at h = a/20
+  const double exact = 4 * 1e6 * std::sqrt(a * a - x * x) / e_prime;
+  const double w = H5Reader(fine_file).column("history/solid/wellbore_opening_m").back();
+  EXPECT_NEAR(w, exact, 0.05 * exact) << "FEM " << w << " m, analytic " << exact << " m";
 }
 
 TEST(SolidScenes, NotchStartsGrowingBetweenTheTipStressBoundsAndGrowsSymmetrically) {

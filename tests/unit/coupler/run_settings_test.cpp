@@ -30,14 +30,28 @@ TEST(RunSettings, ReadsTheScheduleAndOnlyTheParticipantsPresent) {
   EXPECT_NE(s.participants[0].section_toml.find("length_m"), std::string::npos);
 }
 
+// coupling.substeps: a count, "auto" (0: the solid picks it), or absent — 1, or "auto" in an
+// until_converged scene (a static solve needs no fixed count; the solid takes its stable step).
+TEST(RunSettings, SubstepsAreACountOrAutoAndAutoByDefaultWhenRelaxedUntilConverged) {
+  const std::string solid = "[solid]\nexecutable = \"s\"\n";
+  EXPECT_EQ(read_run_settings(kBase + "[coupling]\nsubsteps = 7\n" + solid, "s.toml").coupling.substeps, 7u);
+  EXPECT_EQ(read_run_settings(kBase + "[coupling]\nsubsteps = \"auto\"\n" + solid, "s.toml").coupling.substeps, 0u);
+  EXPECT_EQ(read_run_settings(kBase + solid, "s.toml").coupling.substeps, 1u);
+  const auto relaxed = read_run_settings(kBase + "[coupling]\nuntil_converged = true\n" + solid, "s.toml");
+  EXPECT_EQ(relaxed.coupling.substeps, 0u);
+  EXPECT_FALSE(relaxed.coupling.max_substeps_given);
+  EXPECT_NE(error_of(kBase + "[coupling]\nsubsteps = \"many\"\n" + solid).find("'coupling.substeps' = \"many\""),
+            std::string::npos);
+}
+
 TEST(RunSettings, MissingKey) {
   const std::string msg = error_of("[run]\nend_time_s = 1.0\n[solid]\nexecutable = \"s\"\n");
   EXPECT_NE(msg.find("'run.dt_s' is missing"), std::string::npos) << msg;
 }
 
 TEST(RunSettings, WrongType) {
-  const std::string msg = error_of(kBase + "[coupling]\nsubsteps = \"many\"\n[solid]\nexecutable = \"s\"\n");
-  EXPECT_NE(msg.find("'coupling.substeps' must be an integer, got a string (\"many\")"), std::string::npos) << msg;
+  const std::string msg = error_of(kBase + "[coupling]\nmax_substeps = \"many\"\n[solid]\nexecutable = \"s\"\n");
+  EXPECT_NE(msg.find("'coupling.max_substeps' must be an integer, got a string (\"many\")"), std::string::npos) << msg;
 }
 
 TEST(RunSettings, OutOfRange) {

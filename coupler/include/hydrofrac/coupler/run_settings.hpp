@@ -24,7 +24,8 @@ struct ScheduleSettings {
 
 struct CouplingSettings {
   std::string scheme = "serial-explicit";
-  std::uint32_t substeps = 1;           // n_sc = dt / dt_dr (eq. 27)
+  std::uint32_t substeps = 1;           // n_sc = dt / dt_dr (eq. 27); 0: the solid picks it ("auto")
+  bool max_substeps_given = false;
   double residual_tolerance = 1e-3;     // solid residual after each advance
   bool until_converged = false;         // iterate past n_sc until the tolerance ...
   std::uint32_t max_substeps = 0;       // ... or this cap per window
