@@ -76,7 +76,7 @@ TEST(LubricationScenes, AWeakDiscontinuityCapturesTheFluidDrivenCrack) {
 // coupled solution if C over-estimates the solid's compliance by less than 2x in every mode.
 // Asserted over the first 30 windows (notch at rest, cohesive zone forming, first insertions):
 // every window converged to the scene's limits (1e-6), at most 8 iterations a window on average
-// (measured 5.2; the goal for a stiff fluid), the fluid's mass the initial plus the
+// (measured 6.1; the goal for a stiff fluid), the fluid's mass the initial plus the
 // injected to 1e-12 of the fracture volume (the cells' masses are old mass + inflow: measured
 // 1e-15), and the lag only at the crack's ends: at most 3 cells a tip, at the cavitation
 // pressure. And the same scene without fluid.coupling_plane_modulus_pa stops at the first
