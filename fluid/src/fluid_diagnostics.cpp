@@ -9,6 +9,7 @@ namespace hydrofrac::fluid {
 FluidState measure(const Lattice& lat, const LatticeUnits& units, double largest_opening_m) {
   FluidState s;
   s.tau = lat.tau();
+  s.trt = lat.collision() == Collision::TRT;
   const double cs = 1.0 / std::sqrt(3.0), K_lb = d2q9::cs2;
   const double cell_area = units.dx_m * units.dx_m;
   double p_max = 0;
@@ -90,7 +91,10 @@ std::vector<std::string> check(const FluidState& s, const FluidLimits& limits, s
     os.str("");
   }
   if (s.tau - 0.5 < limits.warn_tau_margin) {
-    os << "tau* - 1/2 = " << s.tau - 0.5 << " < " << limits.warn_tau_margin << ": the collision amplifies velocity oscillations this close to 1/2 (BGK first, TRT too at higher Mach)";
+    // Names the collision running (the warning named BGK while TRT ran).
+    os << "tau* - 1/2 = " << s.tau - 0.5 << " < " << limits.warn_tau_margin << ": "
+       << (s.trt ? "TRT holds this close to 1/2 at low Mach, but amplifies velocity oscillations as the Mach number grows"
+                 : "BGK amplifies velocity oscillations this close to 1/2; fluid.collision = \"trt\" holds at low Mach");
     warnings.push_back(os.str());
   }
   return warnings;

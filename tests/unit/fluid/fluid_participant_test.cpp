@@ -492,6 +492,12 @@ TEST(FluidGuards, DoubtfulValuesWarnWithTheirNumbers) {
   EXPECT_NE(warnings[0].find("Mach 0.15 > 0.1 at fluid step 42"), std::string::npos) << warnings[0];
   EXPECT_NE(warnings[1].find("p_max / K = 0.5"), std::string::npos) << warnings[1];
   EXPECT_NE(warnings[2].find("tau* - 1/2 = 0.005"), std::string::npos) << warnings[2];
+  // The warning names the collision that runs.
+  EXPECT_NE(warnings[2].find("BGK amplifies"), std::string::npos) << warnings[2];
+  s.trt = true;
+  const auto trt = check(s, FluidLimits{}, 42);
+  EXPECT_NE(trt[2].find("TRT holds"), std::string::npos) << trt[2];
+  EXPECT_EQ(trt[2].find("BGK"), std::string::npos) << trt[2];
 }
 
 TEST(FluidGuards, NonFiniteStateStops) {

@@ -21,6 +21,7 @@ struct FluidLimits {
 
 struct FluidState {
   double tau = 0;
+  bool trt = false;                     // the collision running (for the tau* warning)
   double max_mach = 0;                  // |u| / c_s over fluid cells
   double max_pressure_pa = 0;
   double compressibility_ratio = 0;     // p_max / K

@@ -56,6 +56,7 @@ class Lattice {
   int cells() const { return nx_ * ny_; }
   int index(int x, int y) const { return y * nx_ + x; }
   double tau() const { return tau_; }
+  Collision collision() const { return collision_; }
 
   // Geometry, per cell. Call refresh_geometry() after changing a solid fraction.
   std::vector<double> solid_fraction;            // eps; 1 = wall
