@@ -129,7 +129,8 @@ target_link_libraries(hydrofrac-ladder-study PRIVATE hydrofrac_test_support)
 
 # Verification studies too long for the default test command (label study: `ctest -L study`;
 # scripts/test.sh leaves them out).
-add_executable(hydrofrac_study_tests study/kgd_verification_study.cpp study/kgd_implicit_study.cpp study/kgd_rock_study.cpp study/lefm_prenotch_study.cpp)
+add_executable(hydrofrac_study_tests study/kgd_verification_study.cpp study/kgd_implicit_study.cpp study/kgd_rock_study.cpp study/lefm_prenotch_study.cpp
+  study/lubrication_implicit_study.cpp)
 target_link_libraries(hydrofrac_study_tests PRIVATE hydrofrac_test_support GTest::gtest_main)
-add_dependencies(hydrofrac_study_tests hydrofrac-coupler hydrofrac-solid hydrofrac-fluid hydrofrac-incompressible-reservoir)
-gtest_discover_tests(hydrofrac_study_tests PROPERTIES LABELS study DISCOVERY_TIMEOUT 30)
+add_dependencies(hydrofrac_study_tests hydrofrac-coupler hydrofrac-solid hydrofrac-fluid hydrofrac-incompressible-reservoir hydrofrac-lubrication)
+gtest_discover_tests(hydrofrac_study_tests PROPERTIES LABELS study TIMEOUT 5400 DISCOVERY_TIMEOUT 30)
