@@ -16,7 +16,7 @@
 // in lagging cells at zero pressure (2-6 tip cells: 1.7-3.3 %; measured -0.5..-4.7 %), a lag the
 // no-lag reference does not have (docs/lubrication.md; measured -7.2..-0.4 %).
 //
-// Slow: 48 min on 2 cores (partly beside other work), most of it the Newton solid stalling inside
+// Slow: 40 min on 2 cores alone (2 372 s, 2026-12-22), most of it the Newton solid stalling inside
 // single coupling iterations (docs/lubrication.md). Label `study`.
 #include <gtest/gtest.h>
 
