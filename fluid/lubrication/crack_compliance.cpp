@@ -52,9 +52,9 @@ CrackCompliance straight_crack_compliance(const CrackNetwork& net, double plane_
     L.push_back(c->length_m);
   }
   const Eigen::MatrixXd A = displacement_discontinuity_matrix(s, L, plane_modulus_pa);
-  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(A);
-  out.compliance_m_per_pa = lu.inverse();
-  if (!out.compliance_m_per_pa.allFinite())
+  // A centre on another cell's end makes an entry infinite; two cells on one point, A singular.
+  if (A.allFinite()) out.compliance_m_per_pa = Eigen::PartialPivLU<Eigen::MatrixXd>(A).inverse();
+  if (!A.allFinite() || !out.compliance_m_per_pa.allFinite())
     throw std::runtime_error("crack compliance: the displacement-discontinuity matrix of " + std::to_string(cells.size()) +
                              " wetted cells is singular (cells projected onto the same point: not one straight crack)");
   return out;

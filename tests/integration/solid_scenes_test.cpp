@@ -53,8 +53,9 @@ TEST(SolidScenes, SneddonOpeningMatchesTheAnalyticSolution) {
 // configs/sneddon.toml at another element size without a sub-step count: an until_converged
 // scene takes it from the solid's stable step ("auto"), which scales with the smallest element.
 // At h = a/20 (half the shipped size) the count is twice the shipped mesh's, to the rounding of
-// the ceiling (+-1 on each), and the opening meets Sneddon within the same 5 % (the centre error
-// halves with h: tests/unit/solid/sneddon_test.cpp).
+// the two ceilings (2 at most; measured 823 against 2 x 412), and the opening is closer to Sneddon
+// than the shipped mesh's 3.9 %: measured -2.3 %, held to 3 % and below the exact value (the
+// T3 mesh is stiffer than the continuum).
 TEST(SolidScenes, SneddonAtAnotherSizeTakesItsSubStepCountFromTheStableStep) {
   auto chosen = [](const std::string& output) {
     const auto at = output.find("sub-steps chosen by solid: n_sc = ");
@@ -77,11 +78,12 @@ TEST(SolidScenes, SneddonAtAnotherSizeTakesItsSubStepCountFromTheStableStep) {
   const int n_coarse = chosen(coarse_out), n_fine = chosen(fine_out);
   std::printf("[ measured ] n_sc chosen: %d at h = a/10, %d at h = a/20\n", n_coarse, n_fine);
   ASSERT_GT(n_coarse, 1) << coarse_out;
-  EXPECT_NEAR(n_fine, 2.0 * n_coarse, 3.0);
+  EXPECT_NEAR(n_fine, 2.0 * n_coarse, 2.0);
   const double e_prime = 5e9 / (1 - 0.2 * 0.2), a = 0.1, x = 0.0025;  // the element nearest x = 0 at h = a/20
   const double exact = 4 * 1e6 * std::sqrt(a * a - x * x) / e_prime;
   const double w = H5Reader(fine_file).column("history/solid/wellbore_opening_m").back();
-  EXPECT_NEAR(w, exact, 0.05 * exact) << "FEM " << w << " m, analytic " << exact << " m";
+  EXPECT_NEAR(w, exact, 0.03 * exact) << "FEM " << w << " m, analytic " << exact << " m";
+  EXPECT_LT(w, exact);
 }
 
 TEST(SolidScenes, NotchStartsGrowingBetweenTheTipStressBoundsAndGrowsSymmetrically) {

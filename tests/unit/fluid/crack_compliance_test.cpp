@@ -84,7 +84,8 @@ TEST(CrackCompliance, IsTheSameForTheCrackRotatedAndMoved) {
 //   through C_s itself (the monolithic system, solved by the fluid's Newton to round-off);
 // * the serial iteration p_k -> walls w(p_k) -> the fluid answering with the anticipated C_DD
 //   reaches it, contracting by |1 - 0.6| = 0.4 per iteration as the Robin analysis says (to
-//   1e-9 of the pressure within 30 iterations; measured rate 0.40);
+//   1e-9 of the pressure within 30 iterations; measured rate 0.400: the analysis is exact for
+//   the linearised step, so 0.01 leaves room only for the fluid's own nonlinearity);
 // * the plain fluid (nothing anticipated) in the same iteration diverges: its answer to a
 //   wall change is K_f dV / V, and the gain K_f C / V ~ 1e5 >> 1.
 TEST(CubicLawStep, AnticipatingTheCracksComplianceConvergesToTheCoupledSolution) {
@@ -129,7 +130,7 @@ TEST(CubicLawStep, AnticipatingTheCracksComplianceConvergesToTheCoupledSolution)
   std::printf("[ measured ] anticipated compliance: %d iterations, last rate %.3f; coupled pressure %.6g Pa\n", iterations,
               rate, coupled.pressure_pa[n / 2]);
   EXPECT_LT(previous_error, 1e-9 * p_ref);
-  EXPECT_NEAR(rate, 0.4, 0.05);
+  EXPECT_NEAR(rate, 0.4, 0.01);
   // The coupled solution holds the injected volume: the pressure rose.
   EXPECT_GT(coupled.pressure_pa[n / 2], p_ref);
 
