@@ -19,10 +19,13 @@ void ExplicitStabilityWatch::check(const protocol::WallLoads& loads, std::uint64
   if (have_mean_) {
     const double change = mean - mean_pa_;
     // Against the larger of the two means: the first window's swing is from zero.
-    const bool significant = std::abs(change) >= kSignificantChange * std::max(std::abs(mean), std::abs(mean_pa_));
-    if (have_change_ && change * change_pa_ < 0 && std::abs(change) >= kGrowth * std::abs(change_pa_))
-      ++growing_, since_growth_ = significant ? 0 : since_growth_ + 1;
-    else
+    const double relative = std::abs(change) / std::max(std::abs(mean), std::abs(mean_pa_));
+    const bool significant = relative >= kSignificantChange;
+    if (have_change_ && change * change_pa_ < 0 && std::abs(change) >= kGrowth * std::abs(change_pa_)) {
+      ++growing_;
+      if (significant) since_growth_ = 0, last_growth_relative_ = relative;
+      else ++since_growth_;
+    } else
       growing_ = 0, ++since_growth_;
     change_pa_ = change;
     have_change_ = true;
@@ -46,7 +49,13 @@ std::string ExplicitStabilityWatch::explain(std::uint64_t step, double t_s) cons
 
 void ExplicitStabilityWatch::participant_failed(std::uint64_t step, double t_s) const {
   const std::exception_ptr failure = std::current_exception();
-  if (since_growth_ >= 3) std::rethrow_exception(failure);
+  // A growing swing followed by a calm window was a step response (a breakdown, an insertion),
+  // not the instability: that needs the swings still growing up to the failure.
+  // The instability's symptom: a significant growing swing in the last three windows that was
+  // either one of a run (two or more in a row at the failure) or violent (a tenth of the
+  // pressure). One growing swing of a few per cent followed by calm is a step response — a
+  // breakdown, an insertion — and the participant's own error is the one to see.
+  if (since_growth_ >= 3 || (growing_ < 2 && last_growth_relative_ < kViolentSwing)) std::rethrow_exception(failure);
   std::string what = "(unknown error)";
   try {
     std::rethrow_exception(failure);
@@ -60,18 +69,20 @@ void ExplicitStabilityWatch::participant_failed(std::uint64_t step, double t_s) 
 
 void ExplicitStabilityWatch::save(protocol::StateWriter& w, const std::string& key) const {
   w.put(key + "/numbers", std::vector<double>{have_mean_ ? 1.0 : 0.0, have_change_ ? 1.0 : 0.0, mean_pa_, change_pa_,
-                                              static_cast<double>(growing_), static_cast<double>(since_growth_)});
+                                              static_cast<double>(growing_), static_cast<double>(since_growth_),
+                                              last_growth_relative_});
 }
 
 void ExplicitStabilityWatch::load(const protocol::StateReader& r, const std::string& key) {
   const std::vector<double> v = r.doubles(key + "/numbers");
-  if (v.size() != 6) throw std::runtime_error("the state file '" + r.path() + "': " + key + " is not a stability watch");
+  if (v.size() != 6 && v.size() != 7) throw std::runtime_error("the state file '" + r.path() + "': " + key + " is not a stability watch");
   have_mean_ = v[0] != 0;
   have_change_ = v[1] != 0;
   mean_pa_ = v[2];
   change_pa_ = v[3];
   growing_ = static_cast<int>(v[4]);
   since_growth_ = static_cast<int>(v[5]);
+  last_growth_relative_ = v.size() == 7 ? v[6] : 1.0;  // a file from before it was kept: the old rule
 }
 
 }  // namespace hydrofrac::coupler

@@ -83,5 +83,25 @@ TEST(ExplicitStabilityWatch, AParticipantFailureIsBlamedOnTheInstabilityOnlyAfte
   }
 }
 
+TEST(ExplicitStabilityWatch, AParticipantFailureAfterASingleGrowingSwingIsThatParticipantsOwn) {
+  // As kgd_verification with n_sc = 1 measured: the breakdown's step response gave one growing
+  // swing of 2 % and the next window a small one; then the solid refused its step. The user must
+  // see the solid's error, not "the coupling is unstable (0 successive growing swings)".
+  ExplicitStabilityWatch w("serial-explicit-relaxed");
+  feed(w, 2000.0, 20.0, 1.6, 2);  // swings +20, -32: one growing swing, significant
+  w.check(uniform(2000.0 + 20.0 - 32.0 + 1.0), 5, 5e-3);  // +1: not growing
+  try {
+    throw std::runtime_error("solid: the stable DR step fell below dt / n_sc");
+  } catch (...) {
+    try {
+      w.participant_failed(6, 6e-3);
+    } catch (const ConvergenceError& e) {
+      FAIL() << "a single swing blamed on the instability: " << e.what();
+    } catch (const std::runtime_error& e) {
+      EXPECT_STREQ(e.what(), "solid: the stable DR step fell below dt / n_sc");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace hydrofrac::coupler

@@ -26,12 +26,14 @@ class ExplicitStabilityWatch {
   static constexpr int kWindows = 4;
   static constexpr double kGrowth = 1.5;
   static constexpr double kSignificantChange = 0.01;  // of |mean pressure|
+  static constexpr double kViolentSwing = 0.1;        // of |mean pressure|
 
   explicit ExplicitStabilityWatch(std::string scheme) : scheme_(std::move(scheme)) {}
   // After each window, with the loads the fluid returned; throws ConvergenceError.
   void check(const protocol::WallLoads& loads, std::uint64_t step, double t_s);
   // A participant failed (threw) in a window: if the pressure swung with growing amplitude in
-  // one of the last three windows, the failure is the instability's symptom —
+  // one of the last three windows — two or more such swings in a row up to the failure, or one
+  // of at least kViolentSwing of the pressure — the failure is the instability's symptom —
   // throws a ConvergenceError naming it and quoting the participant; otherwise rethrows.
   [[noreturn]] void participant_failed(std::uint64_t step, double t_s) const;
   // Restart files.
@@ -47,6 +49,7 @@ class ExplicitStabilityWatch {
   double mean_pa_ = 0, change_pa_ = 0;
   int growing_ = 0;
   int since_growth_ = 1000;  // windows since the last significant growing swing
+  double last_growth_relative_ = 0;  // that swing over the mean pressure
 };
 
 }  // namespace hydrofrac::coupler
