@@ -253,21 +253,58 @@ void SolidModel::commit() {
 }
 
 double SolidModel::stable_time_step() const {
-  // Gerschgorin: row sums of |K| (element by element, an upper bound) over the lumped mass.
+  // Gerschgorin on the assembled M^-1 K: lambda_max <= max_i sum_j |K_ij| / m_i, with K_ij summed
+  // over the elements before the absolute value. (Summing |K_e| element by element is also a
+  // bound but a loose one: the elements' off-diagonal couplings cancel in part, and on
+  // kgd_verification's mesh it gave a 0.68x smaller step, 3.9e-5 against 5.7e-5 s, the exact
+  // critical step 2 / omega_max being 7.8e-5 s.) Node by node: the blocks K_ij of node i's
+  // neighbours j, gathered over its triangles.
+  const int nodes = mesh_.node_count(), triangles = mesh_.triangle_count();
+  std::vector<int> start(nodes + 1, 0), incident(3 * static_cast<std::size_t>(triangles));
+  for (const Triangle& tri : mesh_.triangles)
+    for (int n : tri) ++start[n + 1];
+  for (int n = 0; n < nodes; ++n) start[n + 1] += start[n];
+  {
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (int t = 0; t < triangles; ++t)
+      for (int n : mesh_.triangles[t]) incident[next[n]++] = t;
+  }
+  std::vector<Eigen::Matrix<double, 6, 6>> k(triangles);
+  for (int t = 0; t < triangles; ++t) k[t] = elements_[t].stiffness(elasticity_[mesh_.material[t]]);
   Eigen::VectorXd row = Eigen::VectorXd::Zero(dofs());
-  for (int t = 0; t < mesh_.triangle_count(); ++t) {
-    const Eigen::Matrix<double, 6, 6> k = elements_[t].stiffness(elasticity_[mesh_.material[t]]);
-    const Triangle& tri = mesh_.triangles[t];
-    for (int a = 0; a < 6; ++a) row[2 * tri[a / 2] + a % 2] += k.row(a).cwiseAbs().sum();
+  std::vector<int> neighbour;
+  std::vector<Eigen::Matrix2d> block;
+  for (int i = 0; i < nodes; ++i) {
+    neighbour.clear();
+    block.clear();
+    for (int e = start[i]; e < start[i + 1]; ++e) {
+      const int t = incident[e];
+      const Triangle& tri = mesh_.triangles[t];
+      const int a = tri[0] == i ? 0 : tri[1] == i ? 1 : 2;
+      for (int b = 0; b < 3; ++b) {
+        const auto at = std::find(neighbour.begin(), neighbour.end(), tri[b]);
+        const Eigen::Matrix2d kab = k[t].block<2, 2>(2 * a, 2 * b);
+        if (at == neighbour.end()) {
+          neighbour.push_back(tri[b]);
+          block.push_back(kab);
+        } else {
+          block[at - neighbour.begin()] += kab;
+        }
+      }
+    }
+    for (const Eigen::Matrix2d& kij : block) {
+      row[2 * i] += kij.row(0).cwiseAbs().sum();
+      row[2 * i + 1] += kij.row(1).cwiseAbs().sum();
+    }
   }
   // Interface elements at their stiffest (the contact penalty): each node couples to the node
   // across, k_p L / 2 per component on the diagonal and as much off it.
   for (int i = 0; i < static_cast<int>(interfaces_.size()); ++i) {
-    const InterfaceNodes nodes = interface_nodes(i);
-    const double k = contact_stiffness_ * 0.5 * interfaces_[i].geometry.length_m;
-    for (int node : {nodes.face0[0], nodes.face0[1], nodes.face1[0], nodes.face1[1]}) {
-      row[2 * node] += 2 * k;
-      row[2 * node + 1] += 2 * k;
+    const InterfaceNodes nodes_i = interface_nodes(i);
+    const double kp = contact_stiffness_ * 0.5 * interfaces_[i].geometry.length_m;
+    for (int node : {nodes_i.face0[0], nodes_i.face0[1], nodes_i.face1[0], nodes_i.face1[1]}) {
+      row[2 * node] += 2 * kp;
+      row[2 * node + 1] += 2 * kp;
     }
   }
   double lambda = 0;

@@ -252,12 +252,12 @@ TEST(Insertion, WeakenedFacetsCrackFirstAndOnlyThey) {
   // the bar carries nothing.
   const double sigma_weak = 0.8 * testing::strong().sigma_max_pa;
   const double dn = 2 * 200.0 / sigma_weak;
-  auto carried_stress = [&](double opening) {
+  auto carried_stress = [&](double opening, DynamicRelaxation& relax) {
     // Total right-end displacement = elastic stretch at the carried stress + opening; iterate
     // the split once with the elastic part at the expected stress.
     for (int n = 0; n < model->mesh().node_count(); ++n)
       if (model->mesh().nodes[n].x() > kL - 1e-12) model->u[2 * n] = opening + strain_for(sigma_weak * (1 - opening / dn)) * kL;
-    dr.run_until_converged(400000);
+    relax.run_until_converged(400000);
     Forces f;
     model->evaluate(model->u, f);
     double reaction = 0;
@@ -265,8 +265,18 @@ TEST(Insertion, WeakenedFacetsCrackFirstAndOnlyThey) {
       if (model->mesh().nodes[n].x() > kL - 1e-12) reaction += f.internal[2 * n];
     return reaction / kH;
   };
-  EXPECT_NEAR(carried_stress(0.5 * dn), 0.5 * sigma_weak, 0.02 * sigma_weak);
-  EXPECT_NEAR(carried_stress(1.2 * dn), 0.0, 1e-3 * sigma_weak);
+  EXPECT_NEAR(carried_stress(0.5 * dn, dr), 0.5 * sigma_weak, 0.02 * sigma_weak);
+  // Cut through, the right part only translates: the adaptive damping's Rayleigh quotient
+  // u.f_int / u.M u goes to zero with the stress and the residual's scale with it (0 / 0), so
+  // the adaptive DR neither damps nor stops — it ran its 400 000 steps, the state a free
+  // oscillation whose sampled stress depends on the step. Relaxed with the damping the
+  // connected bar needed, fixed, it comes to rest.
+  RelaxationSettings cut = s;
+  cut.damping = Damping::Fixed;
+  cut.damping_per_s = dr.damping_per_s();
+  DynamicRelaxation cut_dr(*model, cut);
+  // Measured 7e-9 Pa (at rest); the bound leaves room for round-off in other builds.
+  EXPECT_NEAR(carried_stress(1.2 * dn, cut_dr), 0.0, 1e-6 * sigma_weak);
 }
 
 TEST(Insertion, BlockInShearCracksOnTauMax) {

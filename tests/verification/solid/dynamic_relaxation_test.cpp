@@ -86,7 +86,9 @@ TEST(DynamicRelaxation, StableStepIsSafeButNotWasteful) {
   const double omega_max = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(A).eigenvalues().maxCoeff());
   const double critical = 2.0 / omega_max;
   EXPECT_LT(model->stable_time_step(), critical);
-  EXPECT_GT(model->stable_time_step(), 0.5 * critical);
+  // Measured 0.686 (0.9 x the assembled Gerschgorin bound, itself 0.76 of the exact step); the
+  // element-by-element sum of |K_e| it replaced gave 0.606, below this bound.
+  EXPECT_GT(model->stable_time_step(), 0.65 * critical);
 }
 
 TEST(DynamicRelaxation, FixedStepsFollowTheDampedCentralDifferenceRecurrence) {
