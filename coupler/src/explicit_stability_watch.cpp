@@ -49,8 +49,6 @@ std::string ExplicitStabilityWatch::explain(std::uint64_t step, double t_s) cons
 
 void ExplicitStabilityWatch::participant_failed(std::uint64_t step, double t_s) const {
   const std::exception_ptr failure = std::current_exception();
-  // A growing swing followed by a calm window was a step response (a breakdown, an insertion),
-  // not the instability: that needs the swings still growing up to the failure.
   // The instability's symptom: a significant growing swing in the last three windows that was
   // either one of a run (two or more in a row at the failure) or violent (a tenth of the
   // pressure). One growing swing of a few per cent followed by calm is a step response — a

@@ -255,10 +255,11 @@ void SolidModel::commit() {
 double SolidModel::stable_time_step() const {
   // Gerschgorin on the assembled M^-1 K: lambda_max <= max_i sum_j |K_ij| / m_i, with K_ij summed
   // over the elements before the absolute value. (Summing |K_e| element by element is also a
-  // bound but a loose one: the elements' off-diagonal couplings cancel in part, and on
-  // kgd_verification's mesh it gave a 0.68x smaller step, 3.9e-5 against 5.7e-5 s, the exact
-  // critical step 2 / omega_max being 7.8e-5 s.) Node by node: the blocks K_ij of node i's
-  // neighbours j, gathered over its triangles.
+  // bound but a loose one: the elements' couplings to a shared neighbour cancel in part. On the
+  // DR test plate the step is now 0.686 of the exact 2 / omega_max, was 0.606; on
+  // kgd_verification's 1 mm mesh the bulk allows 5.7e-5 s, the exact step being 7.8e-5 s:
+  // docs/performance.md.) Node by node: the blocks K_ij of node i's neighbours j, gathered
+  // over its triangles.
   const int nodes = mesh_.node_count(), triangles = mesh_.triangle_count();
   std::vector<int> start(nodes + 1, 0), incident(3 * static_cast<std::size_t>(triangles));
   for (const Triangle& tri : mesh_.triangles)
