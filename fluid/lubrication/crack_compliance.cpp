@@ -1,5 +1,7 @@
 #include "fluid/lubrication/crack_compliance.hpp"
 
+#include <algorithm>
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <cmath>
@@ -8,6 +10,10 @@
 #include <string>
 
 namespace hydrofrac::lubrication {
+
+namespace {
+constexpr double kOnTheLine = 0.5;  // |cos| of the angle to the line: within 60 degrees
+}  // namespace
 
 Eigen::MatrixXd displacement_discontinuity_matrix(const std::vector<double>& s, const std::vector<double>& L,
                                                   double plane_modulus_pa) {
@@ -46,17 +52,54 @@ CrackCompliance straight_crack_compliance(const CrackNetwork& net, double plane_
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(cov);
     dir = eig.eigenvectors().col(1);  // the larger eigenvalue's
   }
-  std::vector<double> s, L;
-  for (const CrackCell* c : cells) {
-    s.push_back((c->x - cx) * dir.x() + (c->y - cy) * dir.y());
-    L.push_back(c->length_m);
+  // Cells on the line enter the DD system with their projected lengths. A cell off it — a branch
+  // at more than 60 degrees to the line, or a cell whose projection overlaps another's by more
+  // than half (a parallel branch) — would put two DD elements on one stretch of the line (A
+  // singular, or so nearly that C blows up: a vertical branch centred on a node of the
+  // horizontal crack gave entries of 1e20). It is anticipated alone instead: its own DD
+  // element, C_ii = pi L / E', uncoupled. The fixed point is the same either way.
+  const std::size_t n = cells.size();
+  std::vector<double> projected(n), cosine(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const CrackCell* c = cells[i];
+    projected[i] = (c->x - cx) * dir.x() + (c->y - cy) * dir.y();
+    cosine[i] = std::abs(c->tx * dir.x() + c->ty * dir.y());
   }
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < n; ++i)
+    if (cosine[i] >= kOnTheLine) order.push_back(i);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return projected[a] < projected[b]; });
+  std::vector<std::size_t> on_line;
+  for (std::size_t i : order) {
+    if (!on_line.empty()) {
+      const std::size_t prev = on_line.back();
+      const double overlap = 0.5 * (cells[prev]->length_m * cosine[prev] + cells[i]->length_m * cosine[i]) -
+                             (projected[i] - projected[prev]);
+      if (overlap > 0.5 * std::min(cells[prev]->length_m * cosine[prev], cells[i]->length_m * cosine[i])) continue;
+    }
+    on_line.push_back(i);
+  }
+  std::vector<double> s, L;
+  for (std::size_t i : on_line) s.push_back(projected[i]), L.push_back(cells[i]->length_m * cosine[i]);
   const Eigen::MatrixXd A = displacement_discontinuity_matrix(s, L, plane_modulus_pa);
   // A centre on another cell's end makes an entry infinite; two cells on one point, A singular.
-  if (A.allFinite()) out.compliance_m_per_pa = Eigen::PartialPivLU<Eigen::MatrixXd>(A).inverse();
-  if (!A.allFinite() || !out.compliance_m_per_pa.allFinite())
-    throw std::runtime_error("crack compliance: the displacement-discontinuity matrix of " + std::to_string(cells.size()) +
-                             " wetted cells is singular (cells projected onto the same point: not one straight crack)");
+  Eigen::MatrixXd on_line_compliance;
+  if (A.allFinite()) on_line_compliance = Eigen::PartialPivLU<Eigen::MatrixXd>(A).inverse();
+  if (!A.allFinite() || !on_line_compliance.allFinite())
+    throw std::runtime_error("crack compliance: the displacement-discontinuity matrix of " + std::to_string(s.size()) +
+                             " wetted cells on the crack's line is singular (cells projected onto the same point)");
+  out.compliance_m_per_pa = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+  for (std::size_t a = 0; a < on_line.size(); ++a)
+    for (std::size_t b = 0; b < on_line.size(); ++b)
+      out.compliance_m_per_pa(static_cast<Eigen::Index>(on_line[a]), static_cast<Eigen::Index>(on_line[b])) =
+          on_line_compliance(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b));
+  std::vector<char> placed(n, 0);
+  for (std::size_t i : on_line) placed[i] = 1;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!placed[i])
+      out.compliance_m_per_pa(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i)) =
+          std::numbers::pi * cells[i]->length_m / plane_modulus_pa;
+  out.off_line_cells = static_cast<int>(n - on_line.size());
   return out;
 }
 

@@ -42,11 +42,14 @@ namespace hydrofrac::lubrication {
 struct CrackCompliance {
   std::vector<std::uint32_t> elements;  // the wetted cells' element ids, in network order
   Eigen::MatrixXd compliance_m_per_pa;  // dw_i / dp_j over those cells, same order
+  int off_line_cells = 0;               // anticipated alone (branches: see the .cpp)
 };
 
-// The straight-crack compliance of the wetted cells of `network`. Throws std::invalid_argument
-// for E' <= 0 or a network without wetted cells, std::runtime_error where two cells project
-// onto the same point (the DD matrix is singular there).
+// The straight-crack compliance of the wetted cells of `network`: the cells within 60 degrees of
+// the line through them, with their projected lengths, coupled by the DD matrix; a cell off
+// the line (a branch, or a parallel cell over the same stretch) alone, C_ii = pi L / E'.
+// Throws std::invalid_argument for E' <= 0 or a network without wetted cells,
+// std::runtime_error where the cells on the line still make the DD matrix singular.
 CrackCompliance straight_crack_compliance(const CrackNetwork& network, double plane_modulus_pa);
 
 // The DD traction matrix A (Pa per m of opening) of cells centred at s with lengths L on one

@@ -78,6 +78,8 @@ CrackNetwork build_crack_network(const protocol::WallMesh& walls) {
     c.opening_rate_m_per_s = (v1x - v0x) * dx + (v1y - v0y) * dy;
     c.length_m = 0.5 * (f0.length() + f1.length());
     c.x = 0.5 * (m0x + m1x), c.y = 0.5 * (m0y + m1y);
+    const double dn = std::hypot(dx, dy);
+    if (dn > 0) c.tx = -dy / dn, c.ty = dx / dn;
     if (!std::isfinite(c.opening_m) || !std::isfinite(c.opening_rate_m_per_s))
       throw std::runtime_error("lubrication: interface element " + std::to_string(c.element) +
                                " has a non-finite opening (wall node positions or velocities are not finite)");

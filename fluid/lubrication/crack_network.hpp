@@ -30,6 +30,7 @@ struct CrackCell {
   double opening_rate_m_per_s = 0;  // from the wall velocities
   double length_m = 0;
   double x = 0, y = 0;           // centre
+  double tx = 1, ty = 0;         // unit direction along the cell (perpendicular to its opening)
   bool wetted = false;           // connected to an injection cell
   double source_share = 0;       // fraction of the injection rate it takes
 };

@@ -25,6 +25,7 @@ CrackNetwork straight_network(int n, double a, double opening_m, double theta = 
     c.element = static_cast<std::uint32_t>(100 + i);
     const double s = -a + (i + 0.5) * h;
     c.x = x0 + s * std::cos(theta), c.y = y0 + s * std::sin(theta);
+    c.tx = std::cos(theta), c.ty = std::sin(theta);
     c.length_m = h;
     c.opening_m = opening_m;
     c.wetted = true;
@@ -74,6 +75,45 @@ TEST(CrackCompliance, IsTheSameForTheCrackRotatedAndMoved) {
   CrackNetwork dry = straight_network(4, 0.05, 1e-3);
   for (CrackCell& c : dry.cells) c.wetted = false;
   EXPECT_THROW(straight_crack_compliance(dry, 1e5), std::invalid_argument);
+}
+
+// A branch off the line — as the rock KGD's lubrication run measured: vertical cells of 1 mm
+// inserted at x = +-0.056 m, centred 0.5 mm above and below the horizontal crack, each centre's
+// projection on a node of the crack — is anticipated alone (its own DD element, pi L / E',
+// uncoupled), and the crack's cells keep the compliance they have without it. In the DD
+// system such a cell put a second element on the crack's stretch: entries of 1e20, and the
+// fluid's Newton blew up in the next window.
+TEST(CrackCompliance, ABranchOffTheLineIsAnticipatedAloneAndLeavesTheCrackAsItWas) {
+  const double E = 5.2e9, h = 1e-3;
+  const CrackNetwork crack = straight_network(40, 0.02, 1e-5);
+  CrackNetwork branched = crack;
+  for (double sign : {1.0, -1.0}) {
+    CrackCell c;
+    c.element = sign > 0 ? 900 : 901;
+    c.x = 0.01, c.y = sign * 0.5 * h;  // x = 0.01: the node between cells 29 and 30
+    c.tx = 0, c.ty = 1;
+    c.length_m = h;
+    c.opening_m = 1e-6;
+    c.wetted = true;
+    branched.cells.push_back(c);
+    branched.connections.push_back({29, static_cast<std::uint32_t>(branched.cells.size() - 1), 0.5 * std::hypot(h, h)});
+  }
+  const CrackCompliance plain = straight_crack_compliance(crack, E);
+  const CrackCompliance with = straight_crack_compliance(branched, E);
+  ASSERT_EQ(with.compliance_m_per_pa.rows(), 42);
+  EXPECT_EQ(with.off_line_cells, 2);
+  EXPECT_TRUE(with.compliance_m_per_pa.allFinite());
+  // The pair is symmetric about the line, so the principal direction stays; the centroid moves
+  // along the line, which the DD matrix (differences of centres) does not see: the crack's
+  // block is the same to round-off.
+  EXPECT_LT((with.compliance_m_per_pa.topLeftCorner(40, 40) - plain.compliance_m_per_pa).norm(),
+            1e-9 * plain.compliance_m_per_pa.norm());
+  for (int i : {40, 41}) {
+    EXPECT_NEAR(with.compliance_m_per_pa(i, i), std::numbers::pi * h / E, 1e-12 * std::numbers::pi * h / E);
+    EXPECT_EQ(with.compliance_m_per_pa.row(i).cwiseAbs().sum(), with.compliance_m_per_pa(i, i));
+    EXPECT_EQ(with.compliance_m_per_pa.col(i).cwiseAbs().sum(), with.compliance_m_per_pa(i, i));
+  }
+  EXPECT_EQ(plain.off_line_cells, 0);
 }
 
 // The iteration the compliance is for. A model linear solid, w(p) = w_ref + C_s (p - p_ref) with
