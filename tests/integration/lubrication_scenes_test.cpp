@@ -10,7 +10,13 @@
 // * configs/kgd_verification_lubrication_implicit.toml (water's bulk modulus, Newton solid,
 //   serial-implicit) for its first 0.03 s (~20 s): the fluid anticipating the solid's response
 //   couples in a few iterations a window, every window converged, the mass exact and the lag at
-//   the tips; without the anticipated response the first window diverges.
+//   the tips; without the anticipated response the first window diverges;
+// * configs/kgd_rock_lubrication.toml (the paper's 5.1 in rock and water: E 5 GPa, water's K_f
+//   and viscosity) for its first 5 ms (~15 s): rock and water couple implicitly, every window
+//   converged in a few iterations, the crack on its plane, its cohesive zone growing dry ahead
+//   of the fluid, the mass exact;
+// * configs/discontinuity_{weak,strong}_rock_lubrication.toml (the paper's 5.2 in rock and
+//   water, ~1.5 min each): captured at 10 % of the rock's strength, crossed at 50 %.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -110,6 +116,75 @@ TEST(LubricationScenes, WaterCouplesImplicitlyInAFewIterationsWhenTheFluidAntici
   EXPECT_NE(*code, 0);
   EXPECT_NE(coupler.output().find("window at step 0 (t = 0 s): the coupling iteration diverges"), std::string::npos)
       << coupler.output();
+}
+
+TEST(LubricationScenes, RockAndWaterCoupleImplicitlyWithTheCohesiveZoneGrowingAheadOfTheFluid) {
+  std::string scene = read_config("kgd_rock_lubrication.toml");
+  scene = replace_all(scene, "end_time_s = 0.25", "end_time_s = 0.005");
+  const H5Reader h5(run_to_result(scene, "lubrication_kgd_rock", kLongestRunWaitS));
+  const auto iterations = h5.column("history/coupler/iterations");
+  const auto converged = h5.column("history/coupler/converged");
+  ASSERT_EQ(iterations.size(), 50u);
+  for (std::size_t i = 0; i < converged.size(); ++i) EXPECT_EQ(converged[i], 1.0) << "window " << i;
+  const double mean = std::accumulate(iterations.begin(), iterations.end(), 0.0) / iterations.size();
+  std::printf("[ measured ] %.2f coupling iterations a window\n", mean);
+  EXPECT_LE(mean, 8.0);  // measured 5.14 over these windows, 7 at most (the gel's water scene: 6.1)
+  const auto volume = h5.column("history/fluid/fracture_volume_m2");
+  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  const auto lagging = h5.column("history/fluid/lagging_cells");
+  const auto wetted_length = h5.column("history/fluid/wetted_length_m");
+  const auto span = h5.column("history/solid/crack_span_m");
+  const auto free_span = h5.column("history/solid/traction_free_span_m");
+  for (std::size_t i = 0; i < volume.size(); ++i) {
+    EXPECT_LT(std::abs(error[i]) / volume[i], 1e-12) << "window " << i;
+    // On its plane: the fluid's network is the crack's span, no branch beside it (1 mm cells;
+    // measured within 1e-5 m). Without the scene's plane of weakness a pair of branches formed
+    // in the first millisecond (the wetted length 10 mm above the span by window 10).
+    EXPECT_NEAR(wetted_length[i], span[i], 1.5e-3) << "window " << i;
+  }
+  // The sharp notch's cohesive zone forms at once and grows (one element per tip and window at
+  // first), dry: its openings, below delta_c = 40 um, take in water slower than the zone grows,
+  // and the cells ahead lag at 0 Pa. Nothing has broken through yet (traction-free = notch).
+  EXPECT_GT(span.back(), span.front() + 0.01);
+  EXPECT_NEAR(free_span.back(), 0.1, 1e-9);
+  EXPECT_GE(lagging.back(), 10.0);
+}
+
+// What both rock discontinuity scenes hold at every window: converged, the mass exact through
+// the junctions, and the crack on its plane up to the discontinuity (no parallel crack in the
+// rows beside it: the scenes' plane of weakness; without it the crossing crack ran as three
+// parallel cracks at y = 0, +-2.5 mm).
+void expect_rock_discontinuity_run(const H5Reader& h5) {
+  const auto converged = h5.column("history/coupler/converged");
+  const auto iterations = h5.column("history/coupler/iterations");
+  for (std::size_t i = 0; i < converged.size(); ++i) EXPECT_EQ(converged[i], 1.0) << "window " << i;
+  std::printf("[ measured ] %.2f coupling iterations a window\n",
+              std::accumulate(iterations.begin(), iterations.end(), 0.0) / iterations.size());
+  const auto volume = h5.column("history/fluid/fracture_volume_m2");
+  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  for (std::size_t i = 0; i < volume.size(); ++i) EXPECT_LT(std::abs(error[i]) / volume[i], 1e-12) << "window " << i;
+  const auto xy = last_crack_nodes(h5);
+  for (double side : {1.0, -1.0})
+    EXPECT_EQ(count_nodes(xy, side, 0.05, 0.0775, 0.002, 0.015), 0) << "a crack beside the plane, side " << side;
+}
+
+TEST(LubricationScenes, RockAndWaterAWeakDiscontinuityCapturesTheCrack) {
+  const std::string scene = read_config("discontinuity_weak_rock_lubrication.toml");
+  const H5Reader h5(run_to_result(scene, "lubrication_discontinuity_weak_rock", kLongestRunWaitS));
+  expect_rock_discontinuity_run(h5);
+  expect_capture_by_both_weak_discontinuities(h5);  // crack_paths.hpp, as the gel scenes
+}
+
+TEST(LubricationScenes, RockAndWaterAStrongDiscontinuityIsCrossed) {
+  std::string scene = read_config("discontinuity_strong_rock_lubrication.toml");
+  scene = replace_all(scene, "end_time_s = 0.03", "end_time_s = 0.024");  // crossed at 19 ms, two elements past it by 22 ms
+  const H5Reader h5(run_to_result(scene, "lubrication_discontinuity_strong_rock", kLongestRunWaitS));
+  expect_rock_discontinuity_run(h5);
+  expect_crossing_of_both_strong_discontinuities(h5);
+  // And on its plane past the discontinuity too.
+  const auto xy = last_crack_nodes(h5);
+  for (double side : {1.0, -1.0})
+    EXPECT_EQ(count_nodes(xy, side, 0.0825, 1.0, 0.002, 0.015), 0) << "a parallel crack past it, side " << side;
 }
 
 }  // namespace

@@ -80,17 +80,9 @@ TEST(PaperScenes, WeakDiscontinuityCapturesTheCrackAndAStrongOneIsCrossed) {
   // within two elements of their ends, nothing beyond them on the axis, opened over their length).
   const H5Reader w(weak_dir + "/run.h5"), s(strong_dir + "/run.h5");
   expect_capture_by_both_weak_discontinuities(w);
-  // Strong: the crack crosses on both sides — wall nodes on the axis at least two elements
-  // (2 x 2.5 mm) beyond the discontinuity — and does not turn into it: no crack node on it
-  // beyond |y| = 0.02 m. Crossing may open discontinuity facets next to the crossing point only,
-  // inside that band: at most 2 sides x 2 x 0.02 m = 0.08 m of them (measured 0.03 m).
-  const double h = 0.0025;
-  const auto xs = last_crack_nodes(s);
-  for (double side : {1.0, -1.0}) {
-    EXPECT_GT(count_nodes(xs, side, 0.08 + 2 * h, 1.0, 0.0, 0.015), 0) << "strong: the crack crosses, side " << side;
-    EXPECT_EQ(count_nodes(xs, side, 0.07, 0.09, 0.02, 1.0), 0) << "strong: it does not turn into it, side " << side;
-  }
-  EXPECT_LE(last(s, "history/solid/crack_by_law_m/discontinuity"), 2 * 2 * 0.02) << "strong: opened only at the crossing";
+  // Strong: crossed on both sides, not turned into (crack_paths.hpp; the discontinuity opened at
+  // the crossing only: measured 0.03 m of it).
+  expect_crossing_of_both_strong_discontinuities(s);
 }
 
 TEST(PaperScenes, CrackGoesAroundStiffInclusionsAlongTheirContacts) {

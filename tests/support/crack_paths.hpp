@@ -48,4 +48,19 @@ inline void expect_capture_by_both_weak_discontinuities(const H5Reader& h5) {
   EXPECT_GT(h5.column("history/solid/crack_by_law_m/discontinuity").back(), 0.24 - 4 * 2 * 0.0025);
 }
 
+// configs/discontinuity_strong*.toml's outcome (paper 5.2, case 2): the crack crosses on both
+// sides — wall nodes on the axis at least two elements (2 x 2.5 mm) beyond the discontinuity —
+// and does not turn into it: no crack node on it beyond |y| = 0.02 m. Crossing may open
+// discontinuity facets next to the crossing point only, inside that band: at most 2 sides x
+// 2 x 0.02 m = 0.08 m of them.
+inline void expect_crossing_of_both_strong_discontinuities(const H5Reader& h5) {
+  const double h = 0.0025;
+  const auto xs = last_crack_nodes(h5);
+  for (double side : {1.0, -1.0}) {
+    EXPECT_GT(count_nodes(xs, side, 0.08 + 2 * h, 1.0, 0.0, 0.015), 0) << "the crack crosses, side " << side;
+    EXPECT_EQ(count_nodes(xs, side, 0.07, 0.09, 0.02, 1.0), 0) << "it does not turn into it, side " << side;
+  }
+  EXPECT_LE(h5.column("history/solid/crack_by_law_m/discontinuity").back(), 2 * 2 * 0.02) << "opened only at the crossing";
+}
+
 }  // namespace hydrofrac::testing
