@@ -1,9 +1,8 @@
 #include "fluid/lubrication/crack_compliance.hpp"
 
-#include <algorithm>
-
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>

@@ -139,7 +139,8 @@ TEST(LubricationScenes, RockAndWaterCoupleImplicitlyWithTheCohesiveZoneGrowingAh
     EXPECT_LT(std::abs(error[i]) / volume[i], 1e-12) << "window " << i;
     // On its plane: the fluid's network is the crack's span, no branch beside it (1 mm cells;
     // measured within 1e-5 m). Without the scene's plane of weakness a pair of branches formed
-    // in the first millisecond (the wetted length 10 mm above the span by window 10).
+    // in the first millisecond (the wetted length 10 mm above the span by window 10, measured
+    // on kgd_rock's 0.4 m square).
     EXPECT_NEAR(wetted_length[i], span[i], 1.5e-3) << "window " << i;
   }
   // The sharp notch's cohesive zone forms at once and grows (one element per tip and window at
@@ -177,7 +178,7 @@ TEST(LubricationScenes, RockAndWaterAWeakDiscontinuityCapturesTheCrack) {
 
 TEST(LubricationScenes, RockAndWaterAStrongDiscontinuityIsCrossed) {
   std::string scene = read_config("discontinuity_strong_rock_lubrication.toml");
-  scene = replace_all(scene, "end_time_s = 0.03", "end_time_s = 0.024");  // crossed at 19 ms, two elements past it by 22 ms
+  scene = replace_all(scene, "end_time_s = 0.03", "end_time_s = 0.024");  // crossed at 19.4 ms, two elements past it by 20.9 ms
   const H5Reader h5(run_to_result(scene, "lubrication_discontinuity_strong_rock", kLongestRunWaitS));
   expect_rock_discontinuity_run(h5);
   expect_crossing_of_both_strong_discontinuities(h5);

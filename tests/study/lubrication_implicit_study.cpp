@@ -8,16 +8,20 @@
 // w0, 2.2 % on p: tests/integration/kgd_verification_test.cpp), in every window whose coupling
 // iteration converged — an accepted unconverged window (max_iterations reached) is not the
 // coupled solution; those are bounded instead, at most 5 % of the windows. Measured 2026-12-22
-// (0.6 s, 391 windows from 0.207 s): l -0.84..+0.21 %, w0 -0.29..+0.89 %, p0 +0.26..+1.89 % in
-// the converged windows; the two unconverged windows among them +2.59 % and +2.43 % in p0; 12
-// of 600 windows unconverged (2 %).
+// with the scene's solid.newton.max_iterations = 15 (0.6 s, 368 windows from 0.218 s): l
+// -0.61..-0.21 %, w0 +0.15..+0.58 %, p0 +1.11..+1.95 % in the converged windows; the 15
+// unconverged ones among them +1.24..+2.04 % in p0; 18 of 600 windows unconverged (3 %). (With
+// Newton's default 50: 391 windows from 0.207 s, l -0.84..+0.21 %, w0 -0.29..+0.89 %, p0
+// +0.26..+1.89 %, 12 unconverged.)
 //
 // The mean pressure is printed, not asserted: it is low by about the share of the wetted length
 // in lagging cells at zero pressure (2-6 tip cells: 1.7-3.3 %; measured -0.5..-4.7 %), a lag the
-// no-lag reference does not have (docs/lubrication.md; measured -7.2..-0.4 %).
+// no-lag reference does not have (docs/lubrication.md; measured -5.1..-0.4 %, -7.2..-0.4 % with
+// Newton's default 50 iterations).
 //
-// Slow: 40 min on 2 cores alone (2 372 s, 2026-12-22), most of it the Newton solid stalling inside
-// single coupling iterations (docs/lubrication.md). Label `study`.
+// Slow: 24 min on 2 cores (1 450 s, 2026-12-22, partly beside other runs; 2 372 s alone before
+// the scene cut Newton at 15 iterations), most of it the Newton solid stalling inside single
+// coupling iterations (docs/lubrication.md). Label `study`.
 #include <gtest/gtest.h>
 
 #include <algorithm>
