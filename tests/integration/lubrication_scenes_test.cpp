@@ -77,6 +77,22 @@ TEST(LubricationScenes, AWeakDiscontinuityCapturesTheFluidDrivenCrack) {
   for (std::size_t i = 0; i < volume.size(); ++i) ASSERT_LT(std::abs(error[i]) / volume[i], 1e-10) << "window " << i;
 }
 
+// What every implicit lubrication scene here holds at every window: its coupling iteration
+// converged to the scene's limits, and the fluid's mass the initial plus the injected to 1e-12 of
+// the fracture volume (the cells' masses are old mass + inflow: measured 1e-15). Returns the mean
+// coupling iterations a window, printed.
+double expect_converged_windows_with_exact_mass(const H5Reader& h5) {
+  const auto iterations = h5.column("history/coupler/iterations");
+  const auto converged = h5.column("history/coupler/converged");
+  for (std::size_t i = 0; i < converged.size(); ++i) EXPECT_EQ(converged[i], 1.0) << "window " << i;
+  const auto volume = h5.column("history/fluid/fracture_volume_m2");
+  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  for (std::size_t i = 0; i < volume.size(); ++i) EXPECT_LT(std::abs(error[i]) / volume[i], 1e-12) << "window " << i;
+  const double mean = std::accumulate(iterations.begin(), iterations.end(), 0.0) / iterations.size();
+  std::printf("[ measured ] %.2f coupling iterations a window\n", mean);
+  return mean;
+}
+
 // Water in the gel KGD under serial-implicit IQN-ILS (K_f / p ~ 1e6). The fluid's answer holds
 // its mass in w(p) = W + C (p - p_solid) (crack_compliance.hpp); the iteration converges to the
 // coupled solution if C over-estimates the solid's compliance by less than 2x in every mode.
@@ -91,20 +107,10 @@ TEST(LubricationScenes, WaterCouplesImplicitlyInAFewIterationsWhenTheFluidAntici
   std::string scene = read_config("kgd_verification_lubrication_implicit.toml");
   scene = replace_all(scene, "end_time_s = 0.6", "end_time_s = 0.03");
   const H5Reader h5(run_to_result(scene, "lubrication_kgd_implicit", kLongestRunWaitS));
-  const auto iterations = h5.column("history/coupler/iterations");
-  const auto converged = h5.column("history/coupler/converged");
-  ASSERT_EQ(iterations.size(), 30u);
-  for (std::size_t i = 0; i < converged.size(); ++i) EXPECT_EQ(converged[i], 1.0) << "window " << i;
-  const double mean = std::accumulate(iterations.begin(), iterations.end(), 0.0) / iterations.size();
-  std::printf("[ measured ] %.2f coupling iterations a window\n", mean);
-  EXPECT_LE(mean, 8.0);
-  const auto volume = h5.column("history/fluid/fracture_volume_m2");
-  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  ASSERT_EQ(h5.column("history/coupler/iterations").size(), 30u);
+  EXPECT_LE(expect_converged_windows_with_exact_mass(h5), 8.0);
   const auto lagging = h5.column("history/fluid/lagging_cells");
-  for (std::size_t i = 0; i < volume.size(); ++i) {
-    EXPECT_LT(std::abs(error[i]) / volume[i], 1e-12) << "window " << i;
-    EXPECT_LE(lagging[i], 6.0) << "window " << i;
-  }
+  for (std::size_t i = 0; i < lagging.size(); ++i) EXPECT_LE(lagging[i], 6.0) << "window " << i;
   EXPECT_GT(*std::max_element(lagging.begin(), lagging.end()), 0.0) << "new tip elements lag";
 
   const std::string dir = scratch_dir("lubrication_kgd_implicit_plain");
@@ -122,21 +128,14 @@ TEST(LubricationScenes, RockAndWaterCoupleImplicitlyWithTheCohesiveZoneGrowingAh
   std::string scene = read_config("kgd_rock_lubrication.toml");
   scene = replace_all(scene, "end_time_s = 0.25", "end_time_s = 0.005");
   const H5Reader h5(run_to_result(scene, "lubrication_kgd_rock", kLongestRunWaitS));
-  const auto iterations = h5.column("history/coupler/iterations");
-  const auto converged = h5.column("history/coupler/converged");
-  ASSERT_EQ(iterations.size(), 50u);
-  for (std::size_t i = 0; i < converged.size(); ++i) EXPECT_EQ(converged[i], 1.0) << "window " << i;
-  const double mean = std::accumulate(iterations.begin(), iterations.end(), 0.0) / iterations.size();
-  std::printf("[ measured ] %.2f coupling iterations a window\n", mean);
-  EXPECT_LE(mean, 8.0);  // measured 5.14 over these windows, 7 at most (the gel's water scene: 6.1)
-  const auto volume = h5.column("history/fluid/fracture_volume_m2");
-  const auto error = h5.column("history/fluid/mass_balance_error_m2");
+  ASSERT_EQ(h5.column("history/coupler/iterations").size(), 50u);
+  // Measured 5.14 over these windows, 7 at most (the gel's water scene: 6.1).
+  EXPECT_LE(expect_converged_windows_with_exact_mass(h5), 8.0);
   const auto lagging = h5.column("history/fluid/lagging_cells");
   const auto wetted_length = h5.column("history/fluid/wetted_length_m");
   const auto span = h5.column("history/solid/crack_span_m");
   const auto free_span = h5.column("history/solid/traction_free_span_m");
-  for (std::size_t i = 0; i < volume.size(); ++i) {
-    EXPECT_LT(std::abs(error[i]) / volume[i], 1e-12) << "window " << i;
+  for (std::size_t i = 0; i < span.size(); ++i) {
     // On its plane: the fluid's network is the crack's span, no branch beside it (1 mm cells;
     // measured within 1e-5 m). Without the scene's plane of weakness a pair of branches formed
     // in the first millisecond (the wetted length 10 mm above the span by window 10, measured
@@ -156,14 +155,7 @@ TEST(LubricationScenes, RockAndWaterCoupleImplicitlyWithTheCohesiveZoneGrowingAh
 // rows beside it: the scenes' plane of weakness; without it the crossing crack ran as three
 // parallel cracks at y = 0, +-2.5 mm).
 void expect_rock_discontinuity_run(const H5Reader& h5) {
-  const auto converged = h5.column("history/coupler/converged");
-  const auto iterations = h5.column("history/coupler/iterations");
-  for (std::size_t i = 0; i < converged.size(); ++i) EXPECT_EQ(converged[i], 1.0) << "window " << i;
-  std::printf("[ measured ] %.2f coupling iterations a window\n",
-              std::accumulate(iterations.begin(), iterations.end(), 0.0) / iterations.size());
-  const auto volume = h5.column("history/fluid/fracture_volume_m2");
-  const auto error = h5.column("history/fluid/mass_balance_error_m2");
-  for (std::size_t i = 0; i < volume.size(); ++i) EXPECT_LT(std::abs(error[i]) / volume[i], 1e-12) << "window " << i;
+  expect_converged_windows_with_exact_mass(h5);  // measured 5.6 iterations a window in both
   const auto xy = last_crack_nodes(h5);
   for (double side : {1.0, -1.0})
     EXPECT_EQ(count_nodes(xy, side, 0.05, 0.0775, 0.002, 0.015), 0) << "a crack beside the plane, side " << side;
