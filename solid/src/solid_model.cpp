@@ -95,6 +95,31 @@ void SolidModel::update_masses() {
       mass_[2 * n + 1] += m;
     }
   }
+  added_mass_fraction_ = 0;
+  if (mass_scaling_step_s_ <= 0) return;
+  // The mass that makes node i's Gerschgorin bound give the step: 0.9 * 2 / sqrt(row / m) = dt,
+  // a hair more so that the bound's rounding cannot fall below it. Both dofs of a node alike
+  // (a node's inertia stays isotropic).
+  const Eigen::VectorXd row = gerschgorin_rows();
+  const double per_row = (1.0 + 1e-9) * std::pow(mass_scaling_step_s_ / 1.8, 2);
+  double physical = 0, added = 0;
+  for (int n = 0; n < mesh_.node_count(); ++n) {
+    const double m = mass_[2 * n];
+    physical += m;
+    const double need = std::max(row[2 * n], row[2 * n + 1]) * per_row;
+    if (m > 0 && need > m) {
+      added += need - m;
+      mass_[2 * n] = mass_[2 * n + 1] = need;
+    }
+  }
+  added_mass_fraction_ = physical > 0 ? added / physical : 0;
+}
+
+void SolidModel::scale_masses_to_step(double dt_s) {
+  if (!(dt_s >= 0) || !std::isfinite(dt_s))
+    throw std::invalid_argument("mass scaling: the step must be finite and >= 0 s, got " + std::to_string(dt_s));
+  mass_scaling_step_s_ = dt_s;
+  update_masses();
 }
 
 namespace {
@@ -253,6 +278,14 @@ void SolidModel::commit() {
 }
 
 double SolidModel::stable_time_step() const {
+  const Eigen::VectorXd row = gerschgorin_rows();
+  double lambda = 0;
+  for (int d = 0; d < dofs(); ++d)
+    if (mass_[d] > 0) lambda = std::max(lambda, row[d] / mass_[d]);
+  return 0.9 * 2.0 / std::sqrt(lambda);
+}
+
+Eigen::VectorXd SolidModel::gerschgorin_rows() const {
   // Gerschgorin on the assembled M^-1 K: lambda_max <= max_i sum_j |K_ij| / m_i, with K_ij summed
   // over the elements before the absolute value. (Summing |K_e| element by element is also a
   // bound but a loose one: the elements' couplings to a shared neighbour cancel in part. On the
@@ -308,10 +341,7 @@ double SolidModel::stable_time_step() const {
       row[2 * node + 1] += 2 * kp;
     }
   }
-  double lambda = 0;
-  for (int d = 0; d < dofs(); ++d)
-    if (mass_[d] > 0) lambda = std::max(lambda, row[d] / mass_[d]);
-  return 0.9 * 2.0 / std::sqrt(lambda);
+  return row;
 }
 
 Eigen::SparseMatrix<double> SolidModel::stiffness_matrix() const {

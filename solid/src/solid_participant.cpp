@@ -52,7 +52,8 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
                                : static_cast<std::uint32_t>(std::max(1.0, std::ceil(dt_s_ / (0.9 * stable))));
   RelaxationSettings rs = scene_.relaxation;
   rs.dt_s = dr_step(dt_s_, substeps_);
-  if (rs.dt_s > stable) {
+  if (scene_.mass_scaling && !scene_.newton) scale_masses(rs.dt_s);
+  if (rs.dt_s > stable && !scene_.mass_scaling) {
     std::ostringstream os;
     os << "the DR step dt / n_sc = " << dt_s_ << " s / " << substeps_ << " = " << rs.dt_s
        << " s is above the stable step " << stable << " s of this mesh; raise coupling.substeps to at least "
@@ -218,6 +219,7 @@ int SolidParticipant::insert_at_strength(std::uint64_t step) {
       ++inserted;
     }
     try {
+      if (scene_.mass_scaling && dr_) check_added_mass();
       solver_model_changed();
     } catch (const std::invalid_argument&) {
       // The new cohesive elements' penalty stiffness lowers the stable step (the stability
@@ -302,9 +304,10 @@ protocol::WallMesh SolidParticipant::wall_mesh(const Eigen::VectorXd* u_start, d
   protocol::WallMesh mesh;
   mesh.topology_version = m.topology_version() + activated_paths_;
   published_.clear();
-  std::map<int, std::uint32_t> node_index;
+  std::vector<char> listed(m.mesh().node_count(), 0);  // nodes in the order the segments meet them
   auto node = [&](int n) {
-    if (node_index.emplace(n, 0).second) {
+    if (!listed[n]) {
+      listed[n] = 1;
       const Vec2 x = m.mesh().nodes[n] + Vec2(m.u[2 * n], m.u[2 * n + 1]);
       // A node duplicated in this window has no start position: it keeps the model's velocity.
       const bool averaged = u_start && window_s > 0 && 2 * n + 1 < u_start->size();
@@ -387,6 +390,7 @@ protocol::Diagnostics SolidParticipant::diagnostics(double residual, std::uint32
                {"newton_factorizations", static_cast<double>(window_factorizations_)},
                {"newton_krylov_products", static_cast<double>(window_krylov_products_)},
                {"kinetic_energy_j_per_m", kinetic_j}};
+  if (m.mass_scaling_step_s() > 0) d.scalars.push_back({"added_mass_fraction", m.added_mass_fraction()});
   // The crack's volume in the solid's own (small-strain) kinematics, the integral of the
   // opening over the connected crack; a fluid that fills the deformed faces measures their
   // enclosed area instead, which differs by the faces' stretch — 1.5 % in the soft gel of
@@ -538,7 +542,27 @@ void SolidParticipant::make_solver(double dt_s, std::uint32_t substeps) {
   }
   RelaxationSettings rs = scene_.relaxation;
   rs.dt_s = dr_step(dt_s, substeps);
+  if (scene_.mass_scaling) scale_masses(rs.dt_s);
   dr_ = std::make_unique<DynamicRelaxation>(m, rs);
+}
+
+void SolidParticipant::scale_masses(double dr_step_s) {
+  SolidModel& m = *built_.model;
+  m.scale_masses_to_step(dr_step_s);
+  check_added_mass();
+}
+
+void SolidParticipant::check_added_mass() const {
+  // Mass scaling is for the few stiff nodes of the crack; a step the bulk cannot hold would
+  // scale the bulk too, and the dynamics with it. (kgd_verification at n_sc = 1: 4e-8.)
+  const double added = built_.model->added_mass_fraction();
+  if (added > kMaxAddedMassFraction) {
+    std::ostringstream os;
+    os << "solid: mass scaling to hold the DR step " << built_.model->mass_scaling_step_s() << " s adds " << added
+       << " of the solid's mass, more than " << kMaxAddedMassFraction
+       << " (it is meant for the crack's nodes, not the bulk): raise coupling.substeps or lower run.dt_s";
+    throw std::runtime_error(os.str());
+  }
 }
 
 void SolidParticipant::solver_model_changed() {

@@ -194,12 +194,16 @@ SolidScene read_solid_scene(const SceneTable& s) {
                        "\" must be \"adaptive\" or \"fixed\"");
     scene.relaxation.damping = damping == "adaptive" ? Damping::Adaptive : Damping::Fixed;
     scene.relaxation.damping_per_s = r->number_or("damping_per_s", 0.0, Bounds::at_least(0));
+    scene.mass_scaling = r->boolean_or("mass_scaling", false);
   }
   const std::string solver = s.string_or("solver", "dynamic-relaxation");
   if (solver != "dynamic-relaxation" && solver != "newton")
     throw SceneError("scene '" + s.source() + "': key '" + s.full_key("solver") + "' = \"" + solver +
                      "\" must be \"dynamic-relaxation\" or \"newton\"");
   scene.newton = solver == "newton";
+  if (scene.newton && scene.mass_scaling)
+    throw SceneError("scene '" + s.source() + "': key 'solid.relaxation.mass_scaling' = true is for the dynamic "
+                     "relaxation; solid.solver = \"newton\" has no masses to scale");
   if (auto nw = s.optional_section("newton")) {
     if (!scene.newton)
       throw SceneError("scene '" + s.source() + "': [solid.newton] needs solid.solver = \"newton\"");

@@ -1,6 +1,7 @@
 #include "hydrofrac/solid/tip_force_traction.hpp"
 
 #include <algorithm>
+#include <climits>
 #include <optional>
 #include <utility>
 
@@ -43,21 +44,50 @@ int local_index(const Triangle& tri, int node) {
   return -1;
 }
 
-// Interfaces at each current node (a tip node is shared by both faces of the one behind it).
-std::vector<std::vector<int>> interfaces_at_nodes(const SolidModel& model) {
-  std::vector<std::vector<int>> at(model.mesh().node_count());
-  for (int i = 0; i < static_cast<int>(model.interfaces().size()); ++i) {
-    const InterfaceNodes nodes = model.interface_nodes(i);
-    for (int n : {nodes.face0[0], nodes.face0[1], nodes.face1[0], nodes.face1[1]})
-      if (std::find(at[n].begin(), at[n].end(), i) == at[n].end()) at[n].push_back(i);
+// Interfaces at each current node (a tip node is shared by both faces of the one behind it),
+// as (node, interface) pairs sorted by node: only the
+// crack's few hundred nodes have any, so no per-node table of the whole mesh is made at each
+// insertion check (it was a vector per node, ~1 % of a coupled KGD's solid time in allocation).
+class InterfacesAtNodes {
+ public:
+  explicit InterfacesAtNodes(const SolidModel& model) {
+    for (int i = 0; i < static_cast<int>(model.interfaces().size()); ++i) {
+      const InterfaceNodes nodes = model.interface_nodes(i);
+      for (int n : {nodes.face0[0], nodes.face0[1], nodes.face1[0], nodes.face1[1]}) pairs_.emplace_back(n, i);
+    }
+    std::sort(pairs_.begin(), pairs_.end());
+    pairs_.erase(std::unique(pairs_.begin(), pairs_.end()), pairs_.end());
   }
-  return at;
-}
+  // The interfaces at node n, in increasing order.
+  struct Range {
+    const std::pair<int, int>* first;
+    const std::pair<int, int>* last;
+    struct Iterator {
+      const std::pair<int, int>* p;
+      int operator*() const { return p->second; }
+      Iterator& operator++() { return ++p, *this; }
+      bool operator!=(const Iterator& o) const { return p != o.p; }
+    };
+    Iterator begin() const { return {first}; }
+    Iterator end() const { return {last}; }
+    std::size_t size() const { return static_cast<std::size_t>(last - first); }
+    int front() const { return first->second; }
+  };
+  Range operator[](int n) const {
+    const auto lo = std::lower_bound(pairs_.begin(), pairs_.end(), std::pair{n, INT_MIN});
+    auto hi = lo;
+    while (hi != pairs_.end() && hi->first == n) ++hi;
+    return {pairs_.data() + (lo - pairs_.begin()), pairs_.data() + (hi - pairs_.begin())};
+  }
+
+ private:
+  std::vector<std::pair<int, int>> pairs_;
+};
 
 // The force across facet f on the wedge of its triangle `side` at the crack tip, and f's
 // outward normal from that wedge; nullopt where f does not start at a tip.
 std::optional<std::pair<Vec2, Vec2>> force_across(const SolidModel& model, int f, int side,
-                                                  const std::vector<std::vector<int>>& interfaces_at) {
+                                                  const InterfacesAtNodes& interfaces_at) {
   const Mesh& mesh = model.mesh();
   const Facet& facet = model.topology().facets()[f];
   if (facet.boundary() || facet.cracked()) return std::nullopt;
@@ -102,15 +132,18 @@ std::optional<std::pair<Vec2, Vec2>> force_across(const SolidModel& model, int f
   // n moves as one point, m_n a = r_n, and S's share of its mass m_S a is the rest of S's
   // balance: F = f_int,S - f_interface,S + (m_S / m_n) r_n — exact for the lumped-mass
   // equations of motion, damped or not (m (a + c v) = r splits the same way), and the two
-  // wedges' forces are then equal and opposite, as the facet's must be.
+  // wedges' forces are then equal and opposite, as the facet's must be. The shares are of the
+  // physical masses: a node whose mass is scaled (SolidModel::scale_masses_to_step) has all of
+  // its triangles' shares scaled alike, so S's share is m_S over the fan's, as unscaled.
   Vec2 across = internal - on_face;
   if (model.mass()[2 * n] > 0) {
     Vec2 r_n(0, 0);
-    double m_s = 0;
+    double m_s = 0, m_n = 0;
     for (int t : fan) {
       r_n -= triangle_force_at(model, t, local_index(mesh.triangles[t], n));
-      if (std::find(wedge.begin(), wedge.end(), t) != wedge.end())
-        m_s += model.material_of(t).density_kg_per_m3 * triangle_area(mesh, t) / 3.0;
+      const double m_t = model.material_of(t).density_kg_per_m3 * triangle_area(mesh, t) / 3.0;
+      m_n += m_t;
+      if (std::find(wedge.begin(), wedge.end(), t) != wedge.end()) m_s += m_t;
     }
     for (int i : interfaces_at[n]) {
       const InterfaceNodes nodes = model.interface_nodes(i);
@@ -120,7 +153,7 @@ std::optional<std::pair<Vec2, Vec2>> force_across(const SolidModel& model, int f
         if (ids[q] == n) r_n += fi.segment<2>(2 * q);
     }
     r_n += Vec2(model.f_ext[2 * n], model.f_ext[2 * n + 1]);
-    across += (m_s / model.mass()[2 * n]) * r_n;
+    across += (m_s / m_n) * r_n;
   }
   // Outward normal of S on f: away from S's triangle.
   const InterfaceGeometry g = InterfaceGeometry::from_nodes(mesh.nodes[a], mesh.nodes[b]);
@@ -135,7 +168,7 @@ std::optional<std::pair<Vec2, Vec2>> force_across(const SolidModel& model, int f
 std::vector<Eigen::Vector2d> tip_force_tractions(const SolidModel& model, const std::vector<int>* only) {
   const int n_facets = static_cast<int>(model.topology().facets().size());
   std::vector<Eigen::Vector2d> out(n_facets, Eigen::Vector2d::Zero());
-  const std::vector<std::vector<int>> interfaces_at = interfaces_at_nodes(model);
+  const InterfacesAtNodes interfaces_at(model);
   const int count = only ? static_cast<int>(only->size()) : n_facets;
   for (int k = 0; k < count; ++k) {
     const int f = only ? (*only)[k] : k;
@@ -150,7 +183,7 @@ std::vector<Eigen::Vector2d> tip_force_tractions(const SolidModel& model, const 
 }
 
 std::optional<Vec2> tip_force_on_wedge(const SolidModel& model, int facet, int side) {
-  const auto force = force_across(model, facet, side, interfaces_at_nodes(model));
+  const auto force = force_across(model, facet, side, InterfacesAtNodes(model));
   if (!force) return std::nullopt;
   return force->first;
 }

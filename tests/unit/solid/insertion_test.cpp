@@ -195,6 +195,26 @@ TEST(Insertion, TipForceOnBothWedgesIsEqualAndOppositeOutOfEquilibrium) {
   EXPECT_LT((*s0 + *s1).norm(), 1e-9 * s0->norm());
 }
 
+TEST(Insertion, TipForceIsTheSameWhenTheNodesMassesAreScaled) {
+  // Mass scaling (SolidModel::scale_masses_to_step) raises the tip node's mass, and all of its
+  // wedges' shares with it: the force across the facet is the physical one either way.
+  CrackInUniformField c = crack_in_uniform_field();
+  SolidModel& model = *c.model;
+  const Eigen::Vector3d sigma = model.stress(0);
+  for (int i : c.crack) model.interfaces()[i].pressure_pa = -sigma[1];
+  const auto o = model.topology().facets()[c.ahead].origin_nodes;
+  const int tip = model.mesh().nodes[o[0]].x() < model.mesh().nodes[o[1]].x() ? o[0] : o[1];
+  model.u[2 * tip + 1] += 0.2 * 3e-4 * kH;  // out of balance, as above
+  const auto before = tip_force_on_wedge(model, c.ahead, 0);
+  const double mass_before = model.mass()[2 * tip];
+  model.scale_masses_to_step(4.0 * model.stable_time_step());  // the tip node too, not only the stiffest
+  ASSERT_GT(model.mass()[2 * tip], 1.5 * mass_before) << "the scaling reached the tip node";
+  const auto after = tip_force_on_wedge(model, c.ahead, 0), other = tip_force_on_wedge(model, c.ahead, 1);
+  ASSERT_TRUE(before && after && other);
+  EXPECT_LT((*after - *before).norm(), 1e-12 * before->norm());
+  EXPECT_LT((*after + *other).norm(), 1e-9 * after->norm());
+}
+
 TEST(Insertion, NodalTractionSeesMoreOfAStressConcentration) {
   // One end of the bar stretched only at a single node: the stress peaks there. The nodal
   // estimate, evaluated at the facets' ends, gives the most-loaded facet a higher ratio than the

@@ -85,6 +85,38 @@ TEST(SolidParticipant, NotchGrowsAlongItsLineSymmetricallyUnderRisingPressure) {
   EXPECT_NEAR(left, -right, 1e-9);
 }
 
+// notch_growth with [solid.relaxation] mass_scaling, and its stable DR step unscaled (the
+// notch's interface elements bind it).
+std::string mass_scaled_notch_section() { return notch_section() + "\n[relaxation]\nmass_scaling = true\n"; }
+double notch_stable_step() {
+  const auto section = protocol::SceneTable::parse(notch_section(), "notch_growth.toml", "solid");
+  return build_model(read_solid_scene(section)).model->stable_time_step();
+}
+
+TEST(SolidParticipant, MassScalingHoldsADrStepTheNotchsPenaltyWouldRefuse) {
+  const double dr_step = 1.2 * notch_stable_step();
+  SolidParticipant unscaled;
+  EXPECT_THROW(unscaled.configure(configure_request(dr_step, 1)), std::invalid_argument);
+  SolidParticipant scaled;
+  const protocol::Ack ack = scaled.configure({mass_scaled_notch_section(), 0, dr_step, 1, 1, 0.1, 5});
+  const double added = scalar(ack.diagnostics, "added_mass_fraction");
+  EXPECT_GT(added, 0);
+  EXPECT_LE(added, SolidParticipant::kMaxAddedMassFraction);
+  EXPECT_EQ(scalar(ack.diagnostics, "dr_step_s"), dr_step);
+}
+
+TEST(SolidParticipant, MassScalingThatWouldScaleTheBulkIsRefusedWithTheNumbers) {
+  SolidParticipant solid;
+  try {
+    solid.configure({mass_scaled_notch_section(), 0, 10 * notch_stable_step(), 1, 1, 0.1, 5});
+    FAIL() << "a DR step 10x the stable one was held by scaling the bulk";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("mass scaling"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("coupling.substeps"), std::string::npos) << msg;
+  }
+}
+
 TEST(SolidParticipant, OnTheThinnedGridTheNotchGrowsAsOnTheStructuredGrid) {
   // generator = "thinned" (thinned_grid.hpp): the same fine rows, the far field's columns
   // merged. The crack must grow as on the structured grid, symmetrically along y = 0.
@@ -293,6 +325,18 @@ TEST(SolidParticipant, VolumeControlWithoutTheNewtonSolverIsRefused) {
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find("volume_rate_m2_per_s"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("needs solid.solver = \"newton\""), std::string::npos) << e.what();
+  }
+}
+
+TEST(SolidParticipant, MassScalingWithTheNewtonSolverIsRefusedByKey) {
+  protocol::Configure conf = configure_request(1e-3, 500);
+  conf.scene = "solver = \"newton\"\n" + mass_scaled_notch_section();
+  SolidParticipant solid;
+  try {
+    solid.configure(conf);
+    FAIL() << "mass scaling with the Newton solver was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("solid.relaxation.mass_scaling"), std::string::npos) << e.what();
   }
 }
 

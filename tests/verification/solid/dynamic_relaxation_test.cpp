@@ -11,6 +11,7 @@
 #include <omp.h>
 #include <sstream>
 
+#include "support/sneddon_crack.hpp"
 #include "support/solid_fixtures.hpp"
 
 namespace hydrofrac::solid {
@@ -89,6 +90,78 @@ TEST(DynamicRelaxation, StableStepIsSafeButNotWasteful) {
   // Measured 0.686 (0.9 x the assembled Gerschgorin bound, itself 0.76 of the exact step); the
   // element-by-element sum of |K_e| it replaced gave 0.606, below this bound.
   EXPECT_GT(model->stable_time_step(), 0.65 * critical);
+}
+
+// Mass scaling: Sneddon's open crack (10 elements per half-length), whose interface elements'
+// penalty rows make its crack nodes the stiffest, run at 1.3x its stable step.
+TEST(MassScaling, HoldsTheStepWithMassOnTheInterfacesNodesAlone) {
+  testing::SneddonCrack crack = testing::pressurised_crack(10);
+  SolidModel& m = *crack.model;
+  const Eigen::VectorXd physical = m.mass();
+  const double stable = m.stable_time_step(), dt = 1.3 * stable;
+  RelaxationSettings s;
+  s.dt_s = dt;
+  EXPECT_THROW(DynamicRelaxation(m, s), std::invalid_argument) << "unscaled, the step is refused";
+  m.scale_masses_to_step(dt);
+  EXPECT_GE(m.stable_time_step(), dt);
+  EXPECT_LT(m.stable_time_step(), dt * (1 + 1e-6)) << "the least mass that holds it, not more";
+  std::vector<char> at_interface(m.mesh().node_count(), 0);
+  for (int i = 0; i < static_cast<int>(m.interfaces().size()); ++i) {
+    const InterfaceNodes n = m.interface_nodes(i);
+    for (int node : {n.face0[0], n.face0[1], n.face1[0], n.face1[1]}) at_interface[node] = 1;
+  }
+  int scaled = 0;
+  double added = 0;
+  for (int node = 0; node < m.mesh().node_count(); ++node) {
+    if (m.mass()[2 * node] == physical[2 * node]) continue;
+    ++scaled;
+    added += m.mass()[2 * node] - physical[2 * node];
+    EXPECT_TRUE(at_interface[node]) << "node " << node << " is no interface's";
+    EXPECT_EQ(m.mass()[2 * node], m.mass()[2 * node + 1]) << "isotropic";
+  }
+  EXPECT_GT(scaled, 0);
+  EXPECT_NEAR(m.added_mass_fraction(), added / (0.5 * physical.sum()), 1e-12);
+  EXPECT_NO_THROW(DynamicRelaxation(m, s));
+}
+
+TEST(MassScaling, LeavesTheEquilibriumAsItWas) {
+  // The masses set the path, not the end: DR at the scaled step relaxes to the direct solve.
+  testing::SneddonCrack crack = testing::pressurised_crack(10);
+  SolidModel& m = *crack.model;
+  const Eigen::VectorXd exact = solve_linear_static(m);
+  RelaxationSettings s;
+  s.dt_s = 1.3 * m.stable_time_step();
+  s.tolerance = 1e-8;
+  m.scale_masses_to_step(s.dt_s);
+  DynamicRelaxation dr(m, s);
+  const RelaxationResult r = dr.run_until_converged(400000);
+  ASSERT_TRUE(r.converged) << "residual " << r.residual << " after " << r.iterations;
+  // As for the plate above: the displacement error about the residual times ||u||; 10x.
+  EXPECT_LT((m.u - exact).norm(), 10 * s.tolerance * exact.norm()) << r.iterations << " iterations";
+}
+
+TEST(MassScaling, IsAFunctionOfTheTopology) {
+  // A replayed state (restart, Restore) inserts its facets again and rescales: the masses
+  // must not depend on whether the scaling came before or after an insertion.
+  testing::SneddonCrack a = testing::pressurised_crack(10), b = testing::pressurised_crack(10);
+  const double dt = 1.3 * a.model->stable_time_step();
+  int facet = -1;  // an interior facet of the crack's row, not yet cracked
+  const Topology& topo = a.model->topology();
+  for (int f = 0; f < topo.facet_count() && facet < 0; ++f) {
+    const auto& o = topo.facets()[f].origin_nodes;
+    const Vec2 p = a.model->mesh().nodes[o[0]], q = a.model->mesh().nodes[o[1]];
+    if (!topo.facets()[f].boundary() && std::abs(p.y()) < 1e-12 && std::abs(q.y()) < 1e-12 &&
+        std::min(p.x(), q.x()) >= testing::kSneddonHalfLength - 1e-12)
+      facet = f;
+  }
+  ASSERT_GE(facet, 0);
+  a.model->scale_masses_to_step(dt);
+  a.model->insert_interface(facet);
+  b.model->insert_interface(facet);
+  b.model->scale_masses_to_step(dt);
+  ASSERT_EQ(a.model->mass().size(), b.model->mass().size());
+  EXPECT_TRUE(a.model->mass() == b.model->mass());
+  EXPECT_EQ(a.model->added_mass_fraction(), b.model->added_mass_fraction());
 }
 
 TEST(DynamicRelaxation, FixedStepsFollowTheDampedCentralDifferenceRecurrence) {

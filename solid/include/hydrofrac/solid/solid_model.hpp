@@ -91,8 +91,21 @@ class SolidModel {
   void commit();
 
   // Largest stable explicit step (Gerschgorin bound on M^-1 K with the cohesive penalty,
-  // times 0.9): dt = 0.9 * 2 / sqrt(max_i sum_j |K_ij| / m_i).
+  // times 0.9): dt = 0.9 * 2 / sqrt(max_i sum_j |K_ij| / m_i), with the masses as they are
+  // (scaled, where scale_masses_to_step is on).
   double stable_time_step() const;
+
+  // Selective mass scaling (the explicit codes' "mass added to hold the time step": LS-DYNA's
+  // DT2MS, Abaqus/Explicit's fixed mass scaling; Olovsson, Simonsson & Unosson 2005): each node
+  // whose Gerschgorin row would make the step below `dt_s` gets the least mass that lets it
+  // hold, m_i = max(m_i, sum_j |K_ij| (dt / 1.8)^2) — in practice the nodes of the interface
+  // elements, whose penalty rows make them the stiffest, at half a node's mass once split. The
+  // masses stay a function of the topology (recomputed at each insertion, so a replayed state
+  // has them again); the equilibrium does not depend on them. dt_s = 0 turns it off.
+  void scale_masses_to_step(double dt_s);
+  double mass_scaling_step_s() const { return mass_scaling_step_s_; }
+  // The mass the scaling added, over the physical mass (0 when off).
+  double added_mass_fraction() const { return added_mass_fraction_; }
 
   // Bulk stiffness matrix (free and fixed dofs; fixed ones are the caller's business).
   Eigen::SparseMatrix<double> stiffness_matrix() const;
@@ -131,6 +144,9 @@ class SolidModel {
 
  private:
   void update_masses();
+  // Gerschgorin's row sums sum_j |K_ij| of the bulk (assembled node by node) and the interface
+  // elements at their stiffest, per dof.
+  Eigen::VectorXd gerschgorin_rows() const;
   std::array<Vec2, 4> interface_displacement(const InterfaceNodes& n, const Eigen::VectorXd& x) const;
 
   Mesh mesh_;
@@ -157,6 +173,8 @@ class SolidModel {
   SolidSettings settings_;
   double contact_stiffness_ = 0;
   Eigen::VectorXd mass_;
+  double mass_scaling_step_s_ = 0;
+  double added_mass_fraction_ = 0;
 };
 
 }  // namespace hydrofrac::solid

@@ -18,6 +18,9 @@ namespace hydrofrac::solid {
 
 class SolidParticipant final : public protocol::Solver {
  public:
+  // The most mass [solid.relaxation] mass_scaling may add, over the solid's: meant for the
+  // crack's nodes (kgd_verification at n_sc = 1: 4e-8), never the bulk's.
+  static constexpr double kMaxAddedMassFraction = 1e-3;
   protocol::Role role() const override { return protocol::Role::Solid; }
   std::vector<std::string> capabilities() const override { return {"checkpoint", "until-converged", "restart"}; }
 
@@ -78,6 +81,10 @@ class SolidParticipant final : public protocol::Solver {
   RelaxationResult equilibrate_at_volume(double target_m2, int depth);
   static constexpr int kMaxVolumeHalvings = 6;
   void make_solver(double dt_s, std::uint32_t substeps);
+  // [solid.relaxation] mass_scaling: the masses that hold the DR step; an error where they
+  // would add more than kMaxAddedMassFraction of the solid's mass.
+  void scale_masses(double dr_step_s);
+  void check_added_mass() const;
   std::vector<int> inserted_;
   std::vector<int> connected_;
   // Pre-inserted path interfaces that have joined the crack (their accepted history left the

@@ -41,6 +41,11 @@ struct SolidScene {
   Vec2 injection_point{0, 0};
   std::vector<Support> supports;
   RelaxationSettings relaxation;
+  // [solid.relaxation] mass_scaling: the nodes whose Gerschgorin row would put the stable step
+  // below the DR sub-step get the mass that holds it (SolidModel::scale_masses_to_step) instead
+  // of the run stopping with "raise coupling.substeps". For the real-density scenes, where the
+  // interface elements' penalty, not the bulk, sets the step (docs/solid.md).
+  bool mass_scaling = false;
   // solid.solver: dynamic relaxation (the paper's, pseudo-dynamic sub-steps) or a quasi-static
   // Newton solve per window ([solid.newton]: max_iterations, tolerance).
   bool newton = false;
