@@ -35,7 +35,8 @@ void write_compressed_float(hid_t where, const std::string& name, const std::vec
   hid_t plist = H5Pcreate(H5P_DATASET_CREATE);
   if (!data.empty()) {
     H5Pset_chunk(plist, rank, dims.data());
-    H5Pset_deflate(plist, 4);
+    H5Pset_shuffle(plist);
+    H5Pset_deflate(plist, 1);
   }
   hid_t ds = H5Dcreate2(where, name.c_str(), H5T_NATIVE_FLOAT, space, H5P_DEFAULT, plist, H5P_DEFAULT);
   const herr_t status =
