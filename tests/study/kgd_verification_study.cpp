@@ -61,9 +61,10 @@ WindowStats stats(const ReferenceComparison& c, const std::vector<double>& error
 
 TEST(KgdVerificationStudy, HalvingTheElementSizeDoesNotGrowTheLengthOpeningOrWellborePressureError) {
   std::string coarse = replace_all(read_config("kgd_verification.toml"), "end_time_s = 1.5", "end_time_s = 0.6\nfields = false");
-  // 0.5 mm: twice the DR sub-steps for the halved stable step.
+  // 0.5 mm: the stable step halves; 4 DR sub-steps as measured (with n_sc = 1 the mass scaling
+  // would have to scale the bulk, and refuses).
   std::string fine = replace_all(coarse, "fine_size_m = 0.001", "fine_size_m = 0.0005");
-  fine = replace_all(fine, "substeps = 2 ", "substeps = 4 ");
+  fine = replace_all(fine, "substeps = 1 ", "substeps = 4 ");
   const std::string c1_result = run_to_result(coarse, "kgd_verification_1mm", 1800);
   const std::string c05_result = run_to_result(fine, "kgd_verification_05mm", 2400);
   const KgdComparison c05 = compare_with_toughness_solution(c05_result, fine);

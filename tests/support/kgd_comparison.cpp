@@ -176,7 +176,7 @@ std::string implicit_kgd_verification_scene(double end_time_s) {
                               "end_time_s = " + std::to_string(end_time_s) + "\nfields = false");
   s = replace_all(s, "lower_left = [-2.0, -2.0]\nwidth_m = 4.0\nheight_m = 4.0", "lower_left = [-0.5, -0.5]\nwidth_m = 1.0\nheight_m = 1.0");
   s = replace_all(s, "generator = \"thinned\"", "generator = \"structured\"");
-  s = replace_all(s, "substeps = 2 ", "substeps = 16 ");  // as characterised (the header)
+  s = replace_all(s, "substeps = 1 ", "substeps = 16 ");  // as characterised (the header)
   return replace_all(s, "scheme = \"serial-explicit-relaxed\"\nload_relaxation = 0.1",
                      "scheme = \"serial-implicit\"\nacceleration = \"iqn-ils\"\ninitial_relaxation = 0.5\nmax_iterations = 30\n"
                      "windows_reused = 2");

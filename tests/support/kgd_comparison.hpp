@@ -131,7 +131,7 @@ struct ReferenceComparison {
 ReferenceComparison compare_with_reference(const std::string& result_file);
 
 // configs/kgd_verification.toml (1 mm elements, the gel's real density, n_sc = 16 as before
-// 2026-12-22, where the shipped scene now has the stable step's 2) under
+// 2026-12-22, where the shipped scene now has 1 with mass scaling) under
 // serial-implicit IQN-ILS coupling and no load relaxation, where the shipped scene relaxes its
 // explicit coupling (omega = 0.1), and in the 1 m square: in the shipped 4 m square 1-2 of the
 // first 63 windows stalled at 30 iterations (tip-force or nodal insertion alike; measured
