@@ -3,6 +3,7 @@
 # analytic reference solid used to test the coupler.
 
 add_library(hydrofrac_solid
+  src/crack_front.cpp
   src/crack_measures.cpp
   src/direct_tangent_solve.cpp
   src/dynamic_relaxation.cpp

@@ -42,6 +42,7 @@ add_executable(hydrofrac_unit_tests
   unit/solid/gmsh_mesh_test.cpp
   unit/solid/thinned_grid_test.cpp
   unit/solid/crack_measures_test.cpp
+  unit/solid/crack_front_test.cpp
   unit/solid/solid_participant_test.cpp
   unit/fluid/fluid_participant_test.cpp
   unit/fluid/auto_time_step_test.cpp

@@ -9,6 +9,7 @@
 
 #include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
+#include "hydrofrac/solid/crack_front.hpp"
 #include "hydrofrac/solid/crack_measures.hpp"
 #include "hydrofrac/solid/linear_static_solve.hpp"
 
@@ -200,14 +201,9 @@ int SolidParticipant::insert_at_strength(std::uint64_t step) {
   // alone are computed (over all 3e4 facets of kgd_verification the check took a quarter of
   // the solid's time once the DR ran at its stable step; docs/performance.md).
   std::vector<int> at_crack;
-  if (scene_.connected_insertion_only) {
-    const auto& facets = m.topology().facets();
-    std::vector<char> crack_node(m.mesh().nodes.size(), 0);  // input numbering, as facets name their ends
-    for (int i : connected_interfaces())
-      for (int n : facets[m.interfaces()[i].facet].origin_nodes) crack_node[n] = 1;
-    for (int f = 0; f < static_cast<int>(facets.size()); ++f)
-      if (crack_node[facets[f].origin_nodes[0]] || crack_node[facets[f].origin_nodes[1]]) at_crack.push_back(f);
-  }
+  if (scene_.connected_insertion_only)
+    at_crack = crack_candidate_facets(m, connected_interfaces(),
+                                      scene_.front_insertion_only ? CrackFacets::Front : CrackFacets::Connected);
   std::vector<FacetCandidate> over =
       facets_at_strength(m, 1.0, scene_.insertion.traction, scene_.connected_insertion_only ? &at_crack : nullptr);
   if (!over.empty()) {

@@ -224,6 +224,10 @@ SolidScene read_solid_scene(const SceneTable& s) {
     scene.insertion.simultaneous = ins->number_or("simultaneous", scene.insertion.simultaneous, {0.0, 0.5});
     scene.insertion.max_passes = static_cast<int>(ins->integer_or("max_passes", scene.insertion.max_passes, {1, 1e6}));
     scene.connected_insertion_only = ins->boolean_or("connected_only", false);
+    scene.front_insertion_only = ins->boolean_or("front_only", false);
+    if (scene.front_insertion_only && !scene.connected_insertion_only)
+      throw SceneError("scene '" + s.source() + "': key '" + ins->full_key("front_only") +
+                       "' = true needs '" + ins->full_key("connected_only") + "' = true (the front is the connected crack's)");
     const std::string traction = ins->string_or("traction", "facet");
     if (traction != "facet" && traction != "nodal" && traction != "tip-force")
       throw SceneError("scene '" + s.source() + "': key '" + ins->full_key("traction") + "' = \"" + traction +

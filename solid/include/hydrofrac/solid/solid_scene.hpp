@@ -68,6 +68,9 @@ struct SolidScene {
   // facet traction next to a fresh tip is highest on the facets one row above and below it,
   // which then break apart from the crack.
   bool connected_insertion_only = false;
+  // solid.insertion.front_only: of those, only the facets at the crack's tips, kinks and
+  // junctions (crack_front.hpp). Needs connected_only.
+  bool front_insertion_only = false;
 };
 
 SolidScene read_solid_scene(const protocol::SceneTable& section);
