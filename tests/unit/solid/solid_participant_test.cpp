@@ -680,5 +680,19 @@ TEST(SolidParticipant, SceneErrorsNameTheKey) {
   }
 }
 
+TEST(SolidParticipant, FrontOnlyInsertionWithoutTheConnectedCrackIsRefusedByKey) {
+  SolidParticipant solid;
+  protocol::Configure c = configure_request(1e-3, 500);
+  c.scene += "\n[insertion]\nfront_only = true\n";
+  try {
+    solid.configure(c);
+    FAIL() << "front_only without connected_only was accepted";
+  } catch (const protocol::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("'solid.insertion.front_only' = true needs 'solid.insertion.connected_only'"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace hydrofrac::solid
