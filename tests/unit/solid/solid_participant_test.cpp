@@ -512,7 +512,7 @@ void expect_restart_continues_bit_for_bit(const protocol::Configure& conf, const
   auto run = [&](SolidParticipant& solid, std::uint64_t from, std::uint64_t to, protocol::WallMesh walls) {
     std::vector<protocol::AdvanceResult> out;
     for (std::uint64_t k = from; k < to; ++k) {
-      protocol::Advance a = step(k, dt, 500);
+      protocol::Advance a = step(k, dt, conf.substeps);
       a.input.wall_loads = protocol::uniform_pressure_loads(walls, 0.7e6 + 1e4 * static_cast<double>(k));
       out.push_back(solid.advance(a));
       walls = *out.back().output.wall_mesh;
@@ -557,6 +557,10 @@ TEST(SolidParticipant, ARestartFileContinuesTheRunBitForBitThroughInsertions) {
   protocol::Configure krylov = newton;
   krylov.scene += "\n[newton]\nlinear_solve = \"krylov\"\n";
   expect_restart_continues_bit_for_bit(krylov, "krylov", 12, 3);
+  // Mass scaling: the restarted run replays the insertions and scales the same masses again.
+  const std::uint32_t scaled_substeps = 330;  // a DR step of 3.0e-6 s, 1.04x the notch's stable step
+  ASSERT_GT(1e-3 / scaled_substeps, notch_stable_step());
+  expect_restart_continues_bit_for_bit({mass_scaled_notch_section(), 0, 1e-3, scaled_substeps, 1, 0.1, 5}, "scaled", 48, 6);
 }
 
 TEST(SolidParticipant, NewtonSolverGivesDrsEquilibriaAndGrowsThroughSoftening) {
