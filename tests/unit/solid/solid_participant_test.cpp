@@ -600,6 +600,42 @@ TEST(SolidParticipant, NewtonSolverGivesDrsEquilibriaAndGrowsThroughSoftening) {
   EXPECT_LT(max_pre_breakdown_difference, 1e-6);
 }
 
+TEST(SolidParticipant, OnKgdVerificationsSolidNewtonGivesDrsEquilibrium) {
+  // configs/kgd_verification.toml's [solid] (the thinned 1 mm mesh, 11 249 nodes, the gel's
+  // real density, mass scaling): both start at rest under the notch's 2 300 Pa (the scene's
+  // start_in_equilibrium), then one window at 2 450 Pa; DR relaxed until its relative residual
+  // is 1e-7 (~1 min: the 4 m square's lowest mode is slow), Newton to 1e-10.
+  std::ifstream in(std::string(HYDROFRAC_SOURCE_DIR) + "/configs/kgd_verification.toml");
+  std::stringstream text;
+  text << in.rdbuf();
+  // Insertion off: at the sharp notch the tip-force traction is at the strength already under
+  // the start's 2 300 Pa (both solvers insert the same two facets in the first window, DR after
+  // its relaxation, Newton then re-equilibrates: not the same state).
+  const std::string scene = testing::replace_all(text.str(), "[solid.insertion]\n", "[solid.insertion]\nenabled = false\n");
+  const std::string dr_section = protocol::SceneTable::parse(scene, "kgd_verification.toml").section("solid").to_toml();
+  std::string newton_section = "solver = \"newton\"\n" + dr_section;
+  const std::string scaling = "[relaxation]\nmass_scaling = true\n";
+  ASSERT_NE(newton_section.find(scaling), std::string::npos) << newton_section;
+  newton_section.erase(newton_section.find(scaling), scaling.size());
+  const double dt = 4e-5;
+  SolidParticipant dr, newton;
+  dr.configure({dr_section, 0, dt, 1, 1, 0.1, 5});
+  const protocol::Ack ack = newton.configure({newton_section, 0, dt, 1, 1, 0.1, 5});
+  protocol::Advance a = step(0, dt, 1);
+  a.until_converged = true;
+  a.max_substeps = 2000000;
+  a.tolerance = 1e-7;
+  a.input.wall_loads = protocol::uniform_pressure_loads(*ack.output.wall_mesh, 2450.0);
+  const auto rd = dr.advance(a), rn = newton.advance(a);
+  ASSERT_LE(rd.diagnostics.residual, 1e-7) << "DR did not converge";
+  ASSERT_LE(rn.diagnostics.residual, 1e-8);
+  // As on notch_growth: DR's opening within ten times its residual of the equilibrium.
+  for (const char* measure : {"wellbore_opening_m", "crack_volume_m2", "max_opening_m"}) {
+    const double d = scalar(rd.diagnostics, measure), n = scalar(rn.diagnostics, measure);
+    EXPECT_LT(std::abs(n - d), 1e-6 * std::abs(d)) << measure << ": Newton " << n << ", DR " << d;
+  }
+}
+
 TEST(SolidParticipant, NewtonWithTheKrylovSolveGrowsTheCrackTheDirectSolveGrows) {
   // notch_growth as above with solid.newton.linear_solve = "krylov" (GMRES on a kept
   // factorisation) against "direct" (each tangent factorised): before and through breakdown,
