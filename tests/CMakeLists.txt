@@ -60,6 +60,7 @@ add_executable(hydrofrac_verification_tests
   verification/solid/dynamic_relaxation_test.cpp
   verification/solid/newton_solver_test.cpp
   verification/solid/sneddon_test.cpp
+  verification/solid/initial_stress_test.cpp
   verification/fluid/lattice_test.cpp
   verification/fluid/wellbore_pressure_test.cpp)
 target_link_libraries(hydrofrac_verification_tests PRIVATE hydrofrac_solid hydrofrac_fluid hydrofrac_test_support

@@ -60,7 +60,32 @@ SolidModel::SolidModel(Mesh mesh, std::vector<ElasticMaterial> materials, std::v
   u = v = f_ext = Eigen::VectorXd::Zero(dofs());
   fixed.assign(dofs(), 0);
   update_masses();
+  update_initial_stress_forces();
   colour_triangles();
+}
+
+void SolidModel::set_initial_stress_pa(const Eigen::Vector3d& s0) {
+  if (!s0.allFinite()) throw std::invalid_argument("initial stress: the components must be finite");
+  settings_.initial_stress_pa = s0;
+  update_initial_stress_forces();
+}
+
+void SolidModel::update_initial_stress_forces() {
+  const Eigen::Vector3d& s0 = settings_.initial_stress_pa;
+  if (s0.isZero(0.0)) {
+    initial_stress_forces_.resize(0);
+    return;
+  }
+  initial_stress_forces_ = Eigen::VectorXd::Zero(dofs());
+  for (int t = 0; t < mesh_.triangle_count(); ++t) {
+    const std::array<double, 6>& g = gradients_[t];
+    const double a = elements_[t].area_m2;
+    for (int n = 0; n < 3; ++n) {
+      const int node = mesh_.triangles[t][n];
+      initial_stress_forces_[2 * node] += a * (g[n] * s0[0] + g[3 + n] * s0[2]);
+      initial_stress_forces_[2 * node + 1] += a * (g[3 + n] * s0[1] + g[n] * s0[2]);
+    }
+  }
 }
 
 void SolidModel::colour_triangles() {
@@ -209,6 +234,9 @@ void SolidModel::evaluate(const Eigen::VectorXd& x, Forces& out) {
     }
   }
   out.residual -= out.internal;
+  // The initial stress's share of the internal force, kept out of f_int so that f_int stays
+  // K u (the DR's Rayleigh-quotient damping and the residual's scale read it).
+  if (initial_stress_forces_.size() > 0) out.residual -= initial_stress_forces_;
   out.max_cohesive_stiffness = 0;
   for (int i = 0; i < static_cast<int>(interfaces_.size()); ++i) {
     InterfaceElement& ie = interfaces_[i];
@@ -362,7 +390,7 @@ Eigen::Vector3d SolidModel::stress(int t) const {
   const Triangle& tri = mesh_.triangles[t];
   Vector6 ue;
   for (int k = 0; k < 3; ++k) ue.segment<2>(2 * k) = u.segment<2>(2 * tri[k]);
-  return elements_[t].stress(elasticity_[mesh_.material[t]], ue);
+  return elements_[t].stress(elasticity_[mesh_.material[t]], ue) + settings_.initial_stress_pa;
 }
 
 Eigen::Vector2d SolidModel::facet_traction(int facet) const {
@@ -400,6 +428,7 @@ int SolidModel::insert_interface(int facet) {
   ie.properties = facet_properties_[facet];
   interfaces_.push_back(ie);
   update_masses();
+  update_initial_stress_forces();
   return ins.interface;
 }
 

@@ -100,6 +100,14 @@ SolidScene read_solid_scene(const SceneTable& s) {
                      "\" must be \"strain\" or \"stress\"");
   scene.settings.plane = plane == "strain" ? PlaneModel::Strain : PlaneModel::Stress;
   scene.settings.contact_stiffness_pa_per_m = s.number_or("contact_stiffness_pa_per_m", 0.0, Bounds::at_least(0));
+  if (s.has("initial_stress_pa")) {
+    const std::vector<double> s0 = s.numbers("initial_stress_pa", 3);
+    for (double c : s0)
+      if (!std::isfinite(c))
+        throw SceneError("scene '" + s.source() + "': key '" + s.full_key("initial_stress_pa") +
+                         "' must hold three finite numbers [sxx, syy, sxy] in Pa (tension positive)");
+    scene.settings.initial_stress_pa = Eigen::Vector3d(s0[0], s0[1], s0[2]);
+  }
 
   for (const SceneTable& m : s.tables("material")) {
     scene.material_names.push_back(m.string("name"));

@@ -720,6 +720,21 @@ TEST(SolidParticipant, SceneErrorsNameTheKey) {
   }
 }
 
+TEST(SolidParticipant, AnInitialStressIsReadAndOneOfTheWrongSizeIsRefusedByKey) {
+  protocol::Configure c = configure_request(1e-3, 500);
+  c.scene = "initial_stress_pa = [-1.0e6, -2.0e6, 0.0]\n" + notch_section();  // top-level: before the tables
+  const auto section = protocol::SceneTable::parse(c.scene, "test", "solid");
+  EXPECT_EQ(read_solid_scene(section).settings.initial_stress_pa, Eigen::Vector3d(-1.0e6, -2.0e6, 0.0));
+  SolidParticipant solid;
+  c.scene = "initial_stress_pa = [-1.0e6, -2.0e6]\n" + notch_section();
+  try {
+    solid.configure(c);
+    FAIL() << "a two-component initial stress was accepted";
+  } catch (const protocol::SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("initial_stress_pa"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SolidParticipant, FrontOnlyInsertionWithoutTheConnectedCrackIsRefusedByKey) {
   SolidParticipant solid;
   protocol::Configure c = configure_request(1e-3, 500);

@@ -38,6 +38,12 @@ struct SolidSettings {
   // Contact penalty of the cohesive law; <= 0 picks E'_max / h_min (the stiffness of one
   // element layer), which keeps the explicit step of the same order as the bulk's.
   double contact_stiffness_pa_per_m = 0;
+  // A uniform initial (in-situ) stress (sxx, syy, sxy; tension positive, so a confining stress
+  // is negative) carried by the body before any displacement: the total stress is D eps + s0.
+  // Uniform, it is self-equilibrated in the intact body; on a crack's faces it acts as the
+  // traction s0 n (a confining stress closes the crack with its normal component), on clamped
+  // edges as a reaction. The crack then opens under the net pressure p + s0_nn.
+  Eigen::Vector3d initial_stress_pa = Eigen::Vector3d::Zero();
 };
 
 struct InterfaceElement {
@@ -107,13 +113,17 @@ class SolidModel {
   // The mass the scaling added, over the physical mass (0 when off).
   double added_mass_fraction() const { return added_mass_fraction_; }
 
+  // The initial stress (SolidSettings::initial_stress_pa), replaced.
+  void set_initial_stress_pa(const Eigen::Vector3d& s0);
+  const Eigen::Vector3d& initial_stress_pa() const { return settings_.initial_stress_pa; }
+
   // Bulk stiffness matrix (free and fixed dofs; fixed ones are the caller's business).
   Eigen::SparseMatrix<double> stiffness_matrix() const;
 
   // Averaged stress of the facet's two triangles applied to its normal (PHYSICS §2):
   // (sigma_n, tau) in Pa at displacement u.
   Eigen::Vector2d facet_traction(int facet) const;
-  Eigen::Vector3d stress(int triangle) const;
+  Eigen::Vector3d stress(int triangle) const;  // total: D eps + the initial stress
 
   // Inserts an interface element on `facet`, duplicating nodes as needed. The new nodes get
   // the state of the node they were split from. Returns the interface element id.
@@ -144,6 +154,9 @@ class SolidModel {
 
  private:
   void update_masses();
+  // The nodal forces of the initial stress, sum_t A B^T s0 (zero without one); at each
+  // topology change, since a split node takes its triangles' shares.
+  void update_initial_stress_forces();
   // Gerschgorin's row sums sum_j |K_ij| of the bulk (assembled node by node) and the interface
   // elements at their stiffest, per dof.
   Eigen::VectorXd gerschgorin_rows() const;
@@ -173,6 +186,7 @@ class SolidModel {
   SolidSettings settings_;
   double contact_stiffness_ = 0;
   Eigen::VectorXd mass_;
+  Eigen::VectorXd initial_stress_forces_;  // empty without an initial stress
   double mass_scaling_step_s_ = 0;
   double added_mass_fraction_ = 0;
 };
