@@ -137,10 +137,9 @@ TEST(LubricationScenes, RockAndWaterCoupleImplicitlyWithTheCohesiveZoneGrowingAh
   const auto free_span = h5.column("history/solid/traction_free_span_m");
   for (std::size_t i = 0; i < span.size(); ++i) {
     // On its plane: the fluid's network is the crack's span, no branch beside it (1 mm cells;
-    // measured within 1e-5 m). With every facet at the crack a candidate (no
-    // solid.insertion.front_only) and no plane of weakness a pair of branches formed in the
-    // first millisecond (the wetted length 10 mm above the span by window 10, measured on
-    // kgd_rock's 0.4 m square).
+    // measured within 1e-5 m). Without the scene's plane of weakness a pair of branches formed
+    // in the first millisecond (the wetted length 10 mm above the span by window 10, measured
+    // on kgd_rock's 0.4 m square).
     EXPECT_NEAR(wetted_length[i], span[i], 1.5e-3) << "window " << i;
   }
   // The sharp notch's cohesive zone forms at once and grows (one element per tip and window at
