@@ -1,5 +1,6 @@
 // Dynamic relaxation: its equilibrium equals a direct sparse solve of the same linear system,
-// both damping modes converge, and a step above the stable one is refused with both numbers.
+// both damping modes converge, and a step above the stable one is refused with both numbers;
+// mass scaling holds a larger step with mass on the crack's nodes alone and the same equilibrium.
 #include "hydrofrac/solid/dynamic_relaxation.hpp"
 #include "hydrofrac/solid/linear_static_solve.hpp"
 
