@@ -253,6 +253,22 @@ def write_csv(path, rows):
             out.write(",".join(repr(float(r[k])) if k in r else "nan" for k in keys) + "\n")
 
 
+def confining_normal_stress(scene):
+    """The solid's initial stress (solid.initial_stress_pa = [sxx, syy, sxy], tension positive)
+    normal to the first notch, s_nn = n.S.n: a crack opens under the net pressure p + s_nn, which
+    is what the reference's pressure is (0 without an initial stress)."""
+    solid = scene.get("solid", {})
+    s0 = solid.get("initial_stress_pa")
+    if not s0 or not solid.get("notch"):
+        return 0.0
+    a, b = solid["notch"][0]["from"], solid["notch"][0]["to"]
+    d = np.array([b[0] - a[0], b[1] - a[1]], dtype=float)
+    d /= np.linalg.norm(d)
+    n = np.array([-d[1], d[0]])
+    S = np.array([[s0[0], s0[2]], [s0[2], s0[1]]], dtype=float)
+    return float(n @ S @ n)
+
+
 def self_test():
     """measured_shape on a hand-made wall snapshot: both faces and wings binned by |x|, and a dry
     branch off the path (zero pressure, not wetted) left out. Exit status 1 on a failure."""
@@ -277,7 +293,10 @@ def self_test():
     x, g = measured_shape(snap, 2.0, 1.0)
     # |x_mid| = 0.5 -> bin 0 (numpy rounds half to even), 1.5 -> bin 2; the dry segments'
     # midpoints, 1.25 and 1.75, would add a bin 1 of zeros and lower bin 2.
-    checks = [("bins", list(np.round(x, 9)), [0.0, 2.0]),
+    confined = {"solid": {"initial_stress_pa": [-3.0, -2.0, 0.5], "notch": [{"from": [-1.0, 0.0], "to": [1.0, 0.0]}]}}
+    checks = [("confining stress normal to a notch along x", confining_normal_stress(confined), -2.0),
+              ("none without an initial stress", confining_normal_stress({"solid": {}}), 0.0),
+              ("bins", list(np.round(x, 9)), [0.0, 2.0]),
               ("shape at the wellbore bin", round(float(g[0]), 9), 0.875),
               ("shape at the outer bin (the dry branch left out)", round(float(g[1]), 9), 0.625)]
     failed = 0
@@ -314,6 +333,15 @@ def main():
         missing = [k for k in COLUMNS if k not in history]
         if missing:
             sys.exit(f"compare_kgd.py: {args.result} has no history column {', '.join(missing)} (not a KGD run?)")
+        s_nn = confining_normal_stress(tomllib.loads(text))
+        if s_nn != 0.0:
+            # The fluid's pressures are absolute; the reference's is the net pressure p + s_nn.
+            if args.cohesive:
+                sys.exit("compare_kgd.py: --cohesive does not take the solid's initial stress into account yet")
+            print(f"compare_kgd.py: the solid's initial stress normal to the notch is {s_nn:g} Pa: the "
+                  "fluid's pressures are compared as net pressures p + s_nn", file=sys.stderr)
+            for k in ("fluid/injection_pressure_pa", "fluid/mean_pressure_pa"):
+                history[k] = history[k] + s_nn
         if args.cohesive:
             scene = tomllib.loads(text)
             h = args.element_size or scene["solid"]["mesh"].get("fine_size_m")
