@@ -53,7 +53,7 @@ protocol::Ack SolidParticipant::configure(const protocol::Configure& request) {
                                : static_cast<std::uint32_t>(std::max(1.0, std::ceil(dt_s_ / (0.9 * stable))));
   RelaxationSettings rs = scene_.relaxation;
   rs.dt_s = dr_step(dt_s_, substeps_);
-  if (scene_.mass_scaling && !scene_.newton) scale_masses(rs.dt_s);
+  // With mass scaling make_solver (below) scales the masses to hold the step, or stops past the cap.
   if (rs.dt_s > stable && !scene_.mass_scaling) {
     std::ostringstream os;
     os << "the DR step dt / n_sc = " << dt_s_ << " s / " << substeps_ << " = " << rs.dt_s

@@ -34,6 +34,20 @@ protocol::Configure configure_request(double dt, std::uint32_t substeps) {
   return {notch_section(), 0, dt, substeps, 1, 0.1, 5};
 }
 
+// The message of the Error a fresh participant's Configure refuses `c` with ("" and a failure
+// where it accepts it: `what` names what was accepted).
+template <class Error>
+std::string refusal(const protocol::Configure& c, const std::string& what) {
+  SolidParticipant solid;
+  try {
+    solid.configure(c);
+  } catch (const Error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << what << " was accepted";
+  return "";
+}
+
 double scalar(const protocol::Diagnostics& d, const std::string& name) {
   for (const auto& s : d.scalars)
     if (s.name == name) return s.value;
@@ -106,15 +120,10 @@ TEST(SolidParticipant, MassScalingHoldsADrStepTheNotchsPenaltyWouldRefuse) {
 }
 
 TEST(SolidParticipant, MassScalingThatWouldScaleTheBulkIsRefusedWithTheNumbers) {
-  SolidParticipant solid;
-  try {
-    solid.configure({mass_scaled_notch_section(), 0, 10 * notch_stable_step(), 1, 1, 0.1, 5});
-    FAIL() << "a DR step 10x the stable one was held by scaling the bulk";
-  } catch (const std::runtime_error& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("mass scaling"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("coupling.substeps"), std::string::npos) << msg;
-  }
+  const std::string msg = refusal<std::runtime_error>({mass_scaled_notch_section(), 0, 10 * notch_stable_step(), 1, 1, 0.1, 5},
+                                                      "a DR step 10x the stable one, held by scaling the bulk,");
+  EXPECT_NE(msg.find("mass scaling"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("coupling.substeps"), std::string::npos) << msg;
 }
 
 TEST(SolidParticipant, OnTheThinnedGridTheNotchGrowsAsOnTheStructuredGrid) {
@@ -202,15 +211,9 @@ TEST(SolidParticipant, CohesivePathsCarryLoadUntilStrengthThenJoinTheCrack) {
 TEST(SolidParticipant, ACohesivePathOffTheMeshIsRefusedWithItsEnds) {
   protocol::Configure c = configure_request(1e-3, 500);
   c.scene += "\n[[cohesive_path]]\nfrom = [0.1, 0.0033]\nto = [0.3, 0.0033]\n";
-  SolidParticipant solid;
-  try {
-    solid.configure(c);
-    FAIL() << "a path on no mesh edge was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("the cohesive path from (0.1, 0.0033) to (0.3, 0.0033) lies on no mesh edge"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string msg = refusal<std::exception>(c, "a path on no mesh edge");
+  EXPECT_NE(msg.find("the cohesive path from (0.1, 0.0033) to (0.3, 0.0033) lies on no mesh edge"), std::string::npos)
+      << msg;
 }
 
 // notch_growth's [solid] section under volume control: the Newton solver, and the crack's
@@ -318,41 +321,25 @@ TEST(SolidParticipant, AVolumeControlledRunContinuesFromARestartFileBitForBit) {
 
 TEST(SolidParticipant, VolumeControlWithoutTheNewtonSolverIsRefused) {
   const std::string section = volume_controlled_section(4e-4, "facet", "dynamic-relaxation");
-  SolidParticipant solid;
-  try {
-    solid.configure({section, 0, 1e-3, 1, 1, 0.1, 5});
-    FAIL() << "volume control with dynamic relaxation was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("volume_rate_m2_per_s"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("needs solid.solver = \"newton\""), std::string::npos) << e.what();
-  }
+  const std::string msg = refusal<std::exception>({section, 0, 1e-3, 1, 1, 0.1, 5}, "volume control with dynamic relaxation");
+  EXPECT_NE(msg.find("volume_rate_m2_per_s"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("needs solid.solver = \"newton\""), std::string::npos) << msg;
 }
 
 TEST(SolidParticipant, MassScalingWithTheNewtonSolverIsRefusedByKey) {
   protocol::Configure conf = configure_request(1e-3, 500);
   conf.scene = "solver = \"newton\"\n" + mass_scaled_notch_section();
-  SolidParticipant solid;
-  try {
-    solid.configure(conf);
-    FAIL() << "mass scaling with the Newton solver was accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("solid.relaxation.mass_scaling"), std::string::npos) << e.what();
-  }
+  const std::string msg = refusal<protocol::SceneError>(conf, "mass scaling with the Newton solver");
+  EXPECT_NE(msg.find("solid.relaxation.mass_scaling"), std::string::npos) << msg;
 }
 
 TEST(SolidParticipant, AnUnknownNewtonLinearSolveIsRefusedByName) {
   protocol::Configure conf = configure_request(1e-3, 500);
   conf.scene = "solver = \"newton\"\n" + conf.scene + "\n[newton]\nlinear_solve = \"cholesky\"\n";
-  SolidParticipant solid;
-  try {
-    solid.configure(conf);
-    FAIL() << "linear_solve = \"cholesky\" was accepted";
-  } catch (const std::exception& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("linear_solve"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("\"cholesky\""), std::string::npos) << msg;
-    EXPECT_NE(msg.find("\"krylov\""), std::string::npos) << msg;
-  }
+  const std::string msg = refusal<std::exception>(conf, "linear_solve = \"cholesky\"");
+  EXPECT_NE(msg.find("linear_solve"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("\"cholesky\""), std::string::npos) << msg;
+  EXPECT_NE(msg.find("\"krylov\""), std::string::npos) << msg;
 }
 
 TEST(SolidParticipant, WallMeshIsClosedAndCounterClockwiseAroundTheCrack) {
@@ -629,10 +616,12 @@ TEST(SolidParticipant, OnKgdVerificationsSolidNewtonGivesDrsEquilibrium) {
   const auto rd = dr.advance(a), rn = newton.advance(a);
   ASSERT_LE(rd.diagnostics.residual, 1e-7) << "DR did not converge";
   ASSERT_LE(rn.diagnostics.residual, 1e-8);
-  // As on notch_growth: DR's opening within ten times its residual of the equilibrium.
+  // DR's displacement error is about its relative residual (1e-7) where the residual sits in the
+  // lowest mode: held to that; measured 2.9e-9 on all three (the residual's share in that mode
+  // is small here).
   for (const char* measure : {"wellbore_opening_m", "crack_volume_m2", "max_opening_m"}) {
     const double d = scalar(rd.diagnostics, measure), n = scalar(rn.diagnostics, measure);
-    EXPECT_LT(std::abs(n - d), 1e-6 * std::abs(d)) << measure << ": Newton " << n << ", DR " << d;
+    EXPECT_LT(std::abs(n - d), 1e-7 * std::abs(d)) << measure << ": Newton " << n << ", DR " << d;
   }
 }
 
@@ -685,39 +674,24 @@ TEST(SolidParticipant, NewtonWithTheKrylovSolveGrowsTheCrackTheDirectSolveGrows)
 }
 
 TEST(SolidParticipant, UnstableDrStepIsRefusedWithBothNumbers) {
-  SolidParticipant solid;
-  try {
-    solid.configure(configure_request(1e-3, 5));  // 2e-4 s, far above the stable step
-    FAIL();
-  } catch (const std::invalid_argument& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("0.0002 s is above the stable step"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("raise coupling.substeps to at least"), std::string::npos) << msg;
-  }
+  // 2e-4 s, far above the stable step
+  const std::string msg = refusal<std::invalid_argument>(configure_request(1e-3, 5), "a DR step of 2e-4 s");
+  EXPECT_NE(msg.find("0.0002 s is above the stable step"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("raise coupling.substeps to at least"), std::string::npos) << msg;
 }
 
 TEST(SolidParticipant, AThinnedGridWithANonPositiveRatioIsRefusedByKey) {
-  SolidParticipant solid;
   protocol::Configure c = configure_request(1e-3, 500);
   c.scene = testing::replace_all(c.scene, "generator = 'structured'", "generator = 'thinned'\nthinning = 0");
-  try {
-    solid.configure(c);
-    FAIL();
-  } catch (const protocol::SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("solid.mesh.thinning"), std::string::npos) << e.what();
-  }
+  const std::string msg = refusal<protocol::SceneError>(c, "thinning = 0");
+  EXPECT_NE(msg.find("solid.mesh.thinning"), std::string::npos) << msg;
 }
 
 TEST(SolidParticipant, SceneErrorsNameTheKey) {
-  SolidParticipant solid;
   protocol::Configure c = configure_request(1e-3, 500);
   c.scene += "\n[[fracture]]\nname = \"bad\"\nsigma_max_pa = -1\nphi_n_j_per_m2 = 1\n";
-  try {
-    solid.configure(c);
-    FAIL();
-  } catch (const protocol::SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("'solid.fracture[1].sigma_max_pa' = -1"), std::string::npos) << e.what();
-  }
+  const std::string msg = refusal<protocol::SceneError>(c, "sigma_max_pa = -1");
+  EXPECT_NE(msg.find("'solid.fracture[1].sigma_max_pa' = -1"), std::string::npos) << msg;
 }
 
 TEST(SolidParticipant, AnInitialStressIsReadAndOneOfTheWrongSizeIsRefusedByKey) {
@@ -725,28 +699,17 @@ TEST(SolidParticipant, AnInitialStressIsReadAndOneOfTheWrongSizeIsRefusedByKey) 
   c.scene = "initial_stress_pa = [-1.0e6, -2.0e6, 0.0]\n" + notch_section();  // top-level: before the tables
   const auto section = protocol::SceneTable::parse(c.scene, "test", "solid");
   EXPECT_EQ(read_solid_scene(section).settings.initial_stress_pa, Eigen::Vector3d(-1.0e6, -2.0e6, 0.0));
-  SolidParticipant solid;
   c.scene = "initial_stress_pa = [-1.0e6, -2.0e6]\n" + notch_section();
-  try {
-    solid.configure(c);
-    FAIL() << "a two-component initial stress was accepted";
-  } catch (const protocol::SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("initial_stress_pa"), std::string::npos) << e.what();
-  }
+  const std::string msg = refusal<protocol::SceneError>(c, "a two-component initial stress");
+  EXPECT_NE(msg.find("initial_stress_pa"), std::string::npos) << msg;
 }
 
 TEST(SolidParticipant, FrontOnlyInsertionWithoutTheConnectedCrackIsRefusedByKey) {
-  SolidParticipant solid;
   protocol::Configure c = configure_request(1e-3, 500);
   c.scene += "\n[insertion]\nfront_only = true\n";
-  try {
-    solid.configure(c);
-    FAIL() << "front_only without connected_only was accepted";
-  } catch (const protocol::SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("'solid.insertion.front_only' = true needs 'solid.insertion.connected_only'"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string msg = refusal<protocol::SceneError>(c, "front_only without connected_only");
+  EXPECT_NE(msg.find("'solid.insertion.front_only' = true needs 'solid.insertion.connected_only'"), std::string::npos)
+      << msg;
 }
 
 }  // namespace

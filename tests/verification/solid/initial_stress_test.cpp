@@ -25,9 +25,10 @@ TEST(InitialStress, IsSelfEquilibratedInAClampedIntactBody) {
   model->set_initial_stress_pa(kS0);
   Forces f;
   model->evaluate(Eigen::VectorXd::Zero(model->dofs()), f);
-  // Each interior node's triangles' shares A B^T s0 sum to zero: round-off of the node's own
-  // (~|s0| h = 2.5e5 N/m here).
-  EXPECT_LT(f.residual.lpNorm<Eigen::Infinity>(), 1e-9 * kS0.norm() * (1.0 / 8));
+  // Each interior node's triangles' shares A B^T s0 sum to zero, to the round-off of adding six
+  // terms of ~|s0| h = 2.9e5 N/m (a few 1e-16 of it): measured 8.7e-11 N/m, held to 1e-14 of
+  // |s0| h (2.9e-9 N/m); the displacement it drives, measured 1.2e-20 m, to 1e-18 m.
+  EXPECT_LT(f.residual.lpNorm<Eigen::Infinity>(), 1e-14 * kS0.norm() * (1.0 / 8));
   EXPECT_LT(solve_linear_static(*model).lpNorm<Eigen::Infinity>(), 1e-18);
   EXPECT_EQ(model->stress(0), kS0);
 }
@@ -49,7 +50,8 @@ TEST(InitialStress, AConfiningStressOpensSneddonsCrackAsTheNetPressure) {
     }
   }
   ASSERT_GT(largest, 0);
-  EXPECT_LT(worst, 1e-9 * largest) << "the faces' opening is not that of the net pressure";
+  // Measured 6.4e-16 of the largest opening: the linear solve's round-off; held to 1e-12.
+  EXPECT_LT(worst, 1e-12 * largest) << "the faces' opening is not that of the net pressure";
   // And so Sneddon's profile at the net pressure, within the 5 % that h = a/10 allows
   // (sneddon_test.cpp: 4.8 % measured over |x| <= a/2 without confinement).
   confined.model->u = u_confined / 0.6;
