@@ -50,12 +50,13 @@ int main(int argc, char** argv) {
     lattice.refresh_geometry();
     lattice.initialise(0.0, 0, 0);
     LatticeWalls walls(0.1 / std::sqrt(3.0));  // fluid.max_wall_mach's default, 0.1 c_s
+    WallRasterizer rasterize(window, units);    // as the fluid keeps it, storage reused
     std::vector<double> raster_us, apply_us, full_us, step_us;
     std::size_t covered = 0;
     for (int k = 0; k < windows; ++k) {
       const auto mesh = slot.at(k * window_time_s);
       auto t = Clock::now();
-      const Rasterized r = rasterize(mesh, window, units);
+      const Rasterized& r = rasterize(mesh);
       raster_us.push_back(us_since(t));
       t = Clock::now();
       walls.apply(r, lattice);

@@ -106,6 +106,7 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
   lattice_->refresh_geometry();
   // fluid.max_wall_mach: see lattice_walls.hpp.
   walls_ = std::make_unique<LatticeWalls>(max_wall_mach_ / std::sqrt(3.0));
+  rasterizer_ = std::make_unique<WallRasterizer>(window_, units_);
   // Fluid at rest at the injection pressure (pressure control) or at fluid.initial_pressure_pa
   // (rate control; e.g. the solid's priming pressure): the first walls fill with it.
   const double initial_pa = s.number_or("initial_pressure_pa", 0.0, Bounds::at_least(0));
@@ -128,8 +129,7 @@ protocol::Ack FluidParticipant::configure(const protocol::Configure& request) {
 }
 
 void FluidParticipant::apply_walls(const protocol::WallMesh& walls) {
-  geometry_ = rasterize(walls, window_, units_);
-  capped_wall_cells_ = walls_->apply(geometry_, *lattice_);
+  capped_wall_cells_ = walls_->apply((*rasterizer_)(walls), *lattice_);
 }
 
 void FluidParticipant::warn_once(const std::string& warning) {
@@ -167,7 +167,7 @@ std::vector<int> FluidParticipant::injection_cells(const protocol::WallMesh& wal
 protocol::WallLoads FluidParticipant::loads(const protocol::WallMesh& walls) const {
   std::vector<double> pressure(walls.segments.size(), 0.0);
   std::vector<char> wetted(walls.segments.size(), 0);
-  for (const ElementRegion& e : geometry_.elements) {
+  for (const ElementRegion& e : rasterizer_->geometry().elements) {
     // Fluid-fraction-weighted mean pressure of the cells inside the element (DESIGN §6).
     double sum = 0, area = 0;
     for (const CellOverlap& o : e.overlaps) sum += o.area_m2 * lattice_->pressure(o.cell), area += o.area_m2;
@@ -193,9 +193,10 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
                              " s; the lattice was built for " + std::to_string(units_.dt_s) + " s");
   apply_walls(walls);
   if (!have_initial_ && !lattice_->active_cells().empty()) {
+    const Rasterized& geometry = rasterizer_->geometry();
     // The balance counts changes from here: the first wetted walls' volume and what it stores
     // (a notch that starts closed holds no fluid; what first fills it was not injected).
-    initial_volume_m2_ = geometry_.lattice_area_m2;
+    initial_volume_m2_ = geometry.lattice_area_m2;
     initial_stored_m2_ = measure(*lattice_, units_, 0.0).stored_by_compression_m2;
     have_initial_ = true;
   }
@@ -218,22 +219,17 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
     if (source >= 0) injected_m2_ += injection_rate_m2_per_s_ * request.dt_s * request.n_steps;
   }
 
+  const Rasterized& geometry = rasterizer_->geometry();
   double opening = 0;
-  const auto idx = protocol::index_nodes(walls);
-  for (const ElementRegion& e : geometry_.elements) {
-    const auto& s0 = walls.segments[e.segment[0]];
-    const auto& a = walls.nodes[idx.at(s0.n1)];
-    const auto& b = walls.nodes[idx.at(s0.n2)];
-    const double len = std::hypot(b.x - a.x, b.y - a.y);
-    if (len > 0) opening = std::max(opening, e.area_m2 / len);
-  }
+  for (const ElementRegion& e : geometry.elements)
+    if (e.length_m > 0) opening = std::max(opening, e.area_m2 / e.length_m);
   FluidState state = measure(*lattice_, units_, opening);
   // The balance counts the volume the cells hold: where elements overlap (a junction of cracks)
   // a cell holds one cell of fluid however many elements cover it; the walls' own sum is
   // fracture_volume_m2, and the difference is reported as wall_overlap_m2.
-  const double fracture = geometry_.lattice_area_m2 - initial_volume_m2_;
+  const double fracture = geometry.lattice_area_m2 - initial_volume_m2_;
   state.mass_balance_error_m2 = injected_m2_ - fracture - (state.stored_by_compression_m2 - initial_stored_m2_);
-  state.fluid_volume_m2 = have_initial_ ? geometry_.lattice_area_m2 : 0.0;
+  state.fluid_volume_m2 = have_initial_ ? geometry.lattice_area_m2 : 0.0;
   for (const std::string& w : check(state, limits_, request.step + request.n_steps))
     warn_once(w);
 
@@ -257,10 +253,10 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
                            {"knudsen", state.knudsen},
                            {"cells_across", state.cells_across},
                            {"injected_m2", injected_m2_},
-                           {"fracture_volume_m2", geometry_.fluid_area_m2},
+                           {"fracture_volume_m2", geometry.fluid_area_m2},
                            {"fracture_volume_change_m2", fracture},
-                           {"lattice_volume_m2", geometry_.lattice_area_m2},
-                           {"wall_overlap_m2", geometry_.fluid_area_m2 - geometry_.lattice_area_m2},
+                           {"lattice_volume_m2", geometry.lattice_area_m2},
+                           {"wall_overlap_m2", geometry.fluid_area_m2 - geometry.lattice_area_m2},
                            {"stored_by_compression_m2", state.stored_by_compression_m2},
                            {"mass_balance_error_m2", state.mass_balance_error_m2},
                            {"wetted_cells", static_cast<double>(lattice_->active_cells().size())},

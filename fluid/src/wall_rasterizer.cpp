@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <string>
 
 #include "hydrofrac/messages/errors.hpp"
@@ -99,38 +98,102 @@ double clipped_area(const std::vector<Point>& polygon, double x0, double y0, dou
   return m < 3 ? 0.0 : std::abs(shoelace(b, m));
 }
 
-Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, const LatticeUnits& units) {
-  const auto index = protocol::index_nodes(walls);
-  const double dx = units.dx_m, cell_area = dx * dx;
-  Rasterized r;
-  // What each covered cell gets from each element covering it, reduced per cell at the end.
-  struct Cover {
-    int cell;
-    double area_m2, distance2, ux_lb, uy_lb;  // the nearest wall point of this element's faces
-  };
-  std::vector<Cover> covers;
+WallRasterizer::WallRasterizer(const Window& window, const LatticeUnits& units)
+    : window_(window), units_(units), slot_of_cell_(static_cast<std::size_t>(window.nx) * window.ny, -1) {}
 
-  std::map<std::uint32_t, ElementRegion> by_element;
-  for (int s = 0; s < static_cast<int>(walls.segments.size()); ++s) {
-    const protocol::WallSegment& seg = walls.segments[s];
-    if (seg.element == protocol::kNoElement) continue;
-    ElementRegion& e = by_element[seg.element];
-    e.element = seg.element;
-    if (seg.side > 1 || e.segment[seg.side] >= 0)
-      throw protocol::ProtocolError("wall mesh: interface element " + std::to_string(seg.element) +
-                                    " has more than one segment on side " + std::to_string(seg.side));
-    e.segment[seg.side] = s;
+void WallRasterizer::gather(int cell, double area_m2, double distance2, double t, const protocol::WallNode* a,
+                            const protocol::WallNode* b) {
+  int& slot = slot_of_cell_[cell];
+  if (slot < 0) {
+    slot = static_cast<int>(gathered_.size());
+    gathered_.push_back({cell, area_m2, distance2, t, a, b});
+    return;
   }
-  for (auto& entry : by_element) {
-    // Named, not a structured binding: the lambdas below capture it (clang 14 refuses those).
-    const std::uint32_t id = entry.first;
-    ElementRegion& e = entry.second;
+  // Per cell, in element order: the areas add up, and the nearest wall point of all elements
+  // gives the velocity (the first of equally near ones).
+  Gathered& g = gathered_[slot];
+  g.area_m2 += area_m2;
+  if (distance2 < g.distance2) g.distance2 = distance2, g.t = t, g.a = a, g.b = b;
+}
+
+void WallRasterizer::finish() {
+  // Ascending cell order by a counting sort on the rows (the crack spans few of the window's),
+  // then each row's cells by column where the elements did not leave them so.
+  out_.cells.clear();
+  if (gathered_.empty()) return;
+  int row_lo = window_.ny, row_hi = -1;
+  for (const Gathered& g : gathered_) row_lo = std::min(row_lo, g.cell / window_.nx), row_hi = std::max(row_hi, g.cell / window_.nx);
+  rows_.assign(static_cast<std::size_t>(row_hi - row_lo) + 2, 0);
+  for (const Gathered& g : gathered_) ++rows_[g.cell / window_.nx - row_lo + 1];
+  for (std::size_t r = 1; r < rows_.size(); ++r) rows_[r] += rows_[r - 1];
+  order_.resize(gathered_.size());
+  for (const Gathered& g : gathered_) order_[rows_[g.cell / window_.nx - row_lo]++] = g.cell;
+  for (std::size_t r = 0, from = 0; r + 1 < rows_.size(); from = rows_[r++]) {
+    const auto first = order_.begin() + static_cast<std::ptrdiff_t>(from), last = order_.begin() + rows_[r];
+    if (!std::is_sorted(first, last)) std::sort(first, last);
+  }
+  const double cell_area = units_.dx_m * units_.dx_m;
+  // Slivers of round-off (a wall on a cell boundary up to the last bit) are no partial cells.
+  constexpr double kSliver = 1e-9;
+  for (int c : order_) {
+    int& slot = slot_of_cell_[c];
+    const Gathered& g = gathered_[slot];
+    slot = -1;
+    const double share = g.area_m2 / cell_area;
+    // A full wall cell keeps no wall velocity: its bounce-back would then pump mass in or out
+    // for a wall moving normal to itself, on top of the hand-over when cells change state.
+    // Moving walls act through their partially saturated cells.
+    if (share < kSliver) continue;
+    // Wall velocity of the nearest point on either face, linear along the segment.
+    CellGeometry cell{c, share > 1 - kSliver ? 0.0 : 1.0 - share,
+                      units_.velocity_to_lb((1 - g.t) * g.a->vx + g.t * g.b->vx),
+                      units_.velocity_to_lb((1 - g.t) * g.a->vy + g.t * g.b->vy)};
+    out_.lattice_area_m2 += (1.0 - cell.solid_fraction) * cell_area;
+    out_.cells.push_back(cell);
+  }
+  gathered_.clear();
+}
+
+const Rasterized& WallRasterizer::operator()(const protocol::WallMesh& walls) {
+  const auto index = protocol::index_nodes(walls);
+  const double dx = units_.dx_m;
+  const Window& window = window_;
+  out_.fluid_area_m2 = out_.lattice_area_m2 = 0;
+  gathered_.clear();
+
+  // The elements in id order, each with one segment per side.
+  element_segments_.clear();
+  for (int s = 0; s < static_cast<int>(walls.segments.size()); ++s)
+    if (walls.segments[s].element != protocol::kNoElement) element_segments_.emplace_back(walls.segments[s].element, s);
+  if (!std::is_sorted(element_segments_.begin(), element_segments_.end()))
+    std::sort(element_segments_.begin(), element_segments_.end());
+  std::size_t elements = 0;
+  for (std::size_t k = 0; k < element_segments_.size(); ++k)
+    elements += k == 0 || element_segments_[k].first != element_segments_[k - 1].first;
+  out_.elements.resize(elements);  // the elements kept keep their overlaps' storage
+  for (std::size_t k = 0, at = 0; k < element_segments_.size(); ++at) {
+    ElementRegion& e = out_.elements[at];
+    e.element = element_segments_[k].first;
+    e.segment[0] = e.segment[1] = -1;
+    e.overlaps.clear();
+    for (; k < element_segments_.size() && element_segments_[k].first == e.element; ++k) {
+      const int s = element_segments_[k].second;
+      const protocol::WallSegment& seg = walls.segments[s];
+      if (seg.side > 1 || e.segment[seg.side] >= 0)
+        throw protocol::ProtocolError("wall mesh: interface element " + std::to_string(seg.element) +
+                                      " has more than one segment on side " + std::to_string(seg.side));
+      e.segment[seg.side] = s;
+    }
+    // Checked before any cell is gathered: a refused mesh leaves the rasteriser as it was.
     if (e.segment[0] < 0 || e.segment[1] < 0)
-      throw protocol::ProtocolError("wall mesh: interface element " + std::to_string(id) +
+      throw protocol::ProtocolError("wall mesh: interface element " + std::to_string(e.element) +
                                     " needs one segment on each side to bound the fluid");
+  }
+  for (ElementRegion& e : out_.elements) {
     const protocol::WallSegment &s0 = walls.segments[e.segment[0]], &s1 = walls.segments[e.segment[1]];
     const protocol::WallNode* n[4] = {&walls.nodes[index.at(s0.n1)], &walls.nodes[index.at(s0.n2)],
                                       &walls.nodes[index.at(s1.n1)], &walls.nodes[index.at(s1.n2)]};
+    e.length_m = std::hypot(n[1]->x - n[0]->x, n[1]->y - n[0]->y);
     // Fluid on the left of both segments: s0.n1 -> s0.n2 -> s1.n1 -> s1.n2 runs round it.
     const std::vector<Point> region =
         open_region({{n[0]->x, n[0]->y}, {n[1]->x, n[1]->y}, {n[2]->x, n[2]->y}, {n[3]->x, n[3]->y}});
@@ -151,25 +214,27 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
       const Point &a = region[k], &b = region[(k + 1) % corners], &c = region[(k + 2) % corners];
       convex = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) > 0;
     }
+    // The faces' directions, for the nearest wall point of each cell's centre.
+    double ex[2], ey[2], len2[2];
+    for (int side = 0; side < 2; ++side) {
+      ex[side] = n[2 * side + 1]->x - n[2 * side]->x, ey[side] = n[2 * side + 1]->y - n[2 * side]->y;
+      len2[side] = ex[side] * ex[side] + ey[side] * ey[side];
+    }
     auto add = [&](int i, int j, double a) {
-      const double x0 = window.x0_m + i * dx, y0 = window.y0_m + j * dx;
       const int c = j * window.nx + i;
       e.overlaps.push_back({c, a});
-      // Wall velocity of the nearest point on either face, linear along the segment.
-      const Point centre{x0 + 0.5 * dx, y0 + 0.5 * dx};
-      Cover cover{c, a, INFINITY, 0.0, 0.0};
+      const double cx = window.x0_m + i * dx + 0.5 * dx, cy = window.y0_m + j * dx + 0.5 * dx;
+      double nearest = INFINITY, at = 0;
+      int by = 0;
       for (int side = 0; side < 2; ++side) {
-        const protocol::WallNode &a_n = *n[2 * side], &b_n = *n[2 * side + 1];
-        const double ex = b_n.x - a_n.x, ey = b_n.y - a_n.y, len2 = ex * ex + ey * ey;
-        const double t = len2 > 0 ? std::clamp(((centre.x - a_n.x) * ex + (centre.y - a_n.y) * ey) / len2, 0.0, 1.0) : 0.0;
-        const double px = a_n.x + t * ex - centre.x, py = a_n.y + t * ey - centre.y, d2 = px * px + py * py;
-        if (d2 < cover.distance2) {
-          cover.distance2 = d2;
-          cover.ux_lb = units.velocity_to_lb((1 - t) * a_n.vx + t * b_n.vx);
-          cover.uy_lb = units.velocity_to_lb((1 - t) * a_n.vy + t * b_n.vy);
-        }
+        const protocol::WallNode& a_n = *n[2 * side];
+        const double t = len2[side] > 0
+                             ? std::clamp(((cx - a_n.x) * ex[side] + (cy - a_n.y) * ey[side]) / len2[side], 0.0, 1.0)
+                             : 0.0;
+        const double px = a_n.x + t * ex[side] - cx, py = a_n.y + t * ey[side] - cy, d2 = px * px + py * py;
+        if (d2 < nearest) nearest = d2, at = t, by = side;
       }
-      covers.push_back(cover);
+      gather(c, a, nearest, at, n[2 * by], n[2 * by + 1]);
     };
     if (!convex) {
       // A reflex corner: every cell of the bounding box clipped against the whole region.
@@ -224,35 +289,15 @@ Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, cons
         }
       }
     }
-    r.fluid_area_m2 += e.area_m2;
-    r.elements.push_back(std::move(e));
+    out_.fluid_area_m2 += e.area_m2;
   }
-  // Per cell, in element order (as the covers were made): the areas add up, and the nearest
-  // wall point of all elements gives the velocity (the first of equally near ones).
-  std::stable_sort(covers.begin(), covers.end(), [](const Cover& a, const Cover& b) { return a.cell < b.cell; });
-  // Slivers of round-off (a wall on a cell boundary up to the last bit) are no partial cells.
-  constexpr double kSliver = 1e-9;
-  for (std::size_t k = 0; k < covers.size();) {
-    double fluid = 0, nearest = INFINITY;
-    CellGeometry g{covers[k].cell, 1.0, 0.0, 0.0};
-    for (; k < covers.size() && covers[k].cell == g.cell; ++k) {
-      fluid += covers[k].area_m2;
-      if (covers[k].distance2 < nearest) {
-        nearest = covers[k].distance2;
-        g.wall_ux_lb = covers[k].ux_lb;
-        g.wall_uy_lb = covers[k].uy_lb;
-      }
-    }
-    const double share = fluid / cell_area;
-    // A full wall cell keeps no wall velocity: its bounce-back would then pump mass in or out
-    // for a wall moving normal to itself, on top of the hand-over when cells change state.
-    // Moving walls act through their partially saturated cells.
-    if (share < kSliver) continue;
-    g.solid_fraction = share > 1 - kSliver ? 0.0 : 1.0 - share;
-    r.lattice_area_m2 += (1.0 - g.solid_fraction) * cell_area;
-    r.cells.push_back(g);
-  }
-  return r;
+  finish();
+  return out_;
+}
+
+Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, const LatticeUnits& units) {
+  WallRasterizer rasterizer(window, units);
+  return rasterizer(walls);
 }
 
 }  // namespace hydrofrac::fluid

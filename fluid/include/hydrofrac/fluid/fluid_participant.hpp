@@ -73,7 +73,7 @@ class FluidParticipant final : public protocol::Solver {
   double injection_pressure_rate_pa_per_s_ = 0;
   std::optional<PrescribedSlot> slot_;
   std::unique_ptr<Lattice> lattice_;
-  Rasterized geometry_;
+  std::unique_ptr<WallRasterizer> rasterizer_;  // its geometry() is this window's walls
   std::unique_ptr<LatticeWalls> walls_;
   double injected_m2_ = 0, initial_volume_m2_ = 0, initial_stored_m2_ = 0;
   bool have_initial_ = false;

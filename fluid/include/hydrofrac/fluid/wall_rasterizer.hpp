@@ -6,6 +6,8 @@
 // each quadrilateral), so it changes smoothly as the walls move; its wall velocity is the
 // velocity of the nearest wall point, interpolated linearly along the segment. The cost is that
 // of the cells the elements cover, not of the window.
+#include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "hydrofrac/fluid/lattice_units.hpp"
@@ -28,6 +30,7 @@ struct ElementRegion {
   int segment[2] = {-1, -1};         // wall-mesh segments of side 0 and side 1
   std::vector<CellOverlap> overlaps;
   double area_m2 = 0;                // the open region's area (the opening times the length)
+  double length_m = 0;               // side 0's segment length
 };
 
 // A cell the fluid region touches: its solid fraction (< 1) and wall velocity.
@@ -54,7 +57,43 @@ std::vector<protocol::Point> open_region(const std::vector<protocol::Point>& qua
 // Area of the intersection of a polygon with an axis-aligned rectangle (Sutherland-Hodgman).
 double clipped_area(const std::vector<protocol::Point>& polygon, double x0, double y0, double x1, double y1);
 
-// Throws protocol::ProtocolError if an element has not exactly one segment per side.
+// The rasteriser a fluid keeps for its window: it runs every coupling window, so it holds its
+// storage from one call to the next — the result, each element's overlaps, and a per-cell map
+// of the window (one int a cell, -1 where no element covers it) that gathers what each cell gets
+// from every element covering it in one pass, in the elements' order, without sorting the
+// covers. Once the crack stops growing a call allocates nothing.
+class WallRasterizer {
+ public:
+  WallRasterizer(const Window& window, const LatticeUnits& units);
+
+  // The walls' geometry; valid until the next call. Throws protocol::ProtocolError if an element
+  // has not exactly one segment per side.
+  const Rasterized& operator()(const protocol::WallMesh& walls);
+  const Rasterized& geometry() const { return out_; }
+
+ private:
+  // What a cell has gathered: its fluid area, and the nearest wall point so far (the segment's
+  // nodes and the position along it; the velocity is formed once, for the nearest).
+  struct Gathered {
+    int cell;
+    double area_m2, distance2, t;
+    const protocol::WallNode *a, *b;
+  };
+  void gather(int cell, double area_m2, double distance2, double t, const protocol::WallNode* a,
+              const protocol::WallNode* b);
+  void finish();  // the gathered cells, ascending, into out_.cells
+
+  Window window_;
+  LatticeUnits units_;
+  Rasterized out_;
+  std::vector<std::pair<std::uint32_t, int>> element_segments_;  // (element, segment), by element
+  std::vector<int> slot_of_cell_;                                // window-sized; -1 = not gathered
+  std::vector<Gathered> gathered_;
+  std::vector<int> rows_;                                        // counting sort of the cells by row
+  std::vector<int> order_;
+};
+
+// One rasterisation with storage of its own (tests, tools); a fluid keeps a WallRasterizer.
 Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, const LatticeUnits& units);
 
 }  // namespace hydrofrac::fluid
