@@ -7,6 +7,7 @@ add_library(hydrofrac_fluid
   src/auto_time_step.cpp
   src/fluid_diagnostics.cpp
   src/fluid_participant.cpp
+  src/injection_cells.cpp
   src/lattice_fields.cpp
   src/lattice_units.cpp
   src/lattice_walls.cpp

@@ -45,6 +45,8 @@ add_executable(hydrofrac_unit_tests
   unit/solid/crack_front_test.cpp
   unit/solid/solid_participant_test.cpp
   unit/fluid/fluid_participant_test.cpp
+  unit/fluid/injection_cells_test.cpp
+  unit/fluid/wall_rasterizer_test.cpp
   unit/fluid/auto_time_step_test.cpp
   unit/fluid/lubrication_test.cpp
   unit/fluid/crack_compliance_test.cpp)

@@ -6,25 +6,22 @@
 
 namespace hydrofrac::fluid {
 
-FluidState measure(const Lattice& lat, const LatticeUnits& units, double largest_opening_m) {
+FluidState measure(const Lattice& lat, const Lattice::Moments& m, const LatticeUnits& units, double largest_opening_m) {
   FluidState s;
   s.tau = lat.tau();
   s.trt = lat.collision() == Collision::TRT;
   const double cs = 1.0 / std::sqrt(3.0), K_lb = d2q9::cs2;
   const double cell_area = units.dx_m * units.dx_m;
-  double p_max = 0;
-  bool finite = true;
-  for (int c : lat.active_cells()) {
-    const double p = lat.pressure(c);
-    double ux, uy;
-    lat.velocity(c, ux, uy);
-    if (!std::isfinite(p) || !std::isfinite(ux) || !std::isfinite(uy)) finite = false;
-    s.max_mach = std::max(s.max_mach, std::sqrt(ux * ux + uy * uy) / cs);
+  double p_max = 0, u2_max = 0, poison = 0;
+  for (std::size_t k = 0; k < m.p.size(); ++k) {
+    const double p = m.p[k], ux = m.ux[k], uy = m.uy[k];
+    poison += 0 * p + 0 * ux + 0 * uy;  // NaN once any is infinite or NaN (max() would skip a NaN)
+    u2_max = std::max(u2_max, ux * ux + uy * uy);  // sqrt once: it is monotone
     p_max = std::max(p_max, std::abs(p));
     // He-Luo stores p / K per cell, partially solid or not: that is the volume the lattice holds.
     s.stored_by_compression_m2 += (p / K_lb) * cell_area;
   }
-  if (!finite) s.max_mach = NAN;
+  s.max_mach = poison == 0 ? std::sqrt(u2_max) / cs : NAN;
   s.max_pressure_pa = units.pressure_to_pa(p_max);
   s.compressibility_ratio = p_max / K_lb;
   s.cells_across = largest_opening_m / units.dx_m;

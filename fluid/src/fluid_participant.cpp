@@ -8,6 +8,7 @@
 #include "hydrofrac/messages/state_file.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
 #include "hydrofrac/fluid/auto_time_step.hpp"
+#include "hydrofrac/fluid/injection_cells.hpp"
 #include "hydrofrac/fluid/wellbore_pressure.hpp"
 
 namespace hydrofrac::fluid {
@@ -140,37 +141,16 @@ void FluidParticipant::warn_once(const std::string& warning) {
   std::fprintf(stderr, "[fluid] warning: %s (printed once; the history has every window)\n", warning.c_str());
 }
 
-std::vector<int> FluidParticipant::injection_cells(const protocol::WallMesh& walls) const {
-  if (walls.injection_points.empty()) return {};
-  const protocol::Point p = walls.injection_points.front();
-  // The fluid cell nearest to the injection point first, then every other fluid cell within
-  // fluid.injection_radius_m: a rate spread over a few cells keeps the Mach number at the
-  // source down (one cell must pass Q through a single cell face on each side).
-  int best = -1;
-  double best_d = INFINITY;
-  std::vector<int> near;
-  const double r2 = injection_radius_m_ * injection_radius_m_;
-  for (int c : lattice_->active_cells()) {
-    const double x = window_.x0_m + (c % window_.nx + 0.5) * units_.dx_m - p.x;
-    const double y = window_.y0_m + (c / window_.nx + 0.5) * units_.dx_m - p.y;
-    const double d = x * x + y * y;
-    if (d < best_d) best_d = d, best = c;
-    if (d <= r2) near.push_back(c);
-  }
-  if (best < 0) return {};
-  std::vector<int> cells{best};
-  for (int c : near)
-    if (c != best) cells.push_back(c);
-  return cells;
-}
-
 protocol::WallLoads FluidParticipant::loads(const protocol::WallMesh& walls) const {
   std::vector<double> pressure(walls.segments.size(), 0.0);
   std::vector<char> wetted(walls.segments.size(), 0);
   for (const ElementRegion& e : rasterizer_->geometry().elements) {
     // Fluid-fraction-weighted mean pressure of the cells inside the element (DESIGN §6).
     double sum = 0, area = 0;
-    for (const CellOverlap& o : e.overlaps) sum += o.area_m2 * lattice_->pressure(o.cell), area += o.area_m2;
+    for (const CellOverlap& o : e.overlaps) {
+      const int k = lattice_->slot(o.cell);
+      sum += o.area_m2 * (k < 0 ? 0.0 : moments_.p[k]), area += o.area_m2;
+    }
     if (area <= 0) continue;
     const double p_pa = units_.pressure_to_pa(sum / area);
     for (int side = 0; side < 2; ++side) {
@@ -197,10 +177,15 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
     // The balance counts changes from here: the first wetted walls' volume and what it stores
     // (a notch that starts closed holds no fluid; what first fills it was not injected).
     initial_volume_m2_ = geometry.lattice_area_m2;
-    initial_stored_m2_ = measure(*lattice_, units_, 0.0).stored_by_compression_m2;
+    lattice_->moments(moments_);
+    initial_stored_m2_ = measure(*lattice_, moments_, units_, 0.0).stored_by_compression_m2;
     have_initial_ = true;
   }
-  const std::vector<int> sources = injection_cells(walls);
+  const std::vector<int> sources =
+      walls.injection_points.empty()
+          ? std::vector<int>{}
+          : injection_cells(lattice_->active_cells(), window_, units_.dx_m, walls.injection_points.front(),
+                            injection_radius_m_);
   const int source = sources.empty() ? -1 : sources.front();
   if (injection_pressure_pa_) {
     // Pressure control: the injection cell is reset to the prescribed pressure after every
@@ -223,7 +208,8 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
   double opening = 0;
   for (const ElementRegion& e : geometry.elements)
     if (e.length_m > 0) opening = std::max(opening, e.area_m2 / e.length_m);
-  FluidState state = measure(*lattice_, units_, opening);
+  lattice_->moments(moments_);
+  FluidState state = measure(*lattice_, moments_, units_, opening);
   // The balance counts the volume the cells hold: where elements overlap (a junction of cracks)
   // a cell holds one cell of fluid however many elements cover it; the walls' own sum is
   // fracture_volume_m2, and the difference is reported as wall_overlap_m2.
@@ -242,8 +228,8 @@ protocol::AdvanceResult FluidParticipant::advance(const protocol::Advance& reque
   const double source_cells_pressure = units_.pressure_to_pa(source_cells_pressure_lb(*lattice_, sources));
   r.diagnostics.substeps = request.n_steps;
   double mean_lb = 0;
-  for (int c : lattice_->active_cells()) mean_lb += lattice_->pressure(c);
-  if (!lattice_->active_cells().empty()) mean_lb /= static_cast<double>(lattice_->active_cells().size());
+  for (double p : moments_.p) mean_lb += p;
+  if (!moments_.p.empty()) mean_lb /= static_cast<double>(moments_.p.size());
   r.diagnostics.scalars = {{"injection_pressure_pa", injection_pressure},
                            {"source_cells_pressure_pa", source_cells_pressure},
                            {"mean_pressure_pa", units_.pressure_to_pa(mean_lb)},

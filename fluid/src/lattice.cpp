@@ -811,6 +811,25 @@ void Lattice::velocity(int cell, double& ux, double& uy) const {
   uy = jy / p0 - 0.5 * ay_;
 }
 
+void Lattice::moments(Moments& m) const {
+  const std::size_t n = active_.size();
+  m.p.assign(n, 0.0), m.ux.assign(n, 0.0), m.uy.assign(n, 0.0);
+  const double* f = base(cur_);
+  double *p = m.p.data(), *jx = m.ux.data(), *jy = m.uy.data();
+  // Direction by direction over the slots: the same sums, in the same order, as pressure() and
+  // velocity() form per cell.
+  for (int q = 0; q < Q; ++q) {
+    const double* fq = f + static_cast<std::size_t>(q) * stride_;
+    const double ex = cx[q], ey = cy[q];
+    for (std::size_t k = 0; k < n; ++k) {
+      p[k] += fq[k];
+      jx[k] += ex * fq[k];
+      jy[k] += ey * fq[k];
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k) jx[k] = jx[k] / p0 - 0.5 * ax_, jy[k] = jy[k] / p0 - 0.5 * ay_;
+}
+
 // States (checkpoints, restart files) hold the fluid cells' populations in slot order (the
 // active list, ascending, comes with them) and the window's geometry arrays.
 void Lattice::save(State& s) const {

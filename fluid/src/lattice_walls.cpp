@@ -17,8 +17,10 @@ std::size_t LatticeWalls::apply(const Rasterized& geometry, Lattice& lattice) {
   covered.reserve(geometry.cells.size());
   for (const CellGeometry& g : geometry.cells) {
     double ux = g.wall_ux_lb, uy = g.wall_uy_lb;
-    const double speed = std::hypot(ux, uy);
-    if (speed > max_wall_speed_lb_) {
+    // The square first, with room for its round-off: hypot (exact, slow) only near the cap.
+    const double cap2 = max_wall_speed_lb_ * max_wall_speed_lb_;
+    if (ux * ux + uy * uy > (1 - 1e-12) * cap2 && std::hypot(ux, uy) > max_wall_speed_lb_) {
+      const double speed = std::hypot(ux, uy);
       ux *= max_wall_speed_lb_ / speed;
       uy *= max_wall_speed_lb_ / speed;
       ++capped;

@@ -52,6 +52,69 @@ bool crossing(const Point& p0, const Point& p1, const Point& q0, const Point& q1
   return true;
 }
 
+// A convex polygon's boundary seen from below and from above: two polylines in x, each a
+// function y(x) over [x_min, x_max] — the lower chain runs counter-clockwise from the leftmost
+// to the rightmost vertex, the upper one back (reversed here to run left to right). The
+// polygon's area between x = a and x = b is the integral of upper - lower, walked cell by cell
+// from the left with one pointer per chain: a row's partial cells cost O(1) each, where
+// clipping each against its two sides cost two passes over the polygon.
+class ConvexColumns {
+ public:
+  // `poly` counter-clockwise, m >= 3 points; heights are taken from y_ref (the row's bottom:
+  // in the strip's own scale, the window's coordinates cancel nowhere).
+  ConvexColumns(const Point* poly, int m, double y_ref) {
+    int l_low = 0, l_high = 0, r_low = 0, r_high = 0;
+    for (int k = 1; k < m; ++k) {
+      const Point& p = poly[k];
+      if (p.x < poly[l_low].x || (p.x == poly[l_low].x && p.y < poly[l_low].y)) l_low = k;
+      if (p.x < poly[l_high].x || (p.x == poly[l_high].x && p.y > poly[l_high].y)) l_high = k;
+      if (p.x > poly[r_low].x || (p.x == poly[r_low].x && p.y < poly[r_low].y)) r_low = k;
+      if (p.x > poly[r_high].x || (p.x == poly[r_high].x && p.y > poly[r_high].y)) r_high = k;
+    }
+    for (int k = l_low;; k = (k + 1) % m) {
+      lower_.add(poly[k], y_ref);
+      if (k == r_low) break;
+    }
+    for (int k = r_high;; k = (k + 1) % m) {
+      upper_.add(poly[k], y_ref);
+      if (k == l_high) break;
+    }
+    upper_.reverse();
+  }
+
+  // Area between x = a and x = b (a >= the previous call's a: the chains' pointers only advance).
+  double area(double a, double b) { return upper_.integral(a, b) - lower_.integral(a, b); }
+
+ private:
+  class Chain {
+   public:
+    void add(const Point& p, double y_ref) {
+      x_[n_] = p.x, y_[n_] = p.y - y_ref;
+      ++n_;
+    }
+    void reverse() {
+      std::reverse(x_, x_ + n_), std::reverse(y_, y_ + n_);
+    }
+    double integral(double a, double b) {
+      while (at_ + 1 < n_ && x_[at_ + 1] <= a) ++at_;
+      double sum = 0;
+      for (int k = at_; k + 1 < n_ && x_[k] < b; ++k) {
+        const double xa = x_[k], xb = x_[k + 1];
+        const double s = std::max(a, xa), e = std::min(b, xb);
+        if (!(e > s)) continue;
+        const double slope = (y_[k + 1] - y_[k]) / (xb - xa);
+        sum += (e - s) * (y_[k] + 0.5 * (s + e - 2 * xa) * slope);
+      }
+      return sum;
+    }
+
+   private:
+    double x_[16], y_[16];  // a strip of a quadrilateral or lobe: at most 8 + 2 points
+    int n_ = 0, at_ = 0;
+  };
+  Chain lower_, upper_;
+};
+
 }  // namespace
 
 std::vector<Point> open_region(const std::vector<Point>& quad) {
@@ -274,17 +337,10 @@ const Rasterized& WallRasterizer::operator()(const protocol::WallMesh& walls) {
         chord(y0, lo0, hi0);
         chord(y1, lo1, hi1);
         const double whole_from = std::max(lo0, lo1), whole_to = std::min(hi0, hi1);
+        ConvexColumns columns(strip, m, y0);
         for (int i = ia; i <= ib; ++i) {
           const double x0 = window.x0_m + i * dx, x1 = x0 + dx;
-          double a;
-          if (x0 >= whole_from && x1 <= whole_to) {
-            a = (x1 - x0) * (y1 - y0);
-          } else {
-            Point left[13], cell[14];
-            const int ml = clip(strip, m, left, [&](const Point& p) { return p.x - x0; }, lerp);
-            const int mc = clip(left, ml, cell, [&](const Point& p) { return x1 - p.x; }, lerp);
-            a = mc < 3 ? 0.0 : std::abs(shoelace(cell, mc));
-          }
+          const double a = x0 >= whole_from && x1 <= whole_to ? (x1 - x0) * (y1 - y0) : columns.area(x0, x1);
           if (a > 0) add(i, j, a);
         }
       }

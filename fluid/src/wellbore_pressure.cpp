@@ -7,8 +7,9 @@
 namespace hydrofrac::fluid {
 
 std::vector<int> cells_around_sources(const Lattice& lattice, const std::vector<int>& sources) {
-  std::vector<char> is_source(lattice.cells(), 0);
-  for (int c : sources) is_source[c] = 1;
+  // A few cells (fluid.injection_radius_m): a look through the list, not a window-sized mask
+  // (this runs every window).
+  auto is_source = [&](int c) { return std::find(sources.begin(), sources.end(), c) != sources.end(); };
   std::vector<int> around;
   for (int c : sources) {
     const int x = c % lattice.nx(), y = c / lattice.nx();
@@ -16,7 +17,7 @@ std::vector<int> cells_around_sources(const Lattice& lattice, const std::vector<
       const int xn = x + d2q9::cx[q], yn = y + d2q9::cy[q];
       if (xn < 0 || yn < 0 || xn >= lattice.nx() || yn >= lattice.ny()) continue;
       const int n = lattice.index(xn, yn);
-      if (!is_source[n] && lattice.solid_fraction[n] <= 0) around.push_back(n);
+      if (lattice.solid_fraction[n] <= 0 && !is_source(n)) around.push_back(n);
     }
   }
   std::sort(around.begin(), around.end());

@@ -34,8 +34,10 @@ struct FluidState {
   double fluid_volume_m2 = 0;
 };
 
-// Measures the lattice; `largest_opening_m` gives the cells across the opening.
-FluidState measure(const Lattice& lattice, const LatticeUnits& units, double largest_opening_m);
+// Measures the lattice from its moments (Lattice::moments, this window's); `largest_opening_m`
+// gives the cells across the opening.
+FluidState measure(const Lattice& lattice, const Lattice::Moments& moments, const LatticeUnits& units,
+                   double largest_opening_m);
 
 // Throws std::runtime_error for tau <= 1/2, a non-finite value or Mach above the limit, with the
 // step and what to change; returns warnings for doubtful values.

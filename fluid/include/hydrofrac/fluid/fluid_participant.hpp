@@ -56,8 +56,7 @@ class FluidParticipant final : public protocol::Solver {
   void load(const Saved& s);
 
   void apply_walls(const protocol::WallMesh& walls);
-  protocol::WallLoads loads(const protocol::WallMesh& walls) const;
-  std::vector<int> injection_cells(const protocol::WallMesh& walls) const;
+  protocol::WallLoads loads(const protocol::WallMesh& walls) const;  // from moments_: after the window's steps
   void warn_once(const std::string& warning);
 
   std::string scene_text_;  // as configured: a restart file must come from the same section
@@ -75,6 +74,7 @@ class FluidParticipant final : public protocol::Solver {
   std::unique_ptr<Lattice> lattice_;
   std::unique_ptr<WallRasterizer> rasterizer_;  // its geometry() is this window's walls
   std::unique_ptr<LatticeWalls> walls_;
+  Lattice::Moments moments_;  // this window's, after its steps (diagnostics and loads)
   double injected_m2_ = 0, initial_volume_m2_ = 0, initial_stored_m2_ = 0;
   bool have_initial_ = false;
   double injection_radius_m_ = 0;  // rate injection spreads over the fluid cells this close

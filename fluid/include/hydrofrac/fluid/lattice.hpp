@@ -89,6 +89,15 @@ class Lattice {
   // Sum of p over non-solid cells: the conserved "mass" of He-Luo (closed, static walls).
   double total_pressure() const;
   const std::vector<int>& active_cells() const { return active_; }
+  // A fluid cell's place in active_cells() (its storage slot), -1 for a wall.
+  int slot(int cell) const { return slot_[cell]; }
+
+  // pressure() and velocity() of every active cell, in active_cells()' order, in one pass over
+  // the populations as they are stored (the diagnostics and the wall loads of every window).
+  struct Moments {
+    std::vector<double> p, ux, uy;
+  };
+  void moments(Moments& m) const;
   std::uint64_t steps() const { return steps_; }
 
   // Populations of a fluid cell (0 for a wall: walls hold none).
