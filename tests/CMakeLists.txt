@@ -51,7 +51,7 @@ add_executable(hydrofrac_unit_tests
   unit/fluid/lubrication_test.cpp
   unit/fluid/crack_compliance_test.cpp)
 target_link_libraries(hydrofrac_unit_tests PRIVATE
-  hydrofrac_coupler hydrofrac_solid hydrofrac_solid_participant hydrofrac_fluid hydrofrac_reference_solid hydrofrac_reference_fluid hydrofrac_lubrication hydrofrac_test_support GTest::gtest_main)
+  hydrofrac_coupler hydrofrac_solid hydrofrac_solid_participant hydrofrac_fluid hydrofrac_reference_solid hydrofrac_reference_fluid hydrofrac_lubrication hydrofrac_test_support OpenMP::OpenMP_CXX GTest::gtest_main)
 target_compile_definitions(hydrofrac_unit_tests PRIVATE HYDROFRAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(hydrofrac_unit_tests PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1 DISCOVERY_TIMEOUT 30)
 

@@ -817,17 +817,23 @@ void Lattice::moments(Moments& m) const {
   const double* f = base(cur_);
   double *p = m.p.data(), *jx = m.ux.data(), *jy = m.uy.data();
   // Direction by direction over the slots: the same sums, in the same order, as pressure() and
-  // velocity() form per cell.
-  for (int q = 0; q < Q; ++q) {
-    const double* fq = f + static_cast<std::size_t>(q) * stride_;
-    const double ex = cx[q], ey = cy[q];
-    for (std::size_t k = 0; k < n; ++k) {
-      p[k] += fq[k];
-      jx[k] += ex * fq[k];
-      jy[k] += ey * fq[k];
+  // velocity() form per cell; each thread a stretch of the slots.
+#pragma omp parallel if (n >= 4096)
+  {
+    const std::size_t threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t t = static_cast<std::size_t>(omp_get_thread_num());
+    const std::size_t from = n * t / threads, to = n * (t + 1) / threads;
+    for (int q = 0; q < Q; ++q) {
+      const double* fq = f + static_cast<std::size_t>(q) * stride_;
+      const double ex = cx[q], ey = cy[q];
+      for (std::size_t k = from; k < to; ++k) {
+        p[k] += fq[k];
+        jx[k] += ex * fq[k];
+        jy[k] += ey * fq[k];
+      }
     }
+    for (std::size_t k = from; k < to; ++k) jx[k] = jx[k] / p0 - 0.5 * ax_, jy[k] = jy[k] / p0 - 0.5 * ay_;
   }
-  for (std::size_t k = 0; k < n; ++k) jx[k] = jx[k] / p0 - 0.5 * ax_, jy[k] = jy[k] / p0 - 0.5 * ay_;
 }
 
 // States (checkpoints, restart files) hold the fluid cells' populations in slot order (the

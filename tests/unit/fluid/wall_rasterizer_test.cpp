@@ -1,12 +1,15 @@
 // The rasteriser a fluid keeps from window to window (WallRasterizer) gives, call after call,
 // exactly what a fresh one gives: its reused storage (the window's cell map, each element's
 // overlaps) carries nothing from one wall mesh into the next — a crack that grows, shrinks,
-// turns, branches, or is refused.
+// turns, branches, or is refused — and the same on one thread as on two (the elements are
+// covered on the threads, gathered in element order).
 #include "hydrofrac/fluid/wall_rasterizer.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+
+#include <omp.h>
 
 #include "hydrofrac/fluid/fluid_participant.hpp"
 #include "hydrofrac/messages/errors.hpp"
@@ -56,7 +59,7 @@ TEST(WallRasterizer, KeptAcrossWallMeshesGivesWhatAFreshOneGivesEachTime) {
   const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
   std::vector<protocol::WallMesh> meshes = {
       PrescribedSlot{{-2e-4, 0.37e-5}, {2e-4, 0.37e-5}, 2.3e-5, 1e-3, 16}.at(0),             // a straight crack
-      PrescribedSlot{{-3e-4, 0.37e-5}, {3e-4, 0.37e-5}, 3.1e-5, 1e-3, 24}.at(0),             // longer, wider
+      PrescribedSlot{{-3e-4, 0.37e-5}, {3e-4, 0.37e-5}, 3.1e-5, 1e-3, 40}.at(0),             // longer, wider, threaded
       PrescribedSlot{{-1e-4, 0.37e-5}, {1e-4, 0.37e-5}, 1.1e-5, -1e-3, 4}.at(0),             // shorter, fewer elements
       PrescribedSlot{{-2e-4 * c30, -2e-4 * s30}, {2e-4 * c30, 2e-4 * s30}, 4.3e-5, 0, 10}.at(0),  // inclined
       branching(2.6e-5),                                                                     // a junction
@@ -75,6 +78,24 @@ TEST(WallRasterizer, KeptAcrossWallMeshesGivesWhatAFreshOneGivesEachTime) {
     }
   }
   EXPECT_GT(kept.geometry().cells.size(), 100u);
+}
+
+TEST(WallRasterizer, GivesTheSameOnOneThreadAsOnTwo) {
+  LatticeUnits u;
+  u.dx_m = 1e-5;
+  const Window window{-4e-4, -3e-4, 80, 60};
+  const double c30 = std::cos(M_PI / 6), s30 = std::sin(M_PI / 6);
+  // 64 elements at 30 degrees: covered on the threads (from 32 elements), cells shared by
+  // neighbouring elements gathered from both.
+  const protocol::WallMesh m = PrescribedSlot{{-3e-4 * c30, -3e-4 * s30}, {3e-4 * c30, 3e-4 * s30}, 3.7e-5, 1e-3, 64}.at(0);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const Rasterized one = rasterize(m, window, u);
+  omp_set_num_threads(2);
+  const Rasterized two = rasterize(m, window, u);
+  omp_set_num_threads(threads);
+  expect_same(one, two, 0);
+  EXPECT_GT(one.cells.size(), 250u);  // 60 cells long, 3.7 across
 }
 
 }  // namespace

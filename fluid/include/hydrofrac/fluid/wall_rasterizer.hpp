@@ -6,6 +6,7 @@
 // each quadrilateral), so it changes smoothly as the walls move; its wall velocity is the
 // velocity of the nearest wall point, interpolated linearly along the segment. The cost is that
 // of the cells the elements cover, not of the window.
+#include <array>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -79,6 +80,12 @@ class WallRasterizer {
     double area_m2, distance2, t;
     const protocol::WallNode *a, *b;
   };
+  // An element's overlaps, and for each the nearest point of its faces (on the threads).
+  struct Nearest {
+    double distance2, t;
+    int side;
+  };
+  void cover(ElementRegion& e, const protocol::WallNode* const* nodes, std::vector<Nearest>& nearest) const;
   void gather(int cell, double area_m2, double distance2, double t, const protocol::WallNode* a,
               const protocol::WallNode* b);
   void finish();  // the gathered cells, ascending, into out_.cells
@@ -88,6 +95,8 @@ class WallRasterizer {
   Rasterized out_;
   std::vector<std::pair<std::uint32_t, int>> element_segments_;  // (element, segment), by element
   std::vector<int> slot_of_cell_;                                // window-sized; -1 = not gathered
+  std::vector<std::array<const protocol::WallNode*, 4>> nodes_;  // per element: s0.n1, s0.n2, s1.n1, s1.n2
+  std::vector<std::vector<Nearest>> nearest_;                     // per element, per overlap
   std::vector<Gathered> gathered_;
   std::vector<int> rows_;                                        // counting sort of the cells by row
   std::vector<int> order_;
