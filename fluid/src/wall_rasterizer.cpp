@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include <omp.h>
+
 #include "hydrofrac/messages/errors.hpp"
 #include "hydrofrac/messages/wall_geometry.hpp"
 
@@ -161,6 +163,106 @@ double clipped_area(const std::vector<Point>& polygon, double x0, double y0, dou
   return m < 3 ? 0.0 : std::abs(shoelace(b, m));
 }
 
+namespace {
+
+// An element's overlaps with the cells (into e.overlaps), and for each the nearest point of its
+// faces to the cell's centre, handed on as it is made: nearest(distance2, t, side).
+template <class Nearest>
+void cover(const Window& window, double dx, ElementRegion& e, const protocol::WallNode* const* n, Nearest nearest) {
+  e.overlaps.clear();
+  e.length_m = std::hypot(n[1]->x - n[0]->x, n[1]->y - n[0]->y);
+  // Fluid on the left of both segments: s0.n1 -> s0.n2 -> s1.n1 -> s1.n2 runs round it.
+  const std::vector<Point> region =
+      open_region({{n[0]->x, n[0]->y}, {n[1]->x, n[1]->y}, {n[2]->x, n[2]->y}, {n[3]->x, n[3]->y}});
+  const int corners = static_cast<int>(region.size());
+  e.area_m2 = corners ? shoelace(region) : 0.0;
+  double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
+  for (const Point& p : region) lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y),
+                                hi_y = std::max(hi_y, p.y);
+  if (!corners) lo_x = lo_y = 1, hi_x = hi_y = 0;  // no cells
+  const int i0 = std::max(0, static_cast<int>(std::floor((lo_x - window.x0_m) / dx)));
+  const int i1 = std::min(window.nx - 1, static_cast<int>(std::floor((hi_x - window.x0_m) / dx)));
+  const int j0 = std::max(0, static_cast<int>(std::floor((lo_y - window.y0_m) / dx)));
+  const int j1 = std::min(window.ny - 1, static_cast<int>(std::floor((hi_y - window.y0_m) / dx)));
+  // A strictly convex region (counter-clockwise): rasterised row by row, whole cells without
+  // clipping (most covered cells of an open crack).
+  bool convex = e.area_m2 > 0;
+  for (int k = 0; k < corners && convex; ++k) {
+    const Point &a = region[k], &b = region[(k + 1) % corners], &c = region[(k + 2) % corners];
+    convex = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) > 0;
+  }
+  // The faces' directions, for the nearest wall point of each cell's centre.
+  double ex[2], ey[2], len2[2];
+  for (int side = 0; side < 2; ++side) {
+    ex[side] = n[2 * side + 1]->x - n[2 * side]->x, ey[side] = n[2 * side + 1]->y - n[2 * side]->y;
+    len2[side] = ex[side] * ex[side] + ey[side] * ey[side];
+  }
+  auto add = [&](int i, int j, double a) {
+    const int c = j * window.nx + i;
+    e.overlaps.push_back({c, a});
+    const double cx = window.x0_m + i * dx + 0.5 * dx, cy = window.y0_m + j * dx + 0.5 * dx;
+    double closest = INFINITY, at = 0;
+    int by = 0;
+    for (int side = 0; side < 2; ++side) {
+      const protocol::WallNode& a_n = *n[2 * side];
+      const double t = len2[side] > 0
+                           ? std::clamp(((cx - a_n.x) * ex[side] + (cy - a_n.y) * ey[side]) / len2[side], 0.0, 1.0)
+                           : 0.0;
+      const double px = a_n.x + t * ex[side] - cx, py = a_n.y + t * ey[side] - cy, d2 = px * px + py * py;
+      if (d2 < closest) closest = d2, at = t, by = side;
+    }
+    nearest(closest, at, by);
+  };
+  if (!convex) {
+    // A reflex corner: every cell of the bounding box clipped against the whole region.
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const double x0 = window.x0_m + i * dx, y0 = window.y0_m + j * dx;
+        const double a = e.area_m2 > 0 ? clipped_area(region, x0, y0, x0 + dx, y0 + dx) : 0.0;
+        if (a > 0) add(i, j, a);
+      }
+  } else {
+    // Row by row: the region clipped once to the row's strip bounds the cells it touches
+    // (an inclined element's bounding box is mostly cells it misses), and each of them is then
+    // clipped against its two sides only. A cell is whole where both the strip's bottom and
+    // top chords of the convex region span it: the left boundary of a convex region is
+    // furthest right, and the right one furthest left, at the strip's edges.
+    Point strip_lo[12], strip[12];
+    auto chord = [&](double y, double& lo, double& hi) {
+      lo = INFINITY, hi = -INFINITY;
+      for (int k = 0; k < corners; ++k) {
+        const Point &a = region[k], &b = region[(k + 1) % corners];
+        if ((a.y - y) * (b.y - y) > 0 || a.y == b.y) continue;
+        const double x = a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x);
+        lo = std::min(lo, x), hi = std::max(hi, x);
+      }
+    };
+    auto lerp = [](const Point& p, const Point& q, double t) { return Point{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}; };
+    for (int j = j0; j <= j1; ++j) {
+      const double y0 = window.y0_m + j * dx, y1 = y0 + dx;
+      int m = clip(region.data(), corners, strip_lo, [&](const Point& p) { return p.y - y0; }, lerp);
+      m = clip(strip_lo, m, strip, [&](const Point& p) { return y1 - p.y; }, lerp);
+      if (m < 3) continue;
+      double sx0 = INFINITY, sx1 = -INFINITY;
+      for (int k = 0; k < m; ++k) sx0 = std::min(sx0, strip[k].x), sx1 = std::max(sx1, strip[k].x);
+      const int ia = std::max(i0, static_cast<int>(std::floor((sx0 - window.x0_m) / dx)));
+      const int ib = std::min(i1, static_cast<int>(std::floor((sx1 - window.x0_m) / dx)));
+      double lo0, hi0, lo1, hi1;
+      chord(y0, lo0, hi0);
+      chord(y1, lo1, hi1);
+      const double whole_from = std::max(lo0, lo1), whole_to = std::min(hi0, hi1);
+      ConvexColumns columns(strip, m, y0);
+      for (int i = ia; i <= ib; ++i) {
+        const double x0 = window.x0_m + i * dx, x1 = x0 + dx;
+        const double a = x0 >= whole_from && x1 <= whole_to ? (x1 - x0) * (y1 - y0) : columns.area(x0, x1);
+        if (a > 0) add(i, j, a);
+      }
+    }
+  }
+}
+
+}  // namespace
+
 WallRasterizer::WallRasterizer(const Window& window, const LatticeUnits& units)
     : window_(window), units_(units), slot_of_cell_(static_cast<std::size_t>(window.nx) * window.ny, -1) {}
 
@@ -250,125 +352,47 @@ const Rasterized& WallRasterizer::operator()(const protocol::WallMesh& walls) {
                                     " needs one segment on each side to bound the fluid");
   }
   nodes_.resize(elements);
-  nearest_.resize(elements);
+  nearest_.resize(elements);  // the threads' covers, kept with their storage
   for (std::size_t at = 0; at < elements; ++at) {
     const ElementRegion& e = out_.elements[at];
     const protocol::WallSegment &s0 = walls.segments[e.segment[0]], &s1 = walls.segments[e.segment[1]];
     nodes_[at] = {&walls.nodes[index.at(s0.n1)], &walls.nodes[index.at(s0.n2)], &walls.nodes[index.at(s1.n1)],
                   &walls.nodes[index.at(s1.n2)]};
   }
-  // Each element on its own (on the threads: the threads' work is the covered cells), then
-  // gathered per cell in element order, as one thread would.
+  // Each element on its own — all of them first on the threads where there are several and
+  // enough elements, else each just before its gather (its covers still in cache) — then
+  // gathered per cell in element order, whatever the threads.
+  const double dx = units_.dx_m;
   const auto count = static_cast<std::ptrdiff_t>(elements);
-#pragma omp parallel for schedule(dynamic, 4) if (count >= 32)
-  for (std::ptrdiff_t at = 0; at < count; ++at) cover(out_.elements[at], nodes_[at].data(), nearest_[at]);
+  const bool threaded = count >= 32 && omp_get_max_threads() > 1;
+  if (threaded) {
+#pragma omp parallel for schedule(dynamic, 4)
+    for (std::ptrdiff_t at = 0; at < count; ++at) {
+      std::vector<Nearest>& of = nearest_[at];
+      of.clear();
+      cover(window_, dx, out_.elements[at], nodes_[at].data(),
+            [&](double distance2, double t, int side) { of.push_back({distance2, t, side}); });
+    }
+  }
   for (std::size_t at = 0; at < elements; ++at) {
-    const ElementRegion& e = out_.elements[at];
+    ElementRegion& e = out_.elements[at];
     const protocol::WallNode* const* n = nodes_[at].data();
-    for (std::size_t k = 0; k < e.overlaps.size(); ++k) {
-      const Nearest& w = nearest_[at][k];
-      gather(e.overlaps[k].cell, e.overlaps[k].area_m2, w.distance2, w.t, n[2 * w.side], n[2 * w.side + 1]);
+    auto gather_last = [&](double distance2, double t, int side) {
+      const CellOverlap& o = e.overlaps.back();
+      gather(o.cell, o.area_m2, distance2, t, n[2 * side], n[2 * side + 1]);
+    };
+    if (!threaded) {
+      cover(window_, dx, e, n, gather_last);
+    } else {
+      for (std::size_t k = 0; k < e.overlaps.size(); ++k) {
+        const Nearest& w = nearest_[at][k];
+        gather(e.overlaps[k].cell, e.overlaps[k].area_m2, w.distance2, w.t, n[2 * w.side], n[2 * w.side + 1]);
+      }
     }
     out_.fluid_area_m2 += e.area_m2;
   }
   finish();
   return out_;
-}
-
-void WallRasterizer::cover(ElementRegion& e, const protocol::WallNode* const* n, std::vector<Nearest>& nearest_of) const {
-  const double dx = units_.dx_m;
-  const Window& window = window_;
-  e.overlaps.clear();
-  nearest_of.clear();
-  e.length_m = std::hypot(n[1]->x - n[0]->x, n[1]->y - n[0]->y);
-  // Fluid on the left of both segments: s0.n1 -> s0.n2 -> s1.n1 -> s1.n2 runs round it.
-  const std::vector<Point> region =
-      open_region({{n[0]->x, n[0]->y}, {n[1]->x, n[1]->y}, {n[2]->x, n[2]->y}, {n[3]->x, n[3]->y}});
-  const int corners = static_cast<int>(region.size());
-  e.area_m2 = corners ? shoelace(region) : 0.0;
-  double lo_x = INFINITY, lo_y = INFINITY, hi_x = -INFINITY, hi_y = -INFINITY;
-  for (const Point& p : region) lo_x = std::min(lo_x, p.x), hi_x = std::max(hi_x, p.x), lo_y = std::min(lo_y, p.y),
-                                hi_y = std::max(hi_y, p.y);
-  if (!corners) lo_x = lo_y = 1, hi_x = hi_y = 0;  // no cells
-  const int i0 = std::max(0, static_cast<int>(std::floor((lo_x - window.x0_m) / dx)));
-  const int i1 = std::min(window.nx - 1, static_cast<int>(std::floor((hi_x - window.x0_m) / dx)));
-  const int j0 = std::max(0, static_cast<int>(std::floor((lo_y - window.y0_m) / dx)));
-  const int j1 = std::min(window.ny - 1, static_cast<int>(std::floor((hi_y - window.y0_m) / dx)));
-  // A strictly convex region (counter-clockwise): rasterised row by row, whole cells without
-  // clipping (most covered cells of an open crack).
-  bool convex = e.area_m2 > 0;
-  for (int k = 0; k < corners && convex; ++k) {
-    const Point &a = region[k], &b = region[(k + 1) % corners], &c = region[(k + 2) % corners];
-    convex = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x) > 0;
-  }
-  // The faces' directions, for the nearest wall point of each cell's centre.
-  double ex[2], ey[2], len2[2];
-  for (int side = 0; side < 2; ++side) {
-    ex[side] = n[2 * side + 1]->x - n[2 * side]->x, ey[side] = n[2 * side + 1]->y - n[2 * side]->y;
-    len2[side] = ex[side] * ex[side] + ey[side] * ey[side];
-  }
-  auto add = [&](int i, int j, double a) {
-    const int c = j * window.nx + i;
-    e.overlaps.push_back({c, a});
-    const double cx = window.x0_m + i * dx + 0.5 * dx, cy = window.y0_m + j * dx + 0.5 * dx;
-    double nearest = INFINITY, at = 0;
-    int by = 0;
-    for (int side = 0; side < 2; ++side) {
-      const protocol::WallNode& a_n = *n[2 * side];
-      const double t = len2[side] > 0
-                           ? std::clamp(((cx - a_n.x) * ex[side] + (cy - a_n.y) * ey[side]) / len2[side], 0.0, 1.0)
-                           : 0.0;
-      const double px = a_n.x + t * ex[side] - cx, py = a_n.y + t * ey[side] - cy, d2 = px * px + py * py;
-      if (d2 < nearest) nearest = d2, at = t, by = side;
-    }
-    nearest_of.push_back({nearest, at, by});
-  };
-  if (!convex) {
-    // A reflex corner: every cell of the bounding box clipped against the whole region.
-    for (int j = j0; j <= j1; ++j)
-      for (int i = i0; i <= i1; ++i) {
-        const double x0 = window.x0_m + i * dx, y0 = window.y0_m + j * dx;
-        const double a = e.area_m2 > 0 ? clipped_area(region, x0, y0, x0 + dx, y0 + dx) : 0.0;
-        if (a > 0) add(i, j, a);
-      }
-  } else {
-    // Row by row: the region clipped once to the row's strip bounds the cells it touches
-    // (an inclined element's bounding box is mostly cells it misses), and each of them is then
-    // clipped against its two sides only. A cell is whole where both the strip's bottom and
-    // top chords of the convex region span it: the left boundary of a convex region is
-    // furthest right, and the right one furthest left, at the strip's edges.
-    Point strip_lo[12], strip[12];
-    auto chord = [&](double y, double& lo, double& hi) {
-      lo = INFINITY, hi = -INFINITY;
-      for (int k = 0; k < corners; ++k) {
-        const Point &a = region[k], &b = region[(k + 1) % corners];
-        if ((a.y - y) * (b.y - y) > 0 || a.y == b.y) continue;
-        const double x = a.x + (y - a.y) / (b.y - a.y) * (b.x - a.x);
-        lo = std::min(lo, x), hi = std::max(hi, x);
-      }
-    };
-    auto lerp = [](const Point& p, const Point& q, double t) { return Point{p.x + t * (q.x - p.x), p.y + t * (q.y - p.y)}; };
-    for (int j = j0; j <= j1; ++j) {
-      const double y0 = window.y0_m + j * dx, y1 = y0 + dx;
-      int m = clip(region.data(), corners, strip_lo, [&](const Point& p) { return p.y - y0; }, lerp);
-      m = clip(strip_lo, m, strip, [&](const Point& p) { return y1 - p.y; }, lerp);
-      if (m < 3) continue;
-      double sx0 = INFINITY, sx1 = -INFINITY;
-      for (int k = 0; k < m; ++k) sx0 = std::min(sx0, strip[k].x), sx1 = std::max(sx1, strip[k].x);
-      const int ia = std::max(i0, static_cast<int>(std::floor((sx0 - window.x0_m) / dx)));
-      const int ib = std::min(i1, static_cast<int>(std::floor((sx1 - window.x0_m) / dx)));
-      double lo0, hi0, lo1, hi1;
-      chord(y0, lo0, hi0);
-      chord(y1, lo1, hi1);
-      const double whole_from = std::max(lo0, lo1), whole_to = std::min(hi0, hi1);
-      ConvexColumns columns(strip, m, y0);
-      for (int i = ia; i <= ib; ++i) {
-        const double x0 = window.x0_m + i * dx, x1 = x0 + dx;
-        const double a = x0 >= whole_from && x1 <= whole_to ? (x1 - x0) * (y1 - y0) : columns.area(x0, x1);
-        if (a > 0) add(i, j, a);
-      }
-    }
-  }
 }
 
 Rasterized rasterize(const protocol::WallMesh& walls, const Window& window, const LatticeUnits& units) {

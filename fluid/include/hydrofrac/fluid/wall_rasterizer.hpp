@@ -80,12 +80,11 @@ class WallRasterizer {
     double area_m2, distance2, t;
     const protocol::WallNode *a, *b;
   };
-  // An element's overlaps, and for each the nearest point of its faces (on the threads).
+  // For each of an element's overlaps covered on the threads: the nearest point of its faces.
   struct Nearest {
     double distance2, t;
     int side;
   };
-  void cover(ElementRegion& e, const protocol::WallNode* const* nodes, std::vector<Nearest>& nearest) const;
   void gather(int cell, double area_m2, double distance2, double t, const protocol::WallNode* a,
               const protocol::WallNode* b);
   void finish();  // the gathered cells, ascending, into out_.cells
