@@ -121,11 +121,21 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
   // shrinks, gives it back. Both are spread evenly over the fluid cells (the pressure evens out
   // at the speed of sound anyway): new fracture volume dV lowers the pressure by K dV / N.
   // With no old fluid at all (the first fill) nothing is taken: that fluid is the start state.
-  for (int c : fresh) pending_[c] = 1;
-  int old_fluid = 0;
-  double old_sum = 0;
-  for (int c : active_)
-    if (!pending_[c]) ++old_fluid, old_sum += pressure(c);
+  // pending_: 1 for a fresh cell not filled yet, 2 once filled (a source for the next wave, not
+  // old fluid), 0 for the old fluid; all 0 again at the end.
+  constexpr char kUnfilled = 1, kFilled = 2;
+  for (int c : fresh) pending_[c] = kUnfilled;
+  const std::vector<int> all_fresh = fresh;
+  // The old fluid: every active cell but the fresh ones; its pressures' sum only where a fresh
+  // cell is left that no wave reaches (below: a pass over every cell; the waves change only
+  // fresh cells, so it is the sum before them).
+  const int old_fluid = static_cast<int>(active_.size() - fresh.size());
+  auto old_sum = [&] {
+    double sum = 0;
+    for (int c : active_)
+      if (!pending_[c]) sum += pressure(c);
+    return sum;
+  };
   auto fill = [&](int c, double p) {
     for (int q = 0; q < Q; ++q)
       for (int i = 0; i < 2; ++i) base(i)[q * stride_ + slot_[c]] = equilibrium(q, p, wall_ux_lb[c], wall_uy_lb[c]);
@@ -142,26 +152,33 @@ void Lattice::update_geometry(const std::vector<int>& changed, bool hand_over) {
       int n = 0;
       for (int q = 1; q < Q; ++q) {
         const int s = neighbour(c % nx_, c / nx_, q);
-        if (s >= 0 && !pending_[s]) sum += pressure(s), ++n;
+        if (s >= 0 && pending_[s] != kUnfilled) sum += pressure(s), ++n;
       }
       if (n) wave.emplace_back(c, sum / n);
       else later.push_back(c);
     }
     if (wave.empty()) break;
-    for (const auto& [c, p] : wave) fill(c, p), pending_[c] = 0;
+    for (const auto& [c, p] : wave) fill(c, p), pending_[c] = kFilled;
     fresh = std::move(later);
   }
   // Cells no wave reaches (a region with no old fluid next to it): the old fluid's mean, or,
   // when there is no old fluid at all, the pressure the cell was initialised with.
-  for (int c : fresh) fill(c, old_fluid ? old_sum / old_fluid : pressure(c)), pending_[c] = 0;
+  if (!fresh.empty()) {
+    const double mean = old_fluid ? old_sum() / old_fluid : 0.0;
+    for (int c : fresh) fill(c, old_fluid ? mean : pressure(c));
+  }
+  for (int c : all_fresh) pending_[c] = 0;
   // The mass moved is spread over all fluid cells, the new ones too, so that the pressure stays
   // even: spread over the old cells only, a large flood would leave them far below the new
   // cells and the fluid would rush back at Mach ~0.3 (seen when a closed notch first opens).
   if (moved != 0 && old_fluid > 0 && !active_.empty()) {
     const double per_cell = moved / static_cast<double>(active_.size());
     double* f = base(cur_);
-    for (std::size_t k = 0; k < active_.size(); ++k)
-      for (int q = 0; q < Q; ++q) f[q * stride_ + k] += w[q] * per_cell;
+    for (int q = 0; q < Q; ++q) {  // direction by direction: contiguous
+      double* fq = f + static_cast<std::size_t>(q) * stride_;
+      const double add = w[q] * per_cell;
+      for (std::size_t k = 0; k < active_.size(); ++k) fq[k] += add;
+    }
   }
   // A wall that moves by part of a cell hands its mass to the fluid around it (settings:
   // wall_mass_radius_cells), which the flow then carries: the cells within R, itself included.

@@ -223,7 +223,7 @@ class Lattice {
   template <class CellOf>
   void cell_terms(int n, CellOf cell_of, double* eps, double* wx, double* wy, double* source) const;
   void scatter(const ListedCells& list, int block, const double (*values)[kListBlock], double* dst) const;
-  std::vector<char> pending_;  // fresh cells not filled yet, during a refresh
+  std::vector<char> pending_;  // fresh cells (not filled yet, or filled), during a refresh
   std::vector<double> counted_fraction_;  // eps at the last refresh: the mass held is counted with it
   void update_geometry(const std::vector<int>& changed, bool hand_over);
   std::vector<int> all_cells() const;  // 0 .. cells() - 1

@@ -32,6 +32,7 @@ class LatticeWalls {
  private:
   double max_wall_speed_lb_;
   std::vector<int> covered_;
+  std::vector<int> covered_next_, changed_;  // scratch, kept for its storage
 };
 
 }  // namespace hydrofrac::fluid
