@@ -271,7 +271,7 @@ void WallRasterizer::gather(int cell, double area_m2, double distance2, double t
   int& slot = slot_of_cell_[cell];
   if (slot < 0) {
     slot = static_cast<int>(gathered_.size());
-    gathered_.push_back({cell, area_m2, distance2, t, a, b});
+    gathered_.push_back({cell, cell / window_.nx, area_m2, distance2, t, a, b});
     return;
   }
   // Per cell, in element order: the areas add up, and the nearest wall point of all elements
@@ -287,17 +287,17 @@ void WallRasterizer::finish() {
   out_.cells.clear();
   if (gathered_.empty()) return;
   int row_lo = window_.ny, row_hi = -1;
-  for (const Gathered& g : gathered_) row_lo = std::min(row_lo, g.cell / window_.nx), row_hi = std::max(row_hi, g.cell / window_.nx);
+  for (const Gathered& g : gathered_) row_lo = std::min(row_lo, g.row), row_hi = std::max(row_hi, g.row);
   rows_.assign(static_cast<std::size_t>(row_hi - row_lo) + 2, 0);
-  for (const Gathered& g : gathered_) ++rows_[g.cell / window_.nx - row_lo + 1];
+  for (const Gathered& g : gathered_) ++rows_[g.row - row_lo + 1];
   for (std::size_t r = 1; r < rows_.size(); ++r) rows_[r] += rows_[r - 1];
   order_.resize(gathered_.size());
-  for (const Gathered& g : gathered_) order_[rows_[g.cell / window_.nx - row_lo]++] = g.cell;
+  for (const Gathered& g : gathered_) order_[rows_[g.row - row_lo]++] = g.cell;
   for (std::size_t r = 0, from = 0; r + 1 < rows_.size(); from = rows_[r++]) {
     const auto first = order_.begin() + static_cast<std::ptrdiff_t>(from), last = order_.begin() + rows_[r];
     if (!std::is_sorted(first, last)) std::sort(first, last);
   }
-  const double cell_area = units_.dx_m * units_.dx_m;
+  const double cell_area = units_.dx_m * units_.dx_m, velocity_scale = units_.velocity_scale();
   // Slivers of round-off (a wall on a cell boundary up to the last bit) are no partial cells.
   constexpr double kSliver = 1e-9;
   for (int c : order_) {
@@ -310,9 +310,9 @@ void WallRasterizer::finish() {
     // Moving walls act through their partially saturated cells.
     if (share < kSliver) continue;
     // Wall velocity of the nearest point on either face, linear along the segment.
-    CellGeometry cell{c, share > 1 - kSliver ? 0.0 : 1.0 - share,
-                      units_.velocity_to_lb((1 - g.t) * g.a->vx + g.t * g.b->vx),
-                      units_.velocity_to_lb((1 - g.t) * g.a->vy + g.t * g.b->vy)};
+    // (LatticeUnits::velocity_to_lb, its scale formed once.)
+    CellGeometry cell{c, share > 1 - kSliver ? 0.0 : 1.0 - share, ((1 - g.t) * g.a->vx + g.t * g.b->vx) / velocity_scale,
+                      ((1 - g.t) * g.a->vy + g.t * g.b->vy) / velocity_scale};
     out_.lattice_area_m2 += (1.0 - cell.solid_fraction) * cell_area;
     out_.cells.push_back(cell);
   }
