@@ -203,7 +203,8 @@ int SolidParticipant::insert_at_strength(std::uint64_t step) {
   std::vector<int> at_crack;
   if (scene_.connected_insertion_only)
     at_crack = crack_candidate_facets(m, connected_interfaces(),
-                                      scene_.front_insertion_only ? CrackFacets::Front : CrackFacets::Connected);
+                                      scene_.front_insertion_only ? CrackFacets::Front : CrackFacets::Connected,
+                                      scene_.max_tip_kink_deg);
   std::vector<FacetCandidate> over =
       facets_at_strength(m, 1.0, scene_.insertion.traction, scene_.connected_insertion_only ? &at_crack : nullptr);
   if (!over.empty()) {

@@ -236,6 +236,10 @@ SolidScene read_solid_scene(const SceneTable& s) {
     if (scene.front_insertion_only && !scene.connected_insertion_only)
       throw SceneError("scene '" + s.source() + "': key '" + ins->full_key("front_only") +
                        "' = true needs '" + ins->full_key("connected_only") + "' = true (the front is the connected crack's)");
+    scene.max_tip_kink_deg = ins->number_or("max_tip_kink_deg", 180.0, {1.0, 180.0});
+    if (scene.max_tip_kink_deg < 180.0 && !scene.front_insertion_only)
+      throw SceneError("scene '" + s.source() + "': key '" + ins->full_key("max_tip_kink_deg") +
+                       "' limits the turn at the crack's tips: it needs '" + ins->full_key("front_only") + "' = true");
     const std::string traction = ins->string_or("traction", "facet");
     if (traction != "facet" && traction != "nodal" && traction != "tip-force")
       throw SceneError("scene '" + s.source() + "': key '" + ins->full_key("traction") + "' = \"" + traction +

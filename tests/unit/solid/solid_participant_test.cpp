@@ -712,5 +712,15 @@ TEST(SolidParticipant, FrontOnlyInsertionWithoutTheConnectedCrackIsRefusedByKey)
       << msg;
 }
 
+TEST(SolidParticipant, ATipKinkLimitWithoutFrontOnlyInsertionIsRefusedByKey) {
+  protocol::Configure c = configure_request(1e-3, 500);
+  c.scene += "\n[insertion]\nconnected_only = true\nmax_tip_kink_deg = 60\n";
+  const std::string msg = refusal<protocol::SceneError>(c, "max_tip_kink_deg without front_only");
+  EXPECT_NE(msg.find("'solid.insertion.max_tip_kink_deg' limits the turn at the crack's tips: it needs "
+                     "'solid.insertion.front_only' = true"),
+            std::string::npos)
+      << msg;
+}
+
 }  // namespace
 }  // namespace hydrofrac::solid

@@ -22,6 +22,16 @@ inline constexpr double kFrontKinkDeg = 30.0;
 enum class CrackFacets { Connected, Front };
 
 // The facets (ids, increasing) with an end at the chosen nodes of `crack` (interface element ids).
-std::vector<int> crack_candidate_facets(const SolidModel& model, const std::vector<int>& crack, CrackFacets which);
+//
+// `max_tip_kink_deg` (solid.insertion.max_tip_kink_deg; 180 = no limit) bounds the turn a tip
+// may take into a facet of its own law: a facet leaving a tip more than that off the tip
+// element's direction is no candidate there. Along mesh facets a crack's tip in a long cohesive
+// zone sees nearly the same traction on the facet straight ahead and on those across it
+// (kgd_rock_lubrication, front only, from 162 ms: a facet at 90 degrees to the tip broke and
+// two parallel cracks grew from its ends, docs/lubrication.md); in a continuum a mode I tip
+// turns by the hoop stress's maximum, not by 90 degrees. A facet of another law (a
+// discontinuity, an inclusion's contact) is exempt: a crack turns onto a weaker interface.
+std::vector<int> crack_candidate_facets(const SolidModel& model, const std::vector<int>& crack, CrackFacets which,
+                                        double max_tip_kink_deg = 180.0);
 
 }  // namespace hydrofrac::solid

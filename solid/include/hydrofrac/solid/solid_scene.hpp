@@ -71,6 +71,7 @@ struct SolidScene {
   // solid.insertion.front_only: of those, only the facets at the crack's tips, kinks and
   // junctions (crack_front.hpp). Needs connected_only.
   bool front_insertion_only = false;
+  double max_tip_kink_deg = 180.0;  // solid.insertion.max_tip_kink_deg (crack_front.hpp)
 };
 
 SolidScene read_solid_scene(const protocol::SceneTable& section);
