@@ -111,7 +111,7 @@ class ConvexColumns {
     }
 
    private:
-    double x_[16], y_[16];  // a strip of a quadrilateral or lobe: at most 8 + 2 points
+    double x_[16], y_[16];  // a row's strip of a quadrilateral or lobe has at most 4 + 2 points
     int n_ = 0, at_ = 0;
   };
   Chain lower_, upper_;
@@ -223,10 +223,10 @@ void cover(const Window& window, double dx, ElementRegion& e, const protocol::Wa
       }
   } else {
     // Row by row: the region clipped once to the row's strip bounds the cells it touches
-    // (an inclined element's bounding box is mostly cells it misses), and each of them is then
-    // clipped against its two sides only. A cell is whole where both the strip's bottom and
-    // top chords of the convex region span it: the left boundary of a convex region is
-    // furthest right, and the right one furthest left, at the strip's edges.
+    // (an inclined element's bounding box is mostly cells it misses), and the strip's lower and
+    // upper chains give each partial cell's area (ConvexColumns). A cell is whole where both the
+    // strip's bottom and top chords of the convex region span it: the left boundary of a convex
+    // region is furthest right, and the right one furthest left, at the strip's edges.
     Point strip_lo[12], strip[12];
     auto chord = [&](double y, double& lo, double& hi) {
       lo = INFINITY, hi = -INFINITY;
@@ -346,7 +346,8 @@ const Rasterized& WallRasterizer::operator()(const protocol::WallMesh& walls) {
                                       " has more than one segment on side " + std::to_string(seg.side));
       e.segment[seg.side] = s;
     }
-    // Checked before any cell is gathered: a refused mesh leaves the rasteriser as it was.
+    // Checked before any cell is gathered: after a refused mesh the cell map is clean and the
+    // next call starts afresh (geometry() is not to be read until then).
     if (e.segment[0] < 0 || e.segment[1] < 0)
       throw protocol::ProtocolError("wall mesh: interface element " + std::to_string(e.element) +
                                     " needs one segment on each side to bound the fluid");
