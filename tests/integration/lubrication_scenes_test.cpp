@@ -136,9 +136,10 @@ TEST(LubricationScenes, RockAndWaterCoupleImplicitlyWithTheCohesiveZoneGrowingAh
   const auto span = h5.column("history/solid/crack_span_m");
   const auto free_span = h5.column("history/solid/traction_free_span_m");
   for (std::size_t i = 0; i < span.size(); ++i) {
-    // On its plane: the fluid's network is the crack's span, no branch beside it (measured
+    // On its line: the fluid's network is the crack's span, no branch beside it (measured
     // within 1e-5 m; the bound half a 1 mm cell, so that one wetted element off the line fails
-    // it). Without the scene's plane of weakness a pair of branches formed in the first
+    // it). With every facet at the crack a candidate (neither front-only insertion nor the
+    // plane of weakness the scene had before) a pair of branches formed in the first
     // millisecond (the wetted length 10 mm above the span by window 10, measured on kgd_rock's
     // 0.4 m square).
     EXPECT_NEAR(wetted_length[i], span[i], 0.5e-3) << "window " << i;
