@@ -23,11 +23,13 @@ std::size_t LatticeWalls::apply(const Rasterized& geometry, Lattice& lattice) {
       const CellGeometry& g = geometry.cells[j++];
       double ux = g.wall_ux_lb, uy = g.wall_uy_lb;
       // The square first, with room for its round-off: hypot (exact, slow) only near the cap.
-      if (ux * ux + uy * uy > (1 - 1e-12) * cap2 && std::hypot(ux, uy) > max_wall_speed_lb_) {
+      if (ux * ux + uy * uy > (1 - 1e-12) * cap2) {
         const double speed = std::hypot(ux, uy);
-        ux *= max_wall_speed_lb_ / speed;
-        uy *= max_wall_speed_lb_ / speed;
-        ++capped;
+        if (speed > max_wall_speed_lb_) {
+          ux *= max_wall_speed_lb_ / speed;
+          uy *= max_wall_speed_lb_ / speed;
+          ++capped;
+        }
       }
       lattice.solid_fraction[c] = g.solid_fraction;
       lattice.wall_ux_lb[c] = ux;

@@ -76,7 +76,7 @@ class WallRasterizer {
   // What a cell has gathered: its fluid area, and the nearest wall point so far (the segment's
   // nodes and the position along it; the velocity is formed once, for the nearest).
   struct Gathered {
-    int cell, row;
+    int cell, row;  // the row kept for finish()'s counting sort (one division a cell, not three)
     double area_m2, distance2, t;
     const protocol::WallNode *a, *b;
   };
